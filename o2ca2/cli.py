@@ -1,0 +1,42 @@
+"""The ``o2ca2`` command: one sub-command group per package, each registered by its module."""
+
+from __future__ import annotations
+
+import argparse
+import importlib
+import logging
+import sys
+from collections.abc import Sequence
+
+# Each module exposes ``register(subparsers)``, adding its sub-commands; each sub-command sets
+# ``func(args) -> int`` as its handler. Keep this list the single place that wires commands.
+COMMAND_MODULES: tuple[str, ...] = (
+    "o2ca2.main_job",
+    "o2ca2.compiler.commands",
+)
+
+
+def build_parser() -> argparse.ArgumentParser:
+    """The full argument parser, with every registered sub-command."""
+    parser = argparse.ArgumentParser(prog="o2ca2", description="O²CA² distributed-object framework")
+    parser.add_argument("--log-level", default="WARNING", help="logging level (default WARNING)")
+    subparsers = parser.add_subparsers(dest="command", metavar="COMMAND", required=True)
+    for module_name in COMMAND_MODULES:
+        importlib.import_module(module_name).register(subparsers)
+    return parser
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    """Entry point of the console script; returns the process exit status."""
+    args = build_parser().parse_args(argv)
+    logging.basicConfig(
+        level=args.log_level.upper(), format="%(asctime)s %(levelname)s %(name)s: %(message)s"
+    )
+    try:
+        return int(args.func(args) or 0)
+    except KeyboardInterrupt:
+        return 130
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,166 @@
+"""What generated code is made of: the contract between the IDL compiler and the runtime.
+
+The compiler emits, per IDL interface, an :class:`InterfaceSpec` constant, an ``XxxSkeleton``
+subclass of :class:`Skeleton` and an ``XxxStub`` subclass of :class:`Stub`. The runtime dispatches
+requests from the spec's operations table; stubs delegate every call to a :class:`Caller`, which the
+transport layer provides (in-process, in-memory or Zenoh). Nothing here knows about any transport.
+
+Operation argument and reply encoding:
+
+* ``OperationSpec.args_model`` is a pydantic model with one field per ``in`` and ``inout``
+  parameter, in declaration order; validating a request is ``args_model.model_validate(...)``.
+* ``OperationSpec.reply_model`` has a field ``result`` (absent for ``void``) followed by one field
+  per ``inout`` and ``out`` parameter, in declaration order.
+* A stub returns, as the CORBA Python mapping does: nothing for ``void`` without outs; the result
+  alone when there are no outs; otherwise a tuple ``(result, out1, out2, ...)`` (without ``result``
+  for ``void``); a single out of a ``void`` operation is returned alone.
+* Attributes become operations named ``_get_<attr>`` (and ``_set_<attr>`` when not readonly), as in
+  CORBA; the skeleton method for ``_get_x`` is ``x()`` and for ``_set_x`` is ``set_x(value)``.
+"""
+
+from __future__ import annotations
+
+import abc
+from collections.abc import Mapping
+from dataclasses import dataclass, field
+from typing import Any, ClassVar, Literal, Protocol
+
+from pydantic import BaseModel
+
+from o2ca2.errors import IdlException
+
+__all__ = [
+    "Caller",
+    "InterfaceSpec",
+    "OperationSpec",
+    "ParameterSpec",
+    "Skeleton",
+    "Stub",
+    "Tick",
+    "unpack_reply",
+]
+
+Direction = Literal["in", "out", "inout"]
+OperationKind = Literal["operation", "getter", "setter"]
+
+
+@dataclass(frozen=True)
+class ParameterSpec:
+    """One operation parameter: its name, direction and Python type annotation."""
+
+    name: str
+    direction: Direction
+    annotation: Any
+
+
+@dataclass(frozen=True)
+class OperationSpec:
+    """One callable entry of an interface's operations table."""
+
+    name: str  # wire name: "set_velocity", "_get_reading", "_set_gain"
+    method: str  # skeleton method the runtime calls: "set_velocity", "reading", "set_gain"
+    kind: OperationKind
+    parameters: tuple[ParameterSpec, ...]
+    args_model: type[BaseModel]  # in + inout parameters
+    reply_model: type[BaseModel]  # "result" (unless void) + inout + out parameters
+    has_result: bool
+    raises: tuple[type[IdlException], ...] = ()
+    oneway: bool = False
+    timeout_s: float | None = None  # from @timeout; None = the system default
+    allowed_when_disabled: bool = False  # getters are always allowed when disabled
+    doc: str = ""
+
+    @property
+    def out_names(self) -> tuple[str, ...]:
+        """Names of the values that come back besides the result (inout then out, in order)."""
+        return tuple(p.name for p in self.parameters if p.direction != "in")
+
+
+@dataclass(frozen=True)
+class InterfaceSpec:
+    """Everything the runtime and clients need to know about one IDL interface."""
+
+    name: str  # fully scoped: "actuators::Thruster"
+    idl_text: str  # normalized IDL text of the interface and the types it uses
+    version_hash: str  # hash of idl_text: changes with any type or signature change
+    operations: Mapping[str, OperationSpec]
+    period_s: float | None = None  # @period: the periodic thread's default period
+    priority: int | None = None  # @priority: default priority of the object's threads
+    published: tuple[str, ...] = ()  # @published attributes, published after every step
+    bases: tuple[str, ...] = ()  # fully scoped names of inherited interfaces
+    exceptions: Mapping[str, type[IdlException]] = field(default_factory=dict)
+    doc: str = ""
+
+    @property
+    def periodic(self) -> bool:
+        """True when the interface declares a periodic thread (``@period``)."""
+        return self.period_s is not None
+
+
+@dataclass(frozen=True)
+class Tick:
+    """What the periodic thread passes to ``step``: times on the o2ca2 clock [s]."""
+
+    index: int  # step number, from 0
+    scheduled_s: float  # the deadline this step was released at
+    actual_s: float  # when it really started
+    period_s: float
+
+    @property
+    def lateness_s(self) -> float:
+        """How late the step started [s] (never negative)."""
+        return max(0.0, self.actual_s - self.scheduled_s)
+
+
+class Skeleton(abc.ABC):  # noqa: B024 - abstract methods come from the generated subclasses
+    """Base of every generated ``XxxSkeleton``: an object implements it.
+
+    Generated subclasses set ``interface`` and declare one abstract method per operation and
+    attribute getter, so a class missing one cannot be instantiated. An interface with ``@period``
+    also declares ``step(tick)``.
+    """
+
+    interface: ClassVar[InterfaceSpec]
+
+
+class Caller(Protocol):
+    """Carries a stub's call to the object: implemented by the transports."""
+
+    def call(self, op: OperationSpec, args: BaseModel, timeout_s: float | None) -> BaseModel | None:
+        """Run ``op`` with validated ``args``; return the reply model (None for oneway)."""
+        ...
+
+
+def unpack_reply(op: OperationSpec, reply: BaseModel | None) -> Any:
+    """Turn a reply model into what a stub returns (the CORBA Python mapping, see module doc)."""
+    if reply is None:
+        return None
+    values = [getattr(reply, "result")] if op.has_result else []
+    values += [getattr(reply, name) for name in op.out_names]
+    if not values:
+        return None
+    if len(values) == 1:
+        return values[0]
+    return tuple(values)
+
+
+class Stub:
+    """Base of every generated ``XxxStub``: typed methods that delegate to a :class:`Caller`.
+
+    ``object_name`` is the name the object is registered under; it appears in every error.
+    """
+
+    interface: ClassVar[InterfaceSpec]
+
+    def __init__(self, caller: Caller, object_name: str = "") -> None:
+        self._caller = caller
+        self.object_name = object_name
+
+    def _invoke(self, operation: str, timeout: float | None, /, **arguments: Any) -> Any:
+        op = self.interface.operations[operation]
+        args = op.args_model(**arguments)
+        reply = self._caller.call(op, args, timeout if timeout is not None else op.timeout_s)
+        return unpack_reply(op, reply)
+
+    def __repr__(self) -> str:
+        return f"<{type(self).__name__} {self.object_name or '?'} ({self.interface.name})>"
