@@ -1,0 +1,60 @@
+"""Region growing from the starting point on the loose segmentation (thesis §6.2.1).
+
+The region expands over 8-connected segmented pixels until none is left; the target is the
+bounding rectangle of the region: its centre is the position and the mean of its two sides the size.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import cv2
+import numpy as np
+from numpy.typing import NDArray
+
+__all__ = ["Region", "grow"]
+
+
+@dataclass(frozen=True)
+class Region:
+    """A grown region in the coordinates of the image it was grown in [px]."""
+
+    x: int  # left column of the bounding rectangle [px]
+    y: int  # top row [px]
+    width: int  # [px]
+    height: int  # [px]
+    area: int  # number of pixels of the region
+
+    @property
+    def centre(self) -> tuple[float, float]:
+        """Centre of the bounding rectangle ``(x, y)`` [px, pixel centres at integers]."""
+        return self.x + (self.width - 1) / 2.0, self.y + (self.height - 1) / 2.0
+
+    @property
+    def size(self) -> float:
+        """Mean of the two sides of the bounding rectangle [px]."""
+        return (self.width + self.height) / 2.0
+
+    def touches_border(self, shape: tuple[int, int]) -> bool:
+        """Whether the rectangle touches the border of an image of ``shape`` (rows, cols)."""
+        rows, cols = shape
+        return (
+            self.x <= 0
+            or self.y <= 0
+            or self.x + self.width >= cols
+            or self.y + self.height >= rows
+        )
+
+
+def grow(mask: NDArray[np.uint8], seed: tuple[int, int]) -> Region | None:
+    """Grow the 8-connected region of ``mask`` (0/255) that contains ``seed`` ``(x, y)``.
+
+    ``mask`` is not modified. Returns ``None`` if the seed is not a segmented pixel.
+    """
+    x, y = seed
+    if mask[y, x] == 0:
+        return None
+    work = mask.copy()
+    area, _, _, rect = cv2.floodFill(work, None, (x, y), 128, 0, 0, 8)
+    rx, ry, rw, rh = rect
+    return Region(int(rx), int(ry), int(rw), int(rh), int(area))
