@@ -1,1 +1,1 @@
-"""URIS sensor objects (thesis §6.2, §6.3): target tracking and localization on the vision computer."""
+"""URIS sensor objects (thesis §6.2, §6.3): target tracking and localization (vision computer)."""

@@ -63,7 +63,7 @@ class CausalSavitzkyGolay:
     def update(
         self, t_s: float, value: NDArray[np.float64]
     ) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
-        """Add the sample taken at ``t_s`` [s]; return ``(smoothed, derivative)`` (derivative per s).
+        """Add the sample taken at ``t_s`` [s]; return ``(smoothed, derivative [1/s])``.
 
         With a single sample in the history the smoothed value is the sample and the derivative
         is zero.
