@@ -4,7 +4,7 @@ A mark is a lattice node without a dot whose 8 neighbours are all present in the
 known colour. Its 3 orientation dots give the quarter turn between the observer's lattice axes and
 the pattern's (only one of the four matches); its 5 code dots give the code, hence the mark's cell
 (of two marks sharing a code, the one nearer the prior position; with no prior such a mark is
-ambiguous and not used). Every dot's pattern cell follows: ``cell = mark + rot_k((a, b) − mark_ab)``.
+ambiguous and not used). Every dot's cell follows: ``cell = mark + rot_k((a, b) − mark_ab)``.
 """
 
 from __future__ import annotations

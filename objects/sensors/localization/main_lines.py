@@ -1,4 +1,4 @@
-"""The two main lines of the pattern in the distortion-compensated image (thesis §6.3.3, Fig. 6.12a).
+"""The two main lines of the pattern in the compensated image (thesis §6.3.3, Fig. 6.12a).
 
 After compensating radial distortion (eq. 6.1–6.2) the dots lie on a projectively distorted square
 grid: straight lines stay straight. From the vectors between each dot and its nearest neighbours,
