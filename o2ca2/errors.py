@@ -1,19 +1,20 @@
 """Every error o2ca2 raises: one shallow tree, each message names the object and the operation.
 
-    O2ca2Error
-    ├── CallError              a call on an object failed (carries object and operation)
-    │   ├── NotFound           no object of that name (with "did you mean")
-    │   ├── Unavailable        the object is known but does not answer / went away
-    │   ├── CallTimeout        no reply within the timeout
-    │   ├── Busy               the object's request queue is full
-    │   ├── Disabled           the object is disabled and the operation is not allowed then
-    │   ├── Stopped            the object is stopped
-    │   ├── InvalidArgument    an argument failed validation (names the field and the constraint)
-    │   ├── InterfaceMismatch  the caller's interface version hash differs from the object's
-    │   └── RemoteError        the operation raised something undeclared (carries the remote traceback)
-    ├── IdlException           base of the exceptions declared in IDL (`raises`); generated classes
-    ├── IdlError               the IDL compiler rejected its input (path:line:col, line, caret)
-    └── ConfigError            a configuration or deployment file is wrong (names file and field)
+O2ca2Error
+├── CallError              a call on an object failed (carries object and operation)
+│   ├── NotFound           no object of that name (with "did you mean")
+│   ├── Unavailable        the object is known but does not answer / went away
+│   ├── CallTimeout        no reply within the timeout
+│   ├── Busy               the object's request queue is full
+│   ├── Disabled           the object is disabled and the operation is not allowed then
+│   ├── Stopped            the object is stopped
+│   ├── InvalidArgument    an argument failed validation (names the field and the constraint)
+│   ├── InterfaceMismatch  the caller's interface version hash differs from the object's
+│   ├── NameTaken          the name is already held by a live object
+│   └── RemoteError        the operation raised something undeclared (carries the remote traceback)
+├── IdlException           base of the exceptions declared in IDL (`raises`); generated classes
+├── IdlError               the IDL compiler rejected its input (path:line:col, line, caret)
+└── ConfigError            a configuration or deployment file is wrong (names file and field)
 """
 
 from __future__ import annotations
@@ -32,6 +33,7 @@ __all__ = [
     "IdlException",
     "InterfaceMismatch",
     "InvalidArgument",
+    "NameTaken",
     "NotFound",
     "O2ca2Error",
     "RemoteError",
@@ -105,6 +107,12 @@ class InterfaceMismatch(CallError):
     code = "interface_mismatch"
 
 
+class NameTaken(CallError):
+    """An object of that name is already running; a second one may not take the name."""
+
+    code = "name_taken"
+
+
 class RemoteError(CallError):
     """The operation raised an exception its IDL does not declare.
 
@@ -168,7 +176,11 @@ class IdlError(O2ca2Error):
     """
 
     def __init__(
-        self, message: str, path: str = "<string>", line: int = 0, column: int = 0,
+        self,
+        message: str,
+        path: str = "<string>",
+        line: int = 0,
+        column: int = 0,
         source_line: str = "",
     ) -> None:
         self.message, self.path, self.line, self.column = message, path, line, column

@@ -21,11 +21,12 @@ Operation argument and reply encoding:
 from __future__ import annotations
 
 import abc
+import logging
 from collections.abc import Mapping
 from dataclasses import dataclass, field
 from typing import Any, ClassVar, Literal, Protocol
 
-from pydantic import BaseModel
+from pydantic import BaseModel, ValidationError
 
 from o2ca2.errors import IdlException
 
@@ -112,7 +113,7 @@ class Tick:
         return max(0.0, self.actual_s - self.scheduled_s)
 
 
-class Skeleton(abc.ABC):  # noqa: B024 - abstract methods come from the generated subclasses
+class Skeleton(abc.ABC):
     """Base of every generated ``XxxSkeleton``: an object implements it.
 
     Generated subclasses set ``interface`` and declare one abstract method per operation and
@@ -121,6 +122,45 @@ class Skeleton(abc.ABC):  # noqa: B024 - abstract methods come from the generate
     """
 
     interface: ClassVar[InterfaceSpec]
+
+    # What the runtime offers object code (set when served; harmless before). Names start with
+    # a verb no IDL operation of this project uses; runtime internals use the ``_o2ca2_`` prefix.
+    _o2ca2_servant: Any = None
+
+    @property
+    def object_name(self) -> str:
+        """The name this object is served under ("" before it is served)."""
+        servant = self._o2ca2_servant
+        return servant.name if servant is not None else ""
+
+    @property
+    def clock(self) -> Any:
+        """The o2ca2 clock (:class:`o2ca2.clock.Clock`): ``self.clock.now()`` [s]."""
+        from o2ca2.clock import clock
+
+        return clock
+
+    @property
+    def log(self) -> logging.Logger:
+        """The object's logger: ``o2ca2.object.<name>``."""
+        return logging.getLogger(f"o2ca2.object.{self.object_name or type(self).__name__}")
+
+    def notify(self, kind: str, message: str, **data: Any) -> None:
+        """Publish a notification ``kind`` (e.g. ``"leak_detected"``) with JSON-able ``data``."""
+        servant = self._o2ca2_servant
+        if servant is not None:
+            servant.notify(kind, message, **data)
+        else:
+            self.log.info("%s: %s", kind, message)
+
+    def publish(self, attribute: str) -> None:
+        """Publish ``attribute`` now (``@published`` ones are also published after every step).
+
+        ``bytes`` fields (``sequence<octet>``, e.g. camera frames) travel as raw binary.
+        """
+        servant = self._o2ca2_servant
+        if servant is not None:
+            servant.publish(attribute)
 
 
 class Caller(Protocol):
@@ -135,7 +175,7 @@ def unpack_reply(op: OperationSpec, reply: BaseModel | None) -> Any:
     """Turn a reply model into what a stub returns (the CORBA Python mapping, see module doc)."""
     if reply is None:
         return None
-    values = [getattr(reply, "result")] if op.has_result else []
+    values = [reply.result] if op.has_result else []
     values += [getattr(reply, name) for name in op.out_names]
     if not values:
         return None
@@ -158,7 +198,12 @@ class Stub:
 
     def _invoke(self, operation: str, timeout: float | None, /, **arguments: Any) -> Any:
         op = self.interface.operations[operation]
-        args = op.args_model(**arguments)
+        try:
+            args = op.args_model(**arguments)
+        except ValidationError as exc:
+            from o2ca2.runtime.dispatch import invalid_argument
+
+            raise invalid_argument(exc, self.object_name or "?", operation) from None
         reply = self._caller.call(op, args, timeout if timeout is not None else op.timeout_s)
         return unpack_reply(op, reply)
 

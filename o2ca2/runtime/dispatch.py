@@ -1,0 +1,58 @@
+"""Running one operation on an object: argument unpacking, reply building, error mapping."""
+
+from __future__ import annotations
+
+import traceback
+from typing import Any
+
+from pydantic import BaseModel, ValidationError
+
+from o2ca2 import errors
+from o2ca2.interface import OperationSpec
+
+__all__ = ["invalid_argument", "invoke"]
+
+
+def invalid_argument(
+    exc: ValidationError, object_name: str, operation: str
+) -> errors.InvalidArgument:
+    """An :class:`InvalidArgument` naming the first failing field and its constraint."""
+    parts = []
+    for err in exc.errors()[:3]:
+        field = ".".join(str(p) for p in err.get("loc", ())) or "(arguments)"
+        parts.append(f"{field}: {err.get('msg', 'invalid')}")
+    more = f" (+{exc.error_count() - 3} more)" if exc.error_count() > 3 else ""
+    return errors.InvalidArgument(object_name, operation, "; ".join(parts) + more)
+
+
+def invoke(obj: Any, op: OperationSpec, args: BaseModel, object_name: str) -> BaseModel | None:
+    """Call ``obj``'s method for ``op`` with ``args``; return the reply model (None if oneway).
+
+    Exceptions from the method propagate unchanged; a return value that does not fit the reply
+    model becomes a :class:`RemoteError` (a bug in the object, not in the caller).
+    """
+    values = [getattr(args, p.name) for p in op.parameters if p.direction != "out"]
+    returned = getattr(obj, op.method)(*values)
+    if op.oneway:
+        return None
+    names = (["result"] if op.has_result else []) + list(op.out_names)
+    if not names:
+        return op.reply_model()
+    if len(names) == 1:
+        fields = {names[0]: returned}
+    else:
+        if not isinstance(returned, tuple | list) or len(returned) != len(names):
+            raise errors.RemoteError(
+                object_name, op.name, f"{op.method}() must return a tuple of {len(names)} values"
+            )
+        fields = dict(zip(names, returned, strict=True))
+    try:
+        return op.reply_model(**fields)
+    except ValidationError as exc:
+        raise errors.RemoteError(
+            object_name,
+            op.name,
+            f"{op.method}() returned a bad value: {exc.errors()[0].get('msg')}",
+            "ValidationError",
+            traceback.format_exc(),
+        ) from None

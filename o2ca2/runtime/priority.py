@@ -1,0 +1,59 @@
+"""Thread priorities through the OS scheduler (thesis §6.4.1: each object thread has a priority).
+
+An o2ca2 priority is an integer 1..99, higher = more urgent (the SCHED_FIFO range). Where the
+process may use real-time scheduling (root or CAP_SYS_NICE) the thread gets ``SCHED_FIFO`` with
+``SCHED_RESET_ON_FORK`` (child processes never inherit it). Otherwise it stays ``SCHED_OTHER`` and
+gets a nice value: unprivileged processes can only lower their priority, so priorities below the
+default (50) map to positive nice values and higher ones stay at nice 0. One warning per process
+says which fallback is in use.
+"""
+
+from __future__ import annotations
+
+import logging
+import os
+import threading
+
+__all__ = ["DEFAULT_PRIORITY", "apply_thread_priority", "nice_for"]
+
+DEFAULT_PRIORITY = 50
+_log = logging.getLogger("o2ca2.runtime.priority")
+_warned = threading.Event()
+
+
+def nice_for(priority: int) -> int:
+    """The nice value used for ``priority`` when real-time scheduling is not permitted."""
+    return max(0, min(19, (DEFAULT_PRIORITY - priority) * 19 // (DEFAULT_PRIORITY - 1)))
+
+
+def apply_thread_priority(priority: int | None, who: str) -> str:
+    """Apply ``priority`` to the calling thread; return a description of what was applied."""
+    if priority is None:
+        return "default"
+    priority = max(1, min(99, int(priority)))
+    tid = threading.get_native_id()
+    if hasattr(os, "sched_setscheduler"):
+        try:
+            policy = os.SCHED_FIFO | getattr(os, "SCHED_RESET_ON_FORK", 0)
+            os.sched_setscheduler(tid, policy, os.sched_param(priority))
+            return f"SCHED_FIFO {priority}"
+        except (PermissionError, OSError) as exc:
+            reason = str(exc)
+    else:  # pragma: no cover - non-Linux
+        reason = "no sched_setscheduler on this OS"
+    nice = nice_for(priority)
+    try:
+        os.setpriority(os.PRIO_PROCESS, tid, nice)
+        applied = f"SCHED_OTHER nice {nice}"
+    except (PermissionError, OSError) as exc:
+        applied = f"SCHED_OTHER unchanged ({exc})"
+    if not _warned.is_set():
+        _warned.set()
+        _log.warning(
+            "real-time priorities are not permitted (%s): %s threads use %s "
+            "(run with CAP_SYS_NICE for SCHED_FIFO)",
+            reason,
+            who,
+            applied,
+        )
+    return applied

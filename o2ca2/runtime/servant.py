@@ -1,0 +1,453 @@
+"""A served object: its requests thread, periodic thread, lock, lifecycle and meta-services.
+
+Transport callbacks only call :meth:`Servant.handle_query`, which answers meta-services at once and
+enqueues operations into a bounded queue (a full queue answers *busy*). The requests thread decodes
+and validates the arguments, runs the operation under the object's lock and replies. In-process
+callers use :meth:`call_local`: the same checks and lock, no serialization, no thread hop.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import difflib
+import logging
+import os
+import queue
+import threading
+import time
+import traceback
+from dataclasses import dataclass, field
+from typing import TYPE_CHECKING, Any
+
+from pydantic import BaseModel, ValidationError
+
+from o2ca2 import errors
+from o2ca2.interface import OperationSpec, Skeleton, Tick
+from o2ca2.runtime.dispatch import invalid_argument, invoke
+from o2ca2.runtime.meta import Description, Notification, Status
+from o2ca2.runtime.periodic import OverrunPolicy, PeriodicThread
+from o2ca2.runtime.priority import apply_thread_priority
+from o2ca2.runtime.stats import DurationStats
+from o2ca2.transport.base import Handle, IncomingQuery, Publisher
+from o2ca2.transport.codec import decode_model, encode_error, encode_model
+
+if TYPE_CHECKING:
+    from o2ca2.runtime.system import System
+
+__all__ = ["MAX_REQUEST_BYTES", "Servant"]
+
+MAX_REQUEST_BYTES = 64 * 1024 * 1024  # larger requests are refused without decoding [bytes]
+
+
+@dataclass
+class _Stats:
+    steps: int = 0
+    overruns: int = 0
+    missed_periods: int = 0
+    step_errors: int = 0
+    requests: int = 0
+    request_errors: int = 0
+    busy: int = 0
+    lateness: DurationStats = field(default_factory=DurationStats)
+    execution: DurationStats = field(default_factory=DurationStats)
+    latency: DurationStats = field(default_factory=DurationStats)
+
+
+@dataclass
+class _Request:
+    op: OperationSpec
+    query: IncomingQuery | None  # None: an in-process oneway call
+    args: BaseModel | None  # already validated (in-process) or None (decode from query)
+    enqueued: float  # perf_counter [s]
+
+
+class Servant:
+    """Runs one object in this process. Returned by :func:`o2ca2.serve`; a context manager."""
+
+    def __init__(
+        self,
+        system: System,
+        obj: Skeleton,
+        name: str,
+        *,
+        period_s: float | None = None,
+        priority: int | None = None,
+        overrun: OverrunPolicy = "skip",
+        queue_size: int | None = None,
+    ) -> None:
+        spec = type(obj).interface
+        self.system, self.obj, self.name, self.spec = system, obj, name, spec
+        self.period_s = period_s if period_s is not None else spec.period_s
+        self.priority = priority if priority is not None else spec.priority
+        self.clock = system.clock
+        self.root = system.keys.object_root(name)
+        self.log = logging.getLogger(f"o2ca2.object.{name}")
+        self.lock = threading.RLock()
+        self.state = "created"
+        self.enabled = True
+        self.stats = _Stats()
+        self.priority_applied: dict[str, str] = {}
+        self.start_time_s = self.clock.now()
+        self._queue: queue.Queue[_Request | None] = queue.Queue(
+            queue_size or system.config.request_queue_size
+        )
+        self._requests = threading.Thread(
+            target=self._serve_requests, name=f"{name}:requests", daemon=True
+        )
+        self._periodic = (
+            PeriodicThread(self, self.period_s, overrun) if self.period_s is not None else None
+        )
+        self._declared: list[Handle] = []
+        self._publishers: dict[str, Publisher] = {}
+        self._stopped = threading.Event()
+        self._state_lock = threading.Lock()
+        self._joined = False
+        if self._periodic is not None and not callable(getattr(obj, "step", None)):
+            raise TypeError(f"{name}: a periodic object needs a step(tick) method")
+        object.__setattr__(obj, "_o2ca2_servant", self)
+
+    # ----------------------------------------------------------------------------- lifecycle
+
+    def start(self) -> Servant:
+        """Start both threads, then make the object reachable (queryable, then token)."""
+        tr = self.system.transport
+        on_start = getattr(self.obj, "on_start", None)
+        if callable(on_start):
+            with self.lock:
+                on_start()
+        self.state = "running"
+        self._requests.start()
+        if self._periodic is not None:
+            self._periodic.start()
+        self._declared.append(tr.declare_queryable(f"{self.root}/**", self.handle_query))
+        self._declared.append(tr.declare_token(self.system.keys.token(self.name)))
+        self.log.info("%s (%s) running", self.name, self.spec.name)
+        return self
+
+    def stop(self, timeout: float = 5.0) -> bool:
+        """Stop the object; True when both threads joined within ``timeout`` [s, wall]."""
+        with self._state_lock:
+            if self.state == "stopped" or self._stopped.is_set():
+                return self._joined
+            self.state = "stopped"
+        for handle in reversed(self._declared):
+            try:
+                handle.undeclare()
+            except Exception:
+                self.log.debug("undeclare failed", exc_info=True)
+        self._declared.clear()
+        if self._periodic is not None:
+            self._periodic.stop()
+        self._drain_queue()
+        deadline = time.monotonic() + timeout
+        me = threading.current_thread()
+        joined = True
+        threads = [self._requests] + ([self._periodic.thread] if self._periodic else [])
+        for thread in threads:
+            if thread is not me and thread.ident is not None:
+                thread.join(max(0.0, deadline - time.monotonic()))
+                joined = joined and not thread.is_alive()
+        on_stop = getattr(self.obj, "on_stop", None)
+        if callable(on_stop):
+            try:
+                with self.lock:
+                    on_stop()
+            except Exception:
+                self.log.exception("%s.on_stop raised", self.name)
+        self.notify("stopped", f"{self.name} stopped")
+        for pub in self._publishers.values():
+            pub.undeclare()
+        self._joined = joined
+        self.system._forget(self)
+        self._stopped.set()
+        return joined
+
+    def _drain_queue(self) -> None:
+        while True:
+            try:
+                item = self._queue.get_nowait()
+            except queue.Empty:
+                break
+            if item is not None and item.query is not None:
+                self._reply_error(
+                    item.query, errors.Stopped(self.name, item.op.name, "object stopped")
+                )
+        with contextlib.suppress(queue.Full):  # just drained
+            self._queue.put_nowait(None)
+
+    def wait(self, timeout: float | None = None) -> bool:
+        """Block until the object stops (Ctrl-C still works); True if it stopped."""
+        deadline = None if timeout is None else time.monotonic() + timeout
+        while not self._stopped.wait(0.2):
+            if deadline is not None and time.monotonic() >= deadline:
+                return False
+        return True
+
+    @property
+    def stopped(self) -> bool:
+        return self._stopped.is_set()
+
+    def __enter__(self) -> Servant:
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        self.stop()
+
+    def __repr__(self) -> str:
+        return f"<Servant {self.name} ({self.spec.name}) {self.state}>"
+
+    # ----------------------------------------------------------------------------- meta
+
+    def describe(self) -> Description:
+        return Description(
+            name=self.name,
+            interface=self.spec.name,
+            version_hash=self.spec.version_hash,
+            idl_text=self.spec.idl_text,
+            host=self.system.config.host,
+            pid=os.getpid(),
+            start_time_s=self.start_time_s,
+            start_epoch=self.clock.start_epoch,
+            key_prefix=self.root,
+            operations=sorted(self.spec.operations),
+            published=list(self.spec.published),
+            bases=list(self.spec.bases),
+        )
+
+    def status(self) -> Status:
+        s = self.stats
+        return Status(
+            name=self.name,
+            state=self.state,
+            enabled=self.enabled,
+            period_s=self.period_s,
+            priority=self.priority,
+            priority_applied=", ".join(f"{k}: {v}" for k, v in self.priority_applied.items()),
+            steps=s.steps,
+            overruns=s.overruns,
+            missed_periods=s.missed_periods,
+            step_errors=s.step_errors,
+            lateness=s.lateness.summary(),
+            execution=s.execution.summary(),
+            requests=s.requests,
+            request_errors=s.request_errors,
+            busy_rejections=s.busy,
+            request_latency=s.latency.summary(),
+            queue_depth=self._queue.qsize(),
+            uptime_s=self.clock.now() - self.start_time_s,
+        )
+
+    def enable(self) -> None:
+        if not self.enabled:
+            self.enabled = True
+            self.notify("enabled", f"{self.name} enabled")
+
+    def disable(self) -> None:
+        if self.enabled:
+            self.enabled = False
+            self.notify("disabled", f"{self.name} disabled")
+
+    def shutdown(self) -> None:
+        """Stop from another thread (so a meta-service reply can go out first)."""
+        threading.Thread(target=self.stop, name=f"{self.name}:shutdown", daemon=True).start()
+
+    def meta(self, service: str) -> dict[str, Any]:
+        """Run a meta-service by name; returns its JSON-able reply."""
+        if service == "describe":
+            return self.describe().model_dump()
+        if service == "status":
+            return self.status().model_dump()
+        if service == "enable":
+            self.enable()
+        elif service == "disable":
+            self.disable()
+        elif service == "shutdown":
+            self.shutdown()
+            return {"stopping": True}
+        else:
+            raise errors.NotFound(
+                self.name,
+                service,
+                "no such meta-service (describe, status, enable, disable, shutdown)",
+            )
+        return {"enabled": self.enabled}
+
+    # ----------------------------------------------------------------------------- requests
+
+    def handle_query(self, q: IncomingQuery) -> None:
+        """Transport callback: never blocks, always replies (or enqueues to reply later)."""
+        kind, _, rest = q.key[len(self.root) + 1 :].partition("/")
+        try:
+            if kind == "meta":
+                import json
+
+                q.reply(json.dumps(self.meta(rest)).encode())
+                return
+            if kind != "call":
+                raise errors.NotFound(self.name, rest or kind, f"no such key {q.key!r}")
+            op = self.spec.operations.get(rest)
+            if op is None:
+                close = difflib.get_close_matches(rest, list(self.spec.operations), n=3)
+                hint = f" (did you mean {', '.join(close)}?)" if close else ""
+                raise errors.NotFound(self.name, rest, f"no such operation{hint}")
+            if self.state != "running":
+                raise errors.Stopped(self.name, op.name, "object stopped")
+            if len(q.payload) + len(q.attachment or b"") > MAX_REQUEST_BYTES:
+                raise errors.InvalidArgument(
+                    self.name, op.name, f"request of {len(q.payload)} bytes exceeds the limit"
+                )
+            try:
+                self._queue.put_nowait(_Request(op, q, None, time.perf_counter()))
+            except queue.Full:
+                self.stats.busy += 1
+                raise errors.Busy(
+                    self.name, op.name, f"request queue full ({self._queue.maxsize})"
+                ) from None
+        except Exception as exc:
+            self._reply_error(q, exc, traceback.format_exc())
+
+    def _reply_error(self, q: IncomingQuery, exc: BaseException, tb: str = "") -> None:
+        operation = getattr(exc, "operation", "") or q.key.rsplit("/", 1)[-1]
+        try:
+            q.reply_err(encode_error(exc, self.name, operation, tb))
+        except Exception:
+            self.log.debug("could not send error reply", exc_info=True)
+
+    def _serve_requests(self) -> None:
+        self.priority_applied["requests"] = apply_thread_priority(self.priority, self.name)
+        while (item := self._queue.get()) is not None:
+            self._serve_one(item)
+
+    def _serve_one(self, req: _Request) -> None:
+        op, q = req.op, req.query
+        self.stats.requests += 1
+        try:
+            args = req.args
+            if args is None:
+                assert q is not None
+                args = self._decode(op, q)
+            self._check_enabled(op)
+            with self.lock:
+                reply = invoke(self.obj, op, args, self.name)
+            if q is not None and not op.oneway and reply is not None:
+                payload, attachment = encode_model(reply)
+                q.reply(payload, attachment)
+        except Exception as exc:
+            self.stats.request_errors += 1
+            if not isinstance(exc, errors.CallError | errors.IdlException):
+                self.log.warning("%s.%s raised %s: %s", self.name, op.name, type(exc).__name__, exc)
+            if q is not None and not op.oneway:
+                self._reply_error(q, exc, traceback.format_exc())
+        finally:
+            self.stats.latency.add(time.perf_counter() - req.enqueued)
+            drop = getattr(q, "drop", None)
+            if drop is not None:
+                drop()
+
+    def _decode(self, op: OperationSpec, q: IncomingQuery) -> BaseModel:
+        try:
+            return decode_model(op.args_model, q.payload, q.attachment)
+        except ValidationError as exc:
+            raise invalid_argument(exc, self.name, op.name) from None
+        except (ValueError, UnicodeDecodeError) as exc:
+            raise errors.InvalidArgument(self.name, op.name, f"malformed request: {exc}") from None
+
+    def _check_enabled(self, op: OperationSpec) -> None:
+        if not self.enabled and not (op.allowed_when_disabled or op.kind == "getter"):
+            raise errors.Disabled(self.name, op.name, "object is disabled")
+
+    def call_local(self, op: OperationSpec, args: BaseModel, timeout_s: float) -> BaseModel | None:
+        """An in-process call: same checks and lock as a remote one, no serialization."""
+        if self.state != "running":
+            raise errors.Stopped(self.name, op.name, "object stopped")
+        if op.oneway:
+            try:
+                self._queue.put_nowait(_Request(op, None, args, time.perf_counter()))
+            except queue.Full:
+                self.stats.busy += 1
+                raise errors.Busy(self.name, op.name, "request queue full") from None
+            return None
+        self._check_enabled(op)
+        t0 = time.perf_counter()
+        self.stats.requests += 1
+        if not self.lock.acquire(timeout=self.clock.wall_duration(timeout_s)):
+            self.stats.request_errors += 1
+            raise errors.CallTimeout(
+                self.name, op.name, f"object busy for more than {timeout_s:g} s"
+            )
+        try:
+            return invoke(self.obj, op, args, self.name)
+        except (errors.CallError, errors.IdlException):
+            self.stats.request_errors += 1
+            raise
+        except Exception as exc:
+            self.stats.request_errors += 1
+            raise errors.RemoteError(
+                self.name,
+                op.name,
+                f"{type(exc).__name__}: {exc}",
+                type(exc).__name__,
+                traceback.format_exc(),
+            ) from exc
+        finally:
+            self.lock.release()
+            self.stats.latency.add(time.perf_counter() - t0)
+
+    # ----------------------------------------------------------------------------- periodic
+
+    def run_step(self, tick: Tick) -> None:
+        """One ``step`` under the object lock; an exception is logged, counted and notified."""
+        try:
+            with self.lock:
+                self.obj.step(tick)  # type: ignore[attr-defined]
+        except Exception as exc:
+            self.stats.step_errors += 1
+            self.log.exception("%s.step raised", self.name)
+            self.notify(
+                "step_error", f"{self.name}.step: {type(exc).__name__}: {exc}", step=tick.index
+            )
+
+    # ----------------------------------------------------------------------------- publishing
+
+    def _publisher(self, key: str) -> Publisher:
+        pub = self._publishers.get(key)
+        if pub is None:
+            pub = self._publishers[key] = self.system.transport.declare_publisher(key)
+        return pub
+
+    def publish(self, attribute: str) -> None:
+        """Publish an attribute's current value on ``attr/<attribute>`` (drop if congested)."""
+        op = self.spec.operations.get(f"_get_{attribute}")
+        if op is None:
+            raise KeyError(f"{self.name}: no attribute {attribute!r} in {self.spec.name}")
+        with self.lock:
+            reply = invoke(self.obj, op, op.args_model(), self.name)
+        assert reply is not None
+        payload, attachment = encode_model(reply)
+        self._publisher(self.system.keys.attribute(self.root, attribute)).put(payload, attachment)
+
+    def publish_all(self) -> None:
+        """Publish every ``@published`` attribute (after each step)."""
+        for attribute in self.spec.published:
+            try:
+                self.publish(attribute)
+            except Exception:
+                self.log.exception("%s: publishing %s failed", self.name, attribute)
+
+    def notify(self, kind: str, message: str, **data: Any) -> None:
+        """Publish a notification on ``notify/<kind>`` and log it."""
+        note = Notification(
+            object=self.name, kind=kind, message=message, time_s=self.clock.now(), data=data
+        )
+        self.log.log(
+            logging.WARNING if kind in ("deadline_missed", "step_error") else logging.INFO,
+            "%s",
+            message,
+        )
+        if self.state == "stopped" and kind != "stopped":
+            return
+        try:
+            payload, _ = encode_model(note)
+            self._publisher(self.system.keys.notification(self.root, kind)).put(payload)
+        except Exception:
+            self.log.debug("notification %s not published", kind, exc_info=True)

@@ -1,0 +1,183 @@
+"""Message encoding (docs/protocol.md §3–§4): pydantic JSON, raw binary for ``bytes`` fields.
+
+A message is a pydantic model (an operation's ``args_model`` or ``reply_model``, a published
+attribute, a notification). Its JSON goes in the Zenoh payload. Every ``bytes`` value
+(``sequence<octet>``) is cut out of the JSON and replaced by ``{"$bin": [offset, length]}``, a slice
+of the attachment, which is the concatenation of all such blobs: frames travel raw, never base64.
+Models without ``bytes`` fields take a fast path straight through pydantic's JSON.
+
+Errors travel as ``reply_err`` with a JSON object (see :func:`encode_error`).
+"""
+
+from __future__ import annotations
+
+import enum
+import json
+import types
+import typing
+from functools import lru_cache
+from typing import Any
+
+from pydantic import BaseModel
+
+from o2ca2 import errors
+
+__all__ = ["decode_error", "decode_model", "encode_error", "encode_model", "has_binary"]
+
+_BIN = "$bin"
+
+
+def _type_has_bytes(tp: Any, seen: set[int]) -> bool:
+    if tp in (bytes, bytearray):
+        return True
+    if isinstance(tp, type) and issubclass(tp, BaseModel):
+        if id(tp) in seen:
+            return False
+        seen.add(id(tp))
+        return any(_type_has_bytes(f.annotation, seen) for f in tp.model_fields.values())
+    origin = typing.get_origin(tp)
+    if origin is None:
+        return False
+    if origin is typing.Annotated:
+        return _type_has_bytes(typing.get_args(tp)[0], seen)
+    if origin in (typing.Union, types.UnionType, list, tuple, dict, set, frozenset) or (
+        origin is not None
+    ):
+        return any(_type_has_bytes(a, seen) for a in typing.get_args(tp) if a is not Ellipsis)
+    return False
+
+
+@lru_cache(maxsize=1024)
+def has_binary(model: type[BaseModel]) -> bool:
+    """True when ``model`` has a ``bytes`` value anywhere (then the binary path is used)."""
+    return _type_has_bytes(model, set())
+
+
+def _cut(value: Any, blobs: list[bytes], offset: list[int]) -> Any:
+    if isinstance(value, bytes | bytearray | memoryview):
+        data = bytes(value)
+        ref = {_BIN: [offset[0], len(data)]}
+        blobs.append(data)
+        offset[0] += len(data)
+        return ref
+    if isinstance(value, dict):
+        return {k: _cut(v, blobs, offset) for k, v in value.items()}
+    if isinstance(value, list | tuple):
+        return [_cut(v, blobs, offset) for v in value]
+    if isinstance(value, enum.Enum):
+        return value.value
+    return value
+
+
+def _paste(value: Any, attachment: bytes) -> Any:
+    if isinstance(value, dict):
+        if len(value) == 1 and _BIN in value:
+            start, length = value[_BIN]
+            if not (start >= 0 and length >= 0 and start + length <= len(attachment)):
+                raise ValueError(f"binary reference {value[_BIN]} outside the attachment")
+            return attachment[start : start + length]
+        return {k: _paste(v, attachment) for k, v in value.items()}
+    if isinstance(value, list):
+        return [_paste(v, attachment) for v in value]
+    return value
+
+
+def encode_model(model: BaseModel) -> tuple[bytes, bytes | None]:
+    """``(payload, attachment)`` for ``model``; attachment is None when there is no binary."""
+    if not has_binary(type(model)):
+        return model.__pydantic_serializer__.to_json(model), None
+    blobs: list[bytes] = []
+    data = _cut(model.model_dump(mode="python"), blobs, [0])
+    return json.dumps(data, separators=(",", ":")).encode(), b"".join(blobs) if blobs else b""
+
+
+def decode_model(
+    model: type[BaseModel], payload: bytes, attachment: bytes | None = None
+) -> BaseModel:
+    """Validate ``payload`` (+ ``attachment``) as ``model``; raises pydantic ``ValidationError``
+    or ``ValueError`` for malformed JSON."""
+    if not has_binary(model):
+        return model.model_validate_json(payload or b"{}")
+    data = json.loads(payload or b"{}")
+    return model.model_validate(_paste(data, attachment or b""))
+
+
+# ---------------------------------------------------------------------------------------- errors
+
+_CODES: dict[str, type[errors.CallError]] = {
+    cls.code: cls
+    for cls in (
+        errors.NotFound,
+        errors.Unavailable,
+        errors.CallTimeout,
+        errors.Busy,
+        errors.Disabled,
+        errors.Stopped,
+        errors.InvalidArgument,
+        errors.InterfaceMismatch,
+        errors.RemoteError,
+    )
+}
+
+
+def encode_error(exc: BaseException, object_name: str, operation: str, tb: str = "") -> bytes:
+    """JSON of an error reply: ``{"code", "object", "operation", "message", ...}``.
+
+    ``code`` is ``idl_exception`` (plus ``exception`` = IDL scoped name and ``fields``) for a
+    declared exception, one of the :mod:`o2ca2.errors` codes for framework errors, and
+    ``remote_error`` (plus ``remote_type`` and ``traceback``) for anything else.
+    """
+    body: dict[str, Any] = {"object": object_name, "operation": operation}
+    if isinstance(exc, errors.IdlException):
+        body |= {
+            "code": "idl_exception",
+            "exception": exc.idl_name or type(exc).__name__,
+            "fields": exc.fields.model_dump(mode="json"),
+            "message": str(exc),
+        }
+    elif isinstance(exc, errors.CallError):
+        body |= {"code": exc.code, "message": exc.detail}
+        if isinstance(exc, errors.RemoteError):
+            body |= {"remote_type": exc.remote_type, "traceback": exc.remote_traceback}
+    else:
+        body |= {
+            "code": "remote_error",
+            "message": f"{type(exc).__name__}: {exc}",
+            "remote_type": type(exc).__name__,
+            "traceback": tb,
+        }
+    return json.dumps(body, default=str).encode()
+
+
+def decode_error(
+    payload: bytes,
+    object_name: str,
+    operation: str,
+    exceptions: typing.Mapping[str, type[errors.IdlException]] | None = None,
+) -> Exception:
+    """The exception an error reply stands for (a generated IDL exception class when known)."""
+    try:
+        body = json.loads(payload)
+        if not isinstance(body, dict):
+            raise ValueError("not an object")
+    except ValueError:
+        text = payload.decode("utf-8", "replace")
+        if text.strip().lower() == "timeout":
+            return errors.CallTimeout(object_name, operation, "no reply within the timeout")
+        return errors.RemoteError(object_name, operation, f"undecodable error reply: {text:.200}")
+    code = body.get("code", "remote_error")
+    message = str(body.get("message", ""))
+    if code == "idl_exception":
+        cls = (exceptions or {}).get(str(body.get("exception", "")))
+        if cls is not None:
+            try:
+                return cls(**(body.get("fields") or {}))
+            except Exception:
+                pass
+        return errors.RemoteError(object_name, operation, message, str(body.get("exception")))
+    cls = _CODES.get(code, errors.RemoteError)
+    if cls is errors.RemoteError:
+        return errors.RemoteError(
+            object_name, operation, message, body.get("remote_type", ""), body.get("traceback", "")
+        )
+    return cls(object_name, operation, message)
