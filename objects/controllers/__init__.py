@@ -1,0 +1,1 @@
+"""Controllers: learning and control algorithms used by behaviour objects."""

@@ -1,0 +1,189 @@
+"""Compiled learning loops and greedy evaluations on mountain car (benchmark side of §7.2).
+
+These run whole stretches of learning iterations inside numba, reusing the library's kernels
+(`db_insert`, `nql_update`, `q_update`), so a benchmark trial has no per-step Python overhead.
+Normalization is fixed to the task: p ↦ (p + 0.35)/0.85, v ↦ v/0.07, a ∈ {−1, 0, 1} as is.
+RNG: numba's own generator, seeded with :func:`seed`.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+from numba import njit
+
+from ..kernels import best_action, db_insert, nql_update
+from ..tabular import grid_index, q_update
+from .mountain_car import MAX_STEPS, P_MAX, P_MIN, V_MAX, V_MIN, step
+
+P_MID = 0.5 * (P_MIN + P_MAX)
+P_HALF = 0.5 * (P_MAX - P_MIN)
+ACTS = np.array([-1.0, 0.0, 1.0])
+
+ORDER_INSERTION = 0
+ORDER_NEWEST_FIRST = 1
+ORDER_SHUFFLED = 2
+
+
+@njit(cache=True)
+def seed(value):
+    """Seed numba's random generator (the one the loops below use)."""
+    np.random.seed(value)
+
+
+@njit(cache=True)
+def _norm(p, v, out):
+    out[0] = (p - P_MID) / P_HALF
+    out[1] = v / V_MAX
+
+
+@njit(cache=True)
+def _random_start():
+    return np.random.uniform(P_MIN, P_MAX), np.random.uniform(V_MIN, V_MAX)
+
+
+@njit(cache=True)
+def sonql_run(
+    params, sizes, woff, aoff, S, A, R, S2, T, n, env, n_iter,
+    alpha, gamma, epsilon, density, max_samples, order_mode,
+):  # fmt: skip
+    """Run ``n_iter`` SONQL iterations: step, database update, full sweep, ε-greedy action.
+
+    ``env`` = [p, v, steps in episode, pending action index] (−1: none yet), updated in place.
+    Returns ``(n samples, network updates done)``. Arrays need capacity > n + 1.
+    """
+    acts = np.empty((3, 1))
+    for k in range(3):
+        acts[k, 0] = ACTS[k]
+    s = np.empty(2)
+    s2 = np.empty(2)
+    a = np.empty(1)
+    x = np.empty(sizes[0])
+    y = np.empty(aoff[-1])
+    delta = np.empty(aoff[-1])
+    updates = 0
+    for _ in range(n_iter):
+        p, v, t = env[0], env[1], env[2]
+        _norm(p, v, s)
+        # phase 4 of the previous iteration (or the episode's first action)
+        if np.random.random() < epsilon:
+            ai = np.random.randint(3)
+        else:
+            ai, _q = best_action(params, sizes, woff, aoff, s, acts, x, y)
+        p2, v2, goal = step(p, v, ACTS[ai])
+        _norm(p2, v2, s2)
+        r = 1.0 if goal else -1.0
+        a[0] = ACTS[ai]
+        # phase 1-2
+        n, _c = db_insert(S, A, R, S2, T, n, s, a, r, s2, goal, density, 0)
+        if max_samples > 0 and n > max_samples:
+            drop = n - max_samples
+            for k in range(max_samples):
+                S[k] = S[k + drop]
+                A[k] = A[k + drop]
+                R[k] = R[k + drop]
+                S2[k] = S2[k + drop]
+                T[k] = T[k + drop]
+            n = max_samples
+        # phase 3
+        if order_mode == ORDER_SHUFFLED:
+            order = np.random.permutation(n)
+        elif order_mode == ORDER_NEWEST_FIRST:
+            order = np.arange(n - 1, -1, -1)
+        else:
+            order = np.arange(n)
+        for k in range(n):
+            idx = order[k]
+            nql_update(params, sizes, woff, aoff, S[idx], A[idx], R[idx], S2[idx], T[idx],
+                       acts, alpha, gamma, x, y, delta)  # fmt: skip
+        updates += n
+        t += 1
+        if goal or t >= MAX_STEPS:
+            p2, v2 = _random_start()
+            t = 0
+        env[0], env[1], env[2] = p2, v2, t
+    return n, updates
+
+
+@njit(cache=True)
+def sonql_greedy_steps(params, sizes, woff, aoff, starts):
+    """Steps to goal (capped at 200) of the network's greedy policy from each start state."""
+    acts = np.empty((3, 1))
+    for k in range(3):
+        acts[k, 0] = ACTS[k]
+    s = np.empty(2)
+    x = np.empty(sizes[0])
+    y = np.empty(aoff[-1])
+    out = np.empty(starts.shape[0])
+    for e in range(starts.shape[0]):
+        p, v = starts[e, 0], starts[e, 1]
+        t = 0
+        while t < MAX_STEPS:
+            _norm(p, v, s)
+            ai, _q = best_action(params, sizes, woff, aoff, s, acts, x, y)
+            p, v, goal = step(p, v, ACTS[ai])
+            t += 1
+            if goal:
+                break
+        out[e] = t
+    return out
+
+
+@njit(cache=True)
+def tabular_run(Q, low, high, bins, env, n_iter, alpha, gamma, epsilon):
+    """Run ``n_iter`` tabular Q-learning iterations; ``env`` = [p, v, steps] in place."""
+    s = np.empty(2)
+    for _ in range(n_iter):
+        p, v, t = env[0], env[1], env[2]
+        s[0], s[1] = p, v
+        c = grid_index(s, low, high, bins)
+        ai = np.random.randint(3) if np.random.random() < epsilon else np.argmax(Q[c])
+        p2, v2, goal = step(p, v, ACTS[ai])
+        s[0], s[1] = p2, v2
+        c2 = grid_index(s, low, high, bins)
+        q_update(Q, c, ai, 1.0 if goal else -1.0, c2, goal, alpha, gamma)
+        t += 1
+        if goal or t >= MAX_STEPS:
+            p2, v2 = _random_start()
+            t = 0
+        env[0], env[1], env[2] = p2, v2, t
+
+
+@njit(cache=True)
+def tabular_greedy_steps(Q, low, high, bins, starts):
+    """Steps to goal (capped at 200) of the table's greedy policy from each start state."""
+    s = np.empty(2)
+    out = np.empty(starts.shape[0])
+    for e in range(starts.shape[0]):
+        p, v = starts[e, 0], starts[e, 1]
+        t = 0
+        while t < MAX_STEPS:
+            s[0], s[1] = p, v
+            ai = np.argmax(Q[grid_index(s, low, high, bins)])
+            p, v, goal = step(p, v, ACTS[ai])
+            t += 1
+            if goal:
+                break
+        out[e] = t
+    return out
+
+
+@njit(cache=True)
+def fixed_policy_steps(kind, starts):
+    """Steps to goal of a fixed policy: 0 always forward, 1 a = sign(v), 2 uniform random."""
+    out = np.empty(starts.shape[0])
+    for e in range(starts.shape[0]):
+        p, v = starts[e, 0], starts[e, 1]
+        t = 0
+        while t < MAX_STEPS:
+            if kind == 0:
+                a = 1.0
+            elif kind == 1:
+                a = 1.0 if v > 0 else (-1.0 if v < 0 else 0.0)
+            else:
+                a = ACTS[np.random.randint(3)]
+            p, v, goal = step(p, v, a)
+            t += 1
+            if goal:
+                break
+        out[e] = t
+    return out
