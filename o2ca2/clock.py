@@ -1,9 +1,9 @@
 """The o2ca2 clock: scaled time [s] since one start epoch, the same in every process of a system.
 
 ``now()`` is ``(wall - start_epoch) * scale``: with ``scale = 4`` a 0.1 s period lasts 25 ms of wall
-time. The wall time comes from ``time.monotonic()`` re-based once on ``time.time()`` so that the
-clock never jumps when NTP adjusts the wall clock, yet every process (and host with synchronised clocks)
-that shares ``start_epoch`` reads the same value.
+time. The wall time comes from ``time.monotonic()`` re-based once on ``time.time()``, so the clock
+never jumps when NTP adjusts the wall clock, yet every process (and every host with synchronised
+clocks) that shares ``start_epoch`` reads the same value.
 """
 
 from __future__ import annotations

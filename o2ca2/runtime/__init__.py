@@ -1,0 +1,1 @@
+"""o2ca2 runtime (see docs/objects.md and docs/protocol.md)."""

@@ -1,0 +1,266 @@
+"""Zenoh transport (eclipse-zenoh 1.10), following the verified rules of notes/zenoh.md.
+
+- RPC: ``get`` with ``ConsolidationMode.NONE`` and the first reply (P2), through cached
+  ``Querier`` objects (about 40 % cheaper than ``Session.get``); every query is answered and then
+  dropped explicitly, from whatever thread replies.
+- An empty reply set means "no queryable known" and raises :class:`NoRoute` at once (P3); callers
+  retry with backoff until their timeout.
+- Every callback is wrapped: an exception never escapes into zenoh (P7).
+- Telemetry publishers use ``CongestionControl.DROP`` and a low priority, so they never delay
+  control traffic; RPC uses the default (reliable, ``DATA`` priority).
+- ``close()`` undeclares every entity, then closes the session (P1). Never fork after opening (P4).
+"""
+
+from __future__ import annotations
+
+import contextlib
+import logging
+import threading
+from collections import OrderedDict
+from collections.abc import Callable
+from typing import Any
+
+import zenoh
+
+from o2ca2.config import ZenohConfig
+from o2ca2.transport.base import (
+    IncomingQuery,
+    LivelinessCallback,
+    NoRoute,
+    Reply,
+    SampleCallback,
+    TransportTimeout,
+)
+
+__all__ = ["ZenohTransport"]
+
+_log = logging.getLogger("o2ca2.transport.zenoh")
+_NONE = zenoh.ConsolidationMode.NONE
+_QUERIER_CACHE = 512
+
+
+class _ZQuery:
+    """Adapter of a ``zenoh.Query`` to :class:`IncomingQuery`; replying also drops the query."""
+
+    __slots__ = ("_q", "attachment", "key", "payload")
+
+    def __init__(self, q: zenoh.Query) -> None:
+        self._q: zenoh.Query | None = q
+        self.key = str(q.key_expr)
+        payload = q.payload
+        self.payload = payload.to_bytes() if payload is not None else b""
+        attachment = q.attachment
+        self.attachment = attachment.to_bytes() if attachment is not None else None
+
+    def reply(self, payload: bytes, attachment: bytes | None = None) -> None:
+        q = self._q
+        if q is not None:
+            try:
+                q.reply(q.key_expr, payload, attachment=attachment)
+            finally:
+                self.drop()
+
+    def reply_err(self, payload: bytes) -> None:
+        q = self._q
+        if q is not None:
+            try:
+                q.reply_err(payload, encoding=zenoh.Encoding.APPLICATION_JSON)
+            finally:
+                self.drop()
+
+    def drop(self) -> None:
+        q, self._q = self._q, None
+        if q is not None:
+            q.drop()
+
+
+class _Entity:
+    """A declared zenoh entity that the transport also undeclares at close."""
+
+    def __init__(self, owner: ZenohTransport, entity: Any) -> None:
+        self._owner, self._entity = owner, entity
+
+    def undeclare(self) -> None:
+        entity, self._entity = self._entity, None
+        if entity is not None:
+            self._owner._entities.discard(self)
+            with contextlib.suppress(zenoh.ZError):  # session already closed
+                entity.undeclare()
+
+
+class _Publisher(_Entity):
+    def __init__(self, owner: ZenohTransport, publisher: zenoh.Publisher) -> None:
+        super().__init__(owner, publisher)
+        self._pub = publisher
+
+    def put(self, payload: bytes, attachment: bytes | None = None) -> None:
+        self._pub.put(payload, attachment=attachment)
+
+
+class ZenohTransport:
+    """One Zenoh session, owned and closed by an o2ca2 :class:`~o2ca2.runtime.system.System`."""
+
+    kind = "zenoh"
+
+    def __init__(self, config: ZenohConfig) -> None:
+        self.config = config
+        self.session = zenoh.open(config.to_zenoh())
+        self._entities: set[_Entity] = set()
+        self._queriers: OrderedDict[tuple[str, float], zenoh.Querier] = OrderedDict()
+        self._lock = threading.Lock()
+        self._closed = False
+
+    def _keep(self, entity: Any) -> _Entity:
+        handle = _Entity(self, entity)
+        self._entities.add(handle)
+        return handle
+
+    # ------------------------------------------------------------------------------- queries
+
+    def declare_queryable(self, key: str, handler: Callable[[IncomingQuery], None]) -> _Entity:
+        def on_query(q: zenoh.Query) -> None:
+            zq = None
+            try:
+                zq = _ZQuery(q)
+                handler(zq)
+            except Exception as exc:
+                _log.exception("queryable %s: handler raised", key)
+                if zq is not None:
+                    zq.reply_err(
+                        f'{{"code":"remote_error","message":"{type(exc).__name__}"}}'.encode()
+                    )
+
+        return self._keep(self.session.declare_queryable(key, on_query))
+
+    def _querier(self, key: str, timeout_s: float) -> zenoh.Querier:
+        cache_key = (key, round(timeout_s, 3))
+        with self._lock:
+            querier = self._queriers.get(cache_key)
+            if querier is not None:
+                self._queriers.move_to_end(cache_key)
+                return querier
+            querier = self.session.declare_querier(key, timeout=timeout_s, consolidation=_NONE)
+            self._queriers[cache_key] = querier
+            while len(self._queriers) > _QUERIER_CACHE:
+                _, old = self._queriers.popitem(last=False)
+                old.undeclare()
+            return querier
+
+    def query(self, key: str, payload: bytes, attachment: bytes | None, timeout_s: float) -> Reply:
+        if timeout_s >= 0.05:  # stable timeouts (per-operation): cached queriers
+            handler = self._querier(key, timeout_s).get(payload=payload, attachment=attachment)
+        else:  # the tail of a retried call: one-off get
+            handler = self.session.get(
+                key, payload=payload, attachment=attachment, timeout=timeout_s, consolidation=_NONE
+            )
+        for reply in handler:
+            return self._convert(reply, key)
+        raise NoRoute(key)
+
+    @staticmethod
+    def _convert(reply: zenoh.Reply, key: str) -> Reply:
+        ok = reply.ok
+        if ok is not None:
+            att = ok.attachment
+            return Reply(
+                True,
+                ok.payload.to_bytes(),
+                att.to_bytes() if att is not None else None,
+                str(ok.key_expr),
+            )
+        err = reply.err
+        payload = err.payload.to_bytes() if err is not None else b""
+        if payload == b"Timeout":
+            raise TransportTimeout(key)
+        return Reply(False, payload, None, key)
+
+    def query_all(self, key: str, payload: bytes, timeout_s: float) -> list[Reply]:
+        replies = []
+        handler = self.session.get(
+            key,
+            payload=payload,
+            timeout=timeout_s,
+            consolidation=_NONE,
+            target=zenoh.QueryTarget.ALL,
+        )
+        for reply in handler:
+            with contextlib.suppress(TransportTimeout):
+                replies.append(self._convert(reply, key))
+        return replies
+
+    def send_oneway(self, key: str, payload: bytes, attachment: bytes | None) -> bool:
+        querier = self._querier(key, 1.0)
+        if not querier.matching_status.matching:
+            return False
+        querier.get(payload=payload, attachment=attachment)  # replies are discarded
+        return True
+
+    # ------------------------------------------------------------------------------- pub/sub
+
+    def declare_publisher(self, key: str, *, telemetry: bool = True) -> _Publisher:
+        pub = self.session.declare_publisher(
+            key,
+            congestion_control=zenoh.CongestionControl.DROP
+            if telemetry
+            else zenoh.CongestionControl.BLOCK,
+            priority=zenoh.Priority.DATA_LOW if telemetry else zenoh.Priority.DATA,
+        )
+        handle = _Publisher(self, pub)
+        self._entities.add(handle)
+        return handle
+
+    def subscribe(self, key: str, callback: SampleCallback) -> _Entity:
+        def on_sample(sample: zenoh.Sample) -> None:
+            try:
+                att = sample.attachment
+                callback(
+                    str(sample.key_expr),
+                    sample.payload.to_bytes(),
+                    att.to_bytes() if att is not None else None,
+                )
+            except Exception:
+                _log.exception("subscriber %s: callback raised", key)
+
+        return self._keep(self.session.declare_subscriber(key, on_sample))
+
+    # ------------------------------------------------------------------------------- liveliness
+
+    def declare_token(self, key: str) -> _Entity:
+        return self._keep(self.session.liveliness().declare_token(key))
+
+    def liveliness_subscribe(
+        self, key: str, callback: LivelinessCallback, history: bool = True
+    ) -> _Entity:
+        def on_change(sample: zenoh.Sample) -> None:
+            try:
+                callback(str(sample.key_expr), sample.kind == zenoh.SampleKind.PUT)
+            except Exception:
+                _log.exception("liveliness subscriber %s: callback raised", key)
+
+        return self._keep(
+            self.session.liveliness().declare_subscriber(key, on_change, history=history)
+        )
+
+    def liveliness_list(self, key: str, timeout_s: float = 1.0) -> list[str]:
+        keys = set()
+        for reply in self.session.liveliness().get(key, timeout=timeout_s):
+            if reply.ok is not None:
+                keys.add(str(reply.ok.key_expr))
+        return sorted(keys)
+
+    # ------------------------------------------------------------------------------- lifetime
+
+    def close(self) -> None:
+        """Undeclare everything, then close the session (idempotent)."""
+        with self._lock:
+            if self._closed:
+                return
+            self._closed = True
+            queriers = list(self._queriers.values())
+            self._queriers.clear()
+        for entity in list(self._entities):
+            entity.undeclare()
+        for querier in queriers:
+            with contextlib.suppress(zenoh.ZError):
+                querier.undeclare()
+        self.session.close()
