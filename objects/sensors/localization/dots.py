@@ -45,7 +45,9 @@ class Dots:
 
 def find_dots(corrected: NDArray[np.uint8], binary: NDArray[np.uint8], config: DotConfig) -> Dots:
     """Label ``binary`` (255 = dot pixel) and return the objects that pass the checks."""
-    count, labels, stats, _ = cv2.connectedComponentsWithStats(binary, connectivity=8)
+    _, labels, stats, _ = cv2.connectedComponentsWithStatsWithAlgorithm(
+        binary, 8, cv2.CV_16U, cv2.CCL_DEFAULT
+    )
     rows, cols = binary.shape
     x, y, w, h, area = (stats[1:, k] for k in range(5))
     aspect = np.maximum(w, h) / np.maximum(np.minimum(w, h), 1)
@@ -65,14 +67,14 @@ def find_dots(corrected: NDArray[np.uint8], binary: NDArray[np.uint8], config: D
     if len(kept) == 0:
         empty = np.zeros((0, 2))
         return Dots(empty, np.zeros(0), np.zeros(0, np.int32), np.zeros((0, 4), np.int32))
-    darkness = (255.0 - corrected.astype(np.float64)).ravel()
-    flat = labels.ravel()
-    weights = np.where(flat > 0, darkness, 0.0)
-    vv, uu = np.divmod(np.arange(flat.size), cols)
-    sw = np.bincount(flat, weights, minlength=count)
-    su = np.bincount(flat, weights * uu, minlength=count)
-    sv = np.bincount(flat, weights * vv, minlength=count)
-    centres = np.column_stack([su[kept] / sw[kept], sv[kept] / sw[kept]])
+    darkness = cv2.subtract(255, corrected)
+    centres = np.empty((len(kept), 2))
+    for n, label in enumerate(kept):
+        bx, by, bw, bh = (int(v) for v in stats[label, :4])
+        roi = darkness[by : by + bh, bx : bx + bw]
+        mask = labels[by : by + bh, bx : bx + bw] == label
+        m = cv2.moments(np.where(mask, roi, 0).astype(np.float32))
+        centres[n] = bx + m["m10"] / m["m00"], by + m["m01"] / m["m00"]
     blurred = cv2.blur(corrected, (3, 3))
     ci = np.clip(np.rint(centres).astype(np.intp), 0, [cols - 1, rows - 1])
     levels = blurred[ci[:, 1], ci[:, 0]].astype(np.float64)
