@@ -1,0 +1,149 @@
+"""The o2ca2 IDL compiler: IDL files → readable, typed Python modules (``docs/idl.md``).
+
+Pipeline: ``grammar.lark`` → ``parser`` (preprocessing, includes, syntax errors) → ``build``
+(tree → ``model``) → ``analyze`` (names, constants) → ``check`` (semantic checks) →
+``emit_python`` (source text). Every error is an :class:`~o2ca2.errors.IdlError` with
+``path:line:col``, the line and a caret.
+"""
+
+from __future__ import annotations
+
+import sys
+import types
+from collections.abc import Iterable, Sequence
+from pathlib import Path
+
+from o2ca2.compiler.analyze import Analyzer, closure
+from o2ca2.compiler.check import check_file
+from o2ca2.compiler.diagnostics import Diagnostics
+from o2ca2.compiler.emit_python import GENERATOR_VERSION, emit_module
+from o2ca2.compiler.model import IdlFile
+from o2ca2.compiler.parser import Loader
+
+__all__ = [
+    "GENERATOR_VERSION",
+    "Compiler",
+    "compile_file",
+    "compile_tree",
+    "generate_source",
+    "load",
+    "output_path",
+    "parse_file",
+]
+
+
+class Compiler:
+    """One compilation session: files are read, analyzed and checked once each."""
+
+    def __init__(self, include_dirs: Sequence[Path | str] = ()) -> None:
+        self.diagnostics = Diagnostics()
+        self.loader = Loader([Path(d) for d in include_dirs], self.diagnostics)
+        self.analyzer = Analyzer(self.diagnostics)
+        self._checked: set[int] = set()
+
+    def parse(self, path: Path | str) -> IdlFile:
+        """The analyzed and checked model of ``path`` (and of its includes)."""
+        idl = self.loader.load(Path(path))
+        self.analyzer.analyze(idl)
+        for each in closure(idl):
+            if id(each) not in self._checked:
+                check_file(each, self.diagnostics)
+                self._checked.add(id(each))
+        return idl
+
+    def source(self, path: Path | str) -> str:
+        """The generated Python source for ``path``."""
+        return emit_module(self.parse(path))
+
+
+def parse_file(path: Path | str, include_dirs: Sequence[Path | str] = ()) -> IdlFile:
+    """Parse, analyze and check one IDL file; raises :class:`~o2ca2.errors.IdlError`."""
+    return Compiler(include_dirs).parse(path)
+
+
+def generate_source(path: Path | str, include_dirs: Sequence[Path | str] = ()) -> str:
+    """The Python module generated from ``path``, as text (nothing is written)."""
+    return Compiler(include_dirs).source(path)
+
+
+def output_path(path: Path | str, out_dir: Path | str | None = None) -> Path:
+    """Where the module of ``path`` goes: beside it, or in ``out_dir``."""
+    path = Path(path)
+    folder = Path(out_dir) if out_dir is not None else path.parent
+    return folder / (path.stem + ".py")
+
+
+def compile_file(
+    path: Path | str, include_dirs: Sequence[Path | str] = (), out_dir: Path | str | None = None
+) -> Path:
+    """Generate the module of ``path``; write it only when its text changed; return its path."""
+    return _write(output_path(path, out_dir), generate_source(path, include_dirs))
+
+
+def _write(target: Path, text: str) -> Path:
+    target.parent.mkdir(parents=True, exist_ok=True)
+    if not target.is_file() or target.read_text(encoding="utf-8") != text:
+        target.write_text(text, encoding="utf-8")
+    return target
+
+
+def idl_files(root: Path | str) -> list[Path]:
+    """Every ``*.idl`` below ``root``, sorted."""
+    return sorted(Path(root).rglob("*.idl"))
+
+
+def compile_tree(root: Path | str, include_dirs: Iterable[Path | str] = ()) -> list[Path]:
+    """Compile every ``**/*.idl`` under ``root`` beside itself (``root`` is an include dir).
+
+    Folders that hold IDL files get an ``__init__.py`` when they lack one, so the generated
+    modules import each other as a package (``idl.common.types``). Returns the written paths.
+    """
+    root = Path(root)
+    files = idl_files(root)
+    for folder in sorted({f.parent for f in files}):
+        current = folder
+        while True:
+            init = current / "__init__.py"
+            if not init.exists():
+                init.write_text('"""IDL interfaces and the modules generated from them."""\n')
+            if current == root or root not in current.parents:
+                break
+            current = current.parent
+    compiler = Compiler([root, *include_dirs])
+    return [_write(output_path(f), compiler.source(f)) for f in files]
+
+
+def load(path: Path | str, include_dirs: Sequence[Path | str] = ()) -> types.ModuleType:
+    """Compile ``path`` in memory and import the result (includes first), without writing.
+
+    Modules already importable are imported normally; the others are executed from the
+    generated source and registered in ``sys.modules`` under their dotted names.
+    """
+    compiler = Compiler(include_dirs)
+    idl = compiler.parse(path)
+    module = None
+    for each in closure(idl):
+        module = _install(each.module_name, emit_module(each), each is idl)
+    assert module is not None
+    return module
+
+
+def _install(name: str, source: str, fresh: bool) -> types.ModuleType:
+    if not fresh and name in sys.modules:
+        return sys.modules[name]
+    parent = None
+    for i, part in enumerate(name.split(".")[:-1]):
+        package = ".".join(name.split(".")[: i + 1])
+        if package not in sys.modules:
+            stub = types.ModuleType(package)
+            stub.__path__ = []  # type: ignore[attr-defined]
+            sys.modules[package] = stub
+        parent = sys.modules[package]
+        del part
+    module = types.ModuleType(name)
+    module.__file__ = f"<generated {name}>"
+    sys.modules[name] = module
+    exec(compile(source, module.__file__, "exec"), module.__dict__)
+    if parent is not None:
+        setattr(parent, name.rsplit(".", 1)[-1], module)
+    return module

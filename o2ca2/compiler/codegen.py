@@ -1,0 +1,87 @@
+"""Small helpers that write Python source already formatted the way ``ruff format`` would.
+
+The emitters never depend on a formatter: calls and signatures go on one line when they fit in
+:data:`LINE_LENGTH` columns, otherwise one argument per line with a trailing comma (which
+``ruff format`` keeps as it is). Output is therefore stable whatever ruff version is installed.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+
+__all__ = ["LINE_LENGTH", "call", "docstring", "python_literal", "signature", "string_lines"]
+
+LINE_LENGTH = 100
+INDENT = "    "
+
+
+def call(head: str, args: Sequence[str], indent: int, tail: str = "") -> str:
+    """``head(args)tail`` at ``indent`` levels: on one line if it fits, else exploded.
+
+    ``head`` includes everything before the opening parenthesis (``x = Foo``); the result has no
+    trailing newline and its first line is indented.
+    """
+    pad = INDENT * indent
+    one_line = f"{pad}{head}({', '.join(args)}){tail}"
+    if len(one_line) <= LINE_LENGTH and "\n" not in one_line:
+        return one_line
+    inner = INDENT * (indent + 1)
+    body = "".join(f"{inner}{_reindent(arg, indent + 1)},\n" for arg in args)
+    return f"{pad}{head}(\n{body}{pad}){tail}"
+
+
+def _reindent(text: str, indent: int) -> str:
+    """Continuation lines of a multi-line argument, shifted to ``indent``."""
+    if "\n" not in text:
+        return text
+    first, *rest = text.split("\n")
+    return "\n".join([first, *(INDENT * indent + line if line else line for line in rest)])
+
+
+def signature(name: str, params: Sequence[str], returns: str, indent: int) -> str:
+    """A ``def`` line (or exploded ``def``) ending with a colon."""
+    return call(f"def {name}", params, indent, f" -> {returns}:")
+
+
+def docstring(text: str, indent: int) -> str:
+    """A triple-quoted docstring at ``indent`` levels (no trailing newline)."""
+    pad = INDENT * indent
+    text = text.strip().replace("\\", "\\\\").replace('"""', '\\"\\"\\"')
+    if text.endswith('"'):
+        text += " "
+    lines = [line.rstrip() for line in text.splitlines()] or [""]
+    if len(lines) == 1 and len(pad) + len(lines[0]) + 6 <= LINE_LENGTH:
+        return f'{pad}"""{lines[0]}"""'
+    body = "\n".join(pad + line if line else "" for line in lines)
+    return f'{pad}"""{body.lstrip()}\n{pad}"""'
+
+
+def string_lines(text: str, indent: int) -> str:
+    """A long string as parenthesized implicit concatenation, one source line per text line."""
+    pieces = text.splitlines(keepends=True)
+    single = python_literal(text)
+    if len(INDENT * indent) + len(single) <= LINE_LENGTH - 20 or len(pieces) <= 1:
+        return single
+    inner = INDENT * (indent + 1)
+    body = "\n".join(inner + python_literal(piece) for piece in pieces)
+    return f"(\n{body}\n{INDENT * indent})"
+
+
+def python_literal(value: object) -> str:
+    """Source text of a constant value (str, int, float, bool, None)."""
+    if isinstance(value, str):
+        return _string(value)
+    if isinstance(value, float):
+        if value != value:
+            return 'float("nan")'
+        if value in (float("inf"), float("-inf")):
+            return 'float("inf")' if value > 0 else '-float("inf")'
+    return repr(value)
+
+
+def _string(value: str) -> str:
+    """A double-quoted string literal (the quote style ruff prefers)."""
+    text = repr(value)
+    if text.startswith("'") and '"' not in value:
+        text = '"' + text[1:-1].replace("\\'", "'") + '"'
+    return text

@@ -1,0 +1,306 @@
+"""Python source for one IDL interface: argument / reply models, the ``InterfaceSpec`` constant,
+the abstract ``XxxSkeleton`` and the typed ``XxxStub`` (shapes fixed by ``o2ca2/interface.py``)."""
+
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass
+
+from o2ca2.compiler import model as m
+from o2ca2.compiler.annotations import annotation_value
+from o2ca2.compiler.check import interface_items
+from o2ca2.compiler.codegen import INDENT, call, docstring, python_literal, signature, string_lines
+from o2ca2.compiler.normalize import full_text, normalized, version_hash
+from o2ca2.compiler.pytypes import TypeMapper
+
+__all__ = ["emit_interface", "spec_name"]
+
+
+def spec_name(home_name: str) -> str:
+    """``LowLevelController`` → ``LOW_LEVEL_CONTROLLER_INTERFACE``."""
+    snake = re.sub(r"(?<=[a-z0-9])(?=[A-Z])|(?<=[A-Z])(?=[A-Z][a-z])", "_", home_name)
+    return snake.upper() + "_INTERFACE"
+
+
+@dataclass(frozen=True)
+class _Entry:
+    """One row of the operations table: an operation or an attribute accessor."""
+
+    wire: str  # operation name on the wire
+    method: str  # skeleton / stub method
+    kind: str  # "operation", "getter", "setter"
+    item: m.Operation | m.Attribute
+    parameters: tuple[tuple[str, str, m.TypeNode | None], ...]  # (name, direction, type)
+    result: m.TypeNode | None
+
+
+def _entries(item: m.Operation | m.Attribute) -> list[_Entry]:
+    if isinstance(item, m.Operation):
+        params = tuple((p.name, p.direction, p.type) for p in item.parameters)
+        return [_Entry(item.name, item.name, "operation", item, params, item.result)]
+    entries = [_Entry(f"_get_{item.name}", item.name, "getter", item, (), item.type)]
+    if not item.readonly:
+        value = (("value", "in", item.type),)
+        entries.append(_Entry(f"_set_{item.name}", f"set_{item.name}", "setter", item, value, None))
+    return entries
+
+
+class _InterfaceEmitter:
+    def __init__(self, interface: m.Interface, types: TypeMapper) -> None:
+        self.interface = interface
+        self.types = types
+        self.names = types.names
+        self.home = self.names.home_name(interface)
+        self.own = [
+            e
+            for item in interface.body
+            if isinstance(item, m.Operation | m.Attribute)
+            for e in _entries(item)
+        ]
+
+    def model_name(self, entry: _Entry, suffix: str) -> str:
+        method = entry.wire.lstrip("_")
+        return f"_{self.home}_{method}_{suffix}"
+
+    # -- models ------------------------------------------------------------------------------
+    def models(self) -> list[str]:
+        blocks = []
+        base = self.names.rt("IdlStruct")
+        for entry in self.own:
+            args = [(n, t) for n, d, t in entry.parameters if d != "out"]
+            reply = [("result", entry.result)] if entry.result is not None else []
+            reply += [(n, t) for n, d, t in entry.parameters if d != "in"]
+            for suffix, fields, what in (("Args", args, "Arguments"), ("Reply", reply, "Reply")):
+                lines = [
+                    f"class {self.model_name(entry, suffix)}({base}):",
+                    docstring(f"{what} of ``{self.interface.scoped_name}::{entry.wire}``.", 1),
+                ]
+                if fields:
+                    lines.append("")
+                    lines += [f"{INDENT}{name}: {self.types.expr(t)}" for name, t in fields]
+                blocks.append("\n".join(lines))
+        return blocks
+
+    # -- spec ----------------------------------------------------------------------------------
+    def _timeout(self, item: m.Operation | m.Attribute) -> float | None:
+        own = annotation_value(item, "timeout") if isinstance(item, m.Operation) else None
+        return own if own is not None else annotation_value(self.interface, "timeout")
+
+    def _operation_spec(self, entry: _Entry) -> str:
+        params = []
+        for name, direction, type_ in entry.parameters:
+            params.append(
+                call("ParameterSpec", [f'"{name}"', f'"{direction}"', self.types.expr(type_)], 0)
+            )
+        param_text = (
+            "()"
+            if not params
+            else "(" + ", ".join(params) + ("," if len(params) == 1 else "") + ")"
+        )
+        if len(param_text) > 60:
+            param_text = "(\n" + "".join(f"{INDENT}{p},\n" for p in params) + ")"
+        item = entry.item
+        args = [
+            f'name="{entry.wire}"',
+            f'method="{entry.method}"',
+            f'kind="{entry.kind}"',
+            f"parameters={param_text}",
+            f"args_model={self.model_name(entry, 'Args')}",
+            f"reply_model={self.model_name(entry, 'Reply')}",
+            f"has_result={entry.result is not None}",
+        ]
+        if isinstance(item, m.Operation) and item.raises:
+            raised = [self.names.ref(r.target) for r in item.raises if r.target is not None]
+            args.append(f"raises=({', '.join(raised)},)")
+        if isinstance(item, m.Operation) and item.oneway:
+            args.append("oneway=True")
+        timeout = self._timeout(item)
+        if timeout is not None:
+            args.append(f"timeout_s={python_literal(float(timeout))}")
+        if entry.kind == "getter" or item.annotation("allowed_when_disabled") is not None:
+            args.append("allowed_when_disabled=True")
+        if item.doc:
+            args.append(f"doc={python_literal(item.doc)}")
+        return call(f'"{entry.wire}": OperationSpec', args, 2, ",")
+
+    def _inherited(self, name: str) -> object:
+        for current in [self.interface, *_ancestors(self.interface)]:
+            value = annotation_value(current, name)
+            if value is not None:
+                return value
+        return None
+
+    def spec(self) -> str:
+        interface = self.interface
+        text = full_text(interface)
+        idl_const = f"_{spec_name(self.home).removesuffix('_INTERFACE')}_IDL"
+        lines = [f"{idl_const} = {string_lines(text, 0)}", ""]
+        operations = [f"{INDENT * 2}**{self._base_spec(b)}.operations," for b in self._bases()]
+        operations += [self._operation_spec(entry) for entry in self.own]
+        args = [
+            f'name="{interface.scoped_name}"',
+            f"idl_text={idl_const}",
+            f'version_hash="{version_hash(text)}"',
+            "operations={\n" + "\n".join(operations) + f"\n{INDENT}}}"
+            if operations
+            else "operations={}",
+        ]
+        period = self._inherited("period")
+        if period is not None:
+            args.append(f"period_s={python_literal(float(period))}")
+        priority = self._inherited("priority")
+        if priority is not None:
+            args.append(f"priority={priority}")
+        published = [
+            i.name
+            for i in interface_items(interface)
+            if isinstance(i, m.Attribute) and i.annotation("published")
+        ]
+        if published:
+            args.append(
+                "published=("
+                + ", ".join(f'"{p}"' for p in published)
+                + ("," if len(published) == 1 else "")
+                + ")"
+            )
+        bases = [b.scoped_name for b in self._bases()]
+        if bases:
+            args.append(
+                "bases=("
+                + ", ".join(f'"{b}"' for b in bases)
+                + ("," if len(bases) == 1 else "")
+                + ")"
+            )
+        exceptions = self._exceptions()
+        if exceptions:
+            rows = "".join(f'{INDENT * 2}"{scoped}": {ref},\n' for scoped, ref in exceptions)
+            args.append("exceptions={\n" + rows + f"{INDENT}}}")
+        if interface.doc:
+            args.append(f"doc={python_literal(interface.doc)}")
+        body = "".join(f"{INDENT}{arg},\n" for arg in args)
+        lines.append(f"{spec_name(self.home)} = InterfaceSpec(\n{body})")
+        return "\n".join(lines)
+
+    def _bases(self) -> list[m.Interface]:
+        return [b.target for b in self.interface.bases if isinstance(b.target, m.Interface)]
+
+    def _base_spec(self, base: m.Interface) -> str:
+        if self.names.is_local(base):
+            return spec_name(self.names.home_name(base))
+        return self._import_spec(base)
+
+    def _import_spec(self, base: m.Interface) -> str:
+        module = self.names._files[base.source].module_name
+        name = spec_name(self.names.home_name(base))
+        key = (module, name)
+        if key not in self.names.imports:
+            alias = name if name not in self.names.taken else module.replace(".", "_") + "_" + name
+            self.names.imports[key] = alias
+            self.names.taken.add(alias)
+        return self.names.imports[key]
+
+    def _exceptions(self) -> list[tuple[str, str]]:
+        found: dict[str, str] = {}
+        for item in interface_items(self.interface):
+            if isinstance(item, m.Operation):
+                for raised in item.raises:
+                    if raised.target is not None:
+                        found[raised.target.scoped_name] = self.names.ref(raised.target)
+        return sorted(found.items())
+
+    # -- skeleton and stub ---------------------------------------------------------------------
+    def _returns(self, entry: _Entry) -> str:
+        values = [self.types.expr(entry.result)] if entry.result is not None else []
+        values += [self.types.expr(t) for _, d, t in entry.parameters if d != "in"]
+        if not values:
+            return "None"
+        return values[0] if len(values) == 1 else f"tuple[{', '.join(values)}]"
+
+    def _doc(self, entry: _Entry) -> str:
+        item = entry.item
+        text = item.doc or f"IDL ``{normalized_item(item)}``."
+        if isinstance(item, m.Operation) and item.raises:
+            text += "\n\nRaises: " + ", ".join(r.text for r in item.raises) + "."
+        if entry.kind == "setter":
+            text = f"Set attribute ``{item.name}``. {text}"
+        return text
+
+    def _class(self, suffix: str, base: str, methods: list[str], extra_doc: str = "") -> str:
+        bases = [self.names.ref(b, suffix) for b in self._bases()] or [base]
+        doc = self.interface.doc or f"IDL interface ``{self.interface.scoped_name}``."
+        lines = [
+            f"class {self.home}{suffix}({', '.join(bases)}):",
+            docstring(doc + extra_doc, 1),
+            "",
+            f"{INDENT}interface = {spec_name(self.home)}",
+        ]
+        for method in methods:
+            lines += ["", method]
+        return "\n".join(lines)
+
+    def skeleton(self) -> str:
+        methods = []
+        own_period = self.interface.annotation("period") is not None
+        if own_period and not any(
+            annotation_value(b, "period") for b in _ancestors(self.interface)
+        ):
+            methods.append(
+                f"{INDENT}@abstractmethod\n"
+                + signature("step", ["self", "tick: Tick"], "None", 1)
+                + "\n"
+                + docstring("One step of the periodic thread, every period (see ``tick``).", 2)
+            )
+        for entry in self.own:
+            params = ["self"] + [
+                f"{n}: {self.types.expr(t)}" for n, d, t in entry.parameters if d != "out"
+            ]
+            methods.append(
+                f"{INDENT}@abstractmethod\n"
+                + signature(entry.method, params, self._returns(entry), 1)
+                + "\n"
+                + docstring(self._doc(entry), 2)
+            )
+        period = self._inherited("period")
+        extra = ""
+        if period is not None:
+            extra = f"\n\nPeriodic thread: default period {period} s"
+            priority = self._inherited("priority")
+            extra += f", priority {priority}." if priority is not None else "."
+        return self._class("Skeleton", "Skeleton", methods, extra)
+
+    def stub(self) -> str:
+        methods = []
+        for entry in self.own:
+            inputs = [(n, t) for n, d, t in entry.parameters if d != "out"]
+            params = ["self"] + [f"{n}: {self.types.expr(t)}" for n, t in inputs]
+            params += ["*", "timeout: float | None = None"]
+            arguments = [f'"{entry.wire}"', "timeout"] + [f"{n}={n}" for n, _ in inputs]
+            methods.append(
+                signature(entry.method, params, self._returns(entry), 1)
+                + "\n"
+                + docstring(self._doc(entry), 2)
+                + "\n"
+                + call("return self._invoke", arguments, 2)
+            )
+        return self._class("Stub", "Stub", methods)
+
+
+def _ancestors(interface: m.Interface) -> list[m.Interface]:
+    found: list[m.Interface] = []
+    for base in interface.bases:
+        if isinstance(base.target, m.Interface) and base.target not in found:
+            found.append(base.target)
+            found += [a for a in _ancestors(base.target) if a not in found]
+    return found
+
+
+def normalized_item(item: m.Operation | m.Attribute) -> str:
+    """An operation or attribute as one normalized IDL line."""
+    fake = m.Interface(name="_", pos=item.pos, body=[item])
+    return normalized(fake).splitlines()[1].strip()
+
+
+def emit_interface(interface: m.Interface, types: TypeMapper) -> list[str]:
+    """Blocks of source for ``interface``: models, spec, skeleton, stub."""
+    emitter = _InterfaceEmitter(interface, types)
+    return [*emitter.models(), emitter.spec(), emitter.skeleton(), emitter.stub()]

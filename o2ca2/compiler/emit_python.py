@@ -1,0 +1,124 @@
+"""Model → one Python module: header, imports, ``__all__`` and the declarations in IDL order.
+
+The output is deterministic (no timestamps, no absolute paths, sorted imports) and already
+formatted, so regenerating an unchanged IDL file gives byte-identical text.
+"""
+
+from __future__ import annotations
+
+from o2ca2.compiler import model as m
+from o2ca2.compiler.codegen import docstring
+from o2ca2.compiler.emit_interfaces import emit_interface, spec_name
+from o2ca2.compiler.emit_types import (
+    emit_const,
+    emit_enum,
+    emit_exception,
+    emit_struct,
+    emit_typedef,
+    emit_union,
+)
+from o2ca2.compiler.naming import NameTable, exported_decls
+from o2ca2.compiler.pytypes import TypeMapper
+
+__all__ = ["GENERATOR_VERSION", "emit_module", "source_label"]
+
+GENERATOR_VERSION = "0.1"  # bump when the shape of generated code changes
+
+_EMITTERS = {
+    m.Struct: emit_struct,
+    m.Union_: emit_union,
+    m.Enum: emit_enum,
+    m.Typedef: emit_typedef,
+    m.Const: emit_const,
+    m.ExceptionDef: emit_exception,
+}
+
+
+def source_label(idl: m.IdlFile) -> str:
+    """The IDL path shown in the header: from the package root (``idl/common/types.idl``)."""
+    return idl.module_name.replace(".", "/") + ".idl"
+
+
+def emit_module(idl: m.IdlFile) -> str:
+    """The complete source of the module generated from the analyzed file ``idl``."""
+    names = NameTable(idl)
+    types = TypeMapper(names)
+    blocks: list[str] = []
+    exported: list[str] = []
+    uses = {"interface": False, "exception": False, "enum": False, "abstract": False}
+    for decl in exported_decls(idl.definitions):
+        home = names.home_name(decl)
+        if isinstance(decl, m.Interface):
+            blocks += emit_interface(decl, types)
+            exported += [spec_name(home), f"{home}Skeleton", f"{home}Stub"]
+            uses["interface"] = True
+            continue
+        blocks.append(_EMITTERS[type(decl)](decl, types))  # type: ignore[operator]
+        exported.append(home)
+        if isinstance(decl, m.ExceptionDef):
+            exported.append(f"{home}Fields")
+            uses["exception"] = True
+        uses["enum"] |= isinstance(decl, m.Enum)
+    doc = idl.doc or f"Types and interfaces of ``{source_label(idl)}``."
+    header = [
+        f"# Generated from {source_label(idl)} by o2ca2 {GENERATOR_VERSION} — do not edit.",
+        docstring(doc, 0),
+        "",
+        _imports(names, uses),
+        "",
+        _all(exported),
+    ]
+    return "\n".join(header) + "\n\n\n" + "\n\n\n".join(blocks) + "\n"
+
+
+def _name_key(name: str) -> tuple[int, str]:
+    """isort's order-by-type: CONSTANTS, then Classes, then functions."""
+    plain = name.split(" as ")[0]
+    if plain.isupper() and len(plain) > 1:
+        return (0, plain)
+    return (1, plain) if plain[:1].isupper() else (2, plain)
+
+
+def _from(module: str, imported: set[str]) -> str:
+    items = ", ".join(sorted(imported, key=_name_key))
+    line = f"from {module} import {items}"
+    if len(line) <= 100:
+        return line
+    body = "".join(f"    {name},\n" for name in sorted(imported, key=_name_key))
+    return f"from {module} import (\n{body})"
+
+
+def _imports(names: NameTable, uses: dict[str, bool]) -> str:
+    stdlib = ["from __future__ import annotations", ""]
+    if uses["enum"]:
+        stdlib.append("import enum")
+    if uses["interface"]:
+        stdlib.append("from abc import abstractmethod")
+    typing = {n for n in names.typing if n in ("Annotated", "ClassVar")}
+    if typing:
+        stdlib.append(_from("typing", typing))
+    third = [_from("pydantic", {"Field"})] if "Field" in names.typing else []
+    first: dict[str, set[str]] = {}
+    for (module, name), alias in names.imports.items():
+        first.setdefault(module, set()).add(name if alias == name else f"{name} as {alias}")
+    if uses["exception"]:
+        first.setdefault("o2ca2.errors", set()).add("IdlException")
+    if names.runtime:
+        first.setdefault("o2ca2.generated_runtime", set()).update(names.runtime)
+    if uses["interface"]:
+        first.setdefault("o2ca2.interface", set()).update(
+            {"InterfaceSpec", "OperationSpec", "ParameterSpec", "Skeleton", "Stub", "Tick"}
+        )
+    sections = ["\n".join(stdlib)]
+    if third:
+        sections.append("\n".join(third))
+    if first:
+        sections.append("\n".join(_from(module, first[module]) for module in sorted(first)))
+    return "\n\n".join(sections)
+
+
+def _all(exported: list[str]) -> str:
+    if not exported:
+        return "__all__: list[str] = []"
+    body = "".join(f'    "{name}",\n' for name in sorted(exported, key=_name_key))
+    return f"__all__ = [\n{body}]"
