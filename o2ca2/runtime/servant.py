@@ -274,9 +274,16 @@ class Servant:
 
     # ----------------------------------------------------------------------------- requests
 
-    def handle_query(self, q: IncomingQuery) -> None:
+    def serve_alias(self, root: str) -> None:
+        """Also answer on ``<root>/**`` (e.g. the shared name-server key)."""
+        handle = self.system.transport.declare_queryable(
+            f"{root}/**", lambda q: self.handle_query(q, root)
+        )
+        self._declared.insert(0, handle)
+
+    def handle_query(self, q: IncomingQuery, root: str | None = None) -> None:
         """Transport callback: never blocks, always replies (or enqueues to reply later)."""
-        kind, _, rest = q.key[len(self.root) + 1 :].partition("/")
+        kind, _, rest = q.key[len(root or self.root) + 1 :].partition("/")
         try:
             if kind == "meta":
                 import json
