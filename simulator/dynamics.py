@@ -109,7 +109,7 @@ class HullDynamics:
         return out
 
     def step(self, x: NDArray, tau: NDArray, dt_s: float) -> NDArray:
-        """One classical RK4 step of ``dt_s`` [s] with ``tau`` held constant; returns the new state."""
+        """One classical RK4 step of ``dt_s`` [s], ``tau`` held constant; returns the new state."""
         k1 = self.derivative(x, tau)
         k2 = self.derivative(x + 0.5 * dt_s * k1, tau)
         k3 = self.derivative(x + 0.5 * dt_s * k2, tau)

@@ -1,4 +1,4 @@
-"""Water-leak sensors: five digital inputs (thesis §6.1.3), one per thruster case and the hull bottom.
+"""Water-leak sensors: five digital inputs (thesis §6.1.3), in the thruster cases and the hull.
 
 A sensor reads ``True`` once water reaches it; leaks are injected (and cleared, as after
 drying the robot) through :class:`LeakSensors`.

@@ -48,7 +48,8 @@ class HullParams(BaseModel):
     )
     inertia_kg_m2: tuple[float, float, float] = Field(
         (0.45, 0.45, 0.45),
-        description="I_x, I_y, I_z [kg·m²]. [physics+assumed] solid sphere 2/5·m·r² = 0.37 + thrusters",
+        description="I_x, I_y, I_z [kg·m²]. [physics+assumed] solid sphere 2/5·m·r² = 0.37"
+        " + thrusters",
     )
     added_mass_kg: tuple[float, float, float] = Field(
         (13.5, 13.5, 13.5),

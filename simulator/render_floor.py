@@ -10,8 +10,9 @@ Method (≈ 2–3 ms at 384×288):
 3. Radiance ``L = gain · V(u,v) · [ρ · E(x,y) · e^{−c·d} + B∞ (1 − e^{−c·d})]``: ``ρ`` the
    texture, ``E`` the indirect daylight on the floor (weaker towards the wall, a soft shadow
    under the robot), ``d`` the camera–floor range, ``V`` vignetting. The smooth factors are
-   computed at ¼ resolution and upsampled.
-4. Optics blur (pre-applied to the texture), then sensor noise from a seeded noise bank, then 8-bit quantization.
+   computed at ⅛ resolution and upsampled.
+4. Optics blur (pre-applied to the texture), then sensor noise from a seeded noise bank,
+   then 8-bit quantization.
 
 Sunlight-shadow mode (the thesis's failure case, §6.3.4): direct sun adds caustics that move
 with time and the hard shadow of the hull, so no global (or locally corrected) threshold
@@ -69,7 +70,7 @@ def floor_texture(
         4,
     )
     p = pattern()
-    r_dot = int(round(DOT_DIAMETER_M / 2 / s * _SUB))
+    r_dot = round(DOT_DIAMETER_M / 2 / s * _SUB)
     for (x, y, _), colour in zip(p.dot_xyz_m, p.dot_colours, strict=True):
         col, row = texture_from_tank(x, y, mm_per_px, radius_m)
         value = round(255 * REFLECTANCE[Colour(int(colour))])
@@ -123,7 +124,7 @@ class DownwardRenderer:
         )
 
     def floor_homography(self, eta: NDArray) -> NDArray:
-        """3×3 map from a pixel's ray slopes ``(X/Z, Y/Z, 1)`` to floor texture ``(col, row, 1)``."""
+        """3×3 map from a pixel's ray slopes ``(X/Z, Y/Z, 1)`` to texture ``(col, row, 1)``."""
         r_tc, c = self.camera.pose_in_tank(eta)
         h = FLOOR_Z_M - c[2]
         to_floor = np.vstack([h * r_tc[0] + c[0] * r_tc[2], h * r_tc[1] + c[1] * r_tc[2], r_tc[2]])

@@ -131,14 +131,14 @@ class ForwardRenderer:
         if np.any(rim[:, 2] <= 1e-3):  # silhouette reaches behind the camera: whole image
             return 0, 0, self._w, self._h
         u, v = self.camera.intrinsics.rays_to_pixels(rim[:, 0] / rim[:, 2], rim[:, 1] / rim[:, 2])
-        u0 = max(0, int(math.floor(u.min())) - 2)
-        v0 = max(0, int(math.floor(v.min())) - 2)
-        u1 = min(self._w, int(math.ceil(u.max())) + 3)
-        v1 = min(self._h, int(math.ceil(v.max())) + 3)
+        u0 = max(0, math.floor(u.min()) - 2)
+        v0 = max(0, math.floor(v.min()) - 2)
+        u1 = min(self._w, math.ceil(u.max()) + 3)
+        v1 = min(self._h, math.ceil(v.max()) + 3)
         return (u0, v0, u1, v1) if u0 < u1 and v0 < v1 else None
 
     def _draw_target(self, img: NDArray, r_tc: NDArray, c: NDArray, target_t: NDArray) -> int:
-        """Composite the sphere into ``img`` (float32 BGR [DN]) in place; returns its pixel count."""
+        """Composite the sphere into ``img`` (float32 BGR [DN]) in place; returns its pixels."""
         radius = self.target_params.diameter_m / 2
         s = r_tc.T @ (np.asarray(target_t, dtype=float) - c)  # centre in {C}
         box = self._target_box(s, radius)
@@ -168,7 +168,7 @@ class ForwardRenderer:
 
     # ------------------------------------------------------------------ frame
     def render(self, eta: NDArray, target_t: NDArray | None) -> NDArray[np.uint8]:
-        """One BGR frame for robot pose ``η`` and target centre ``target_t`` in {T} (None: no target)."""
+        """One BGR frame for pose ``η`` and target centre ``target_t`` in {T} (None: no target)."""
         r_tc, c = self.camera.pose_in_tank(eta)
         bg = self._background(r_tc, c).astype(np.float32).reshape(*self._low_shape, 3)
         img = cv2.resize(bg, (self._w, self._h), interpolation=cv2.INTER_LINEAR)

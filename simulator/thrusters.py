@@ -23,7 +23,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from enum import Enum
+from enum import StrEnum
 
 import numpy as np
 from numpy.typing import NDArray
@@ -36,7 +36,7 @@ THRUSTER_NAMES: tuple[str, ...] = ("x1", "x2", "z1", "z2")
 """Order of thrusters in every array of this module."""
 
 
-class PropellerFault(str, Enum):
+class PropellerFault(StrEnum):
     """Injectable propeller faults."""
 
     NONE = "none"
