@@ -107,15 +107,8 @@ def collect_correspondences(
 
 
 def _intrinsics(base: Intrinsics, p: NDArray) -> Intrinsics:
-    return base.model_copy(
-        update={
-            "u0_px": p[0],
-            "v0_px": p[1],
-            "kv_px_per_mm": p[2],
-            "f_mm": p[3],
-            "k1_per_mm2": p[4],
-        }
-    )
+    names = ("u0_px", "v0_px", "kv_px_per_mm", "f_mm", "k1_per_mm2")
+    return base.model_copy(update={k: float(v) for k, v in zip(names, p, strict=True)})
 
 
 def calibrate(

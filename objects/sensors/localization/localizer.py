@@ -36,7 +36,7 @@ from objects.sensors.localization.tracking import track
 from objects.sensors.localization.validity import JumpGate, ValidityConfig
 from simulator.camera_model import CameraModel
 from simulator.frames import euler_from_rotation, rotation_tank_from_robot, wrap_angle
-from simulator.pattern import Colour, pattern
+from simulator.pattern import DOT_DIAMETER_M, DOT_SPACING_M, Colour, pattern
 
 __all__ = ["FrameAnalysis", "LocalizationEstimate", "Localizer", "LocalizerConfig"]
 
@@ -53,7 +53,8 @@ class LocalizerConfig:
     validity: ValidityConfig = field(default_factory=ValidityConfig)
     lattice_tolerance: float = 0.3  # accepted lattice prediction error [grid steps]
     max_colour_mismatch: float = 0.2  # share of classified dots whose colour may disagree
-    track_max_age_s: float = 0.5  # a tracking prior older than this is not used [s]
+    track_max_age_s: float = 3.0  # a tracking prior older than this is not used [s]
+    extrapolate_max_s: float = 0.25  # older priors are held, not moved on (vehicle stopped) [s]
     sg_window: int = 5  # samples of the SG pose/velocity filter
     period_s: float = 0.08  # sample period [s]
 
@@ -169,10 +170,8 @@ class Localizer:
         if len(out.used) < cfg.validity.min_dots:
             out.reason = f"too few dots on the pattern ({len(out.used)})"
             return
-        h = pat.grid.shape[0] // 2
-        del h
         points = np.column_stack(
-            [out.cells * 0.1, np.full(len(out.cells), pat.dot_xyz_m[0, 2])]
+            [out.cells * DOT_SPACING_M, np.full(len(out.cells), pat.dot_xyz_m[0, 2])]
         ).astype(np.float64)
         initial = (float(prior[2]), float(prior[3]), float(prior[4])) if prior is not None else None
         v = out.rays[out.used]
@@ -185,6 +184,21 @@ class Localizer:
         out.reprojection_px = rms_px
         if not np.isfinite(rms_px) or rms_px > cfg.validity.max_reprojection_px:
             out.reason = f"pose does not fit the dots (reprojection {rms_px:.2f} px)"
+            return
+        expected = self.expected_dots(float(pattern().dot_xyz_m[0, 2] - pose.position_m[2]))
+        if len(out.used) < cfg.validity.min_dot_coverage * expected:
+            # shadows, caustics or occlusion hide part of the pattern (thesis §6.3.4)
+            out.reason = f"too few dots for the altitude ({len(out.used)} of ~{expected:.0f})"
+
+    def expected_dots(self, altitude_m: float) -> float:
+        """Whole dots a level camera sees at ``altitude_m`` [m] (image minus a dot-wide border)."""
+        if altitude_m <= 0:
+            return float("inf")
+        i = self.camera.intrinsics
+        dot_px = self._focal_px * DOT_DIAMETER_M / altitude_m
+        width = max(i.width_px - dot_px, 0.0) * altitude_m / self._focal_px
+        height = max(i.height_px - dot_px, 0.0) * altitude_m / self._focal_px
+        return width * height / DOT_SPACING_M**2
 
     # ------------------------------------------------------------------ state
     def _predicted_camera_pose(self, t_s: float) -> NDArray | None:
@@ -198,6 +212,8 @@ class Localizer:
         t0, p0 = self._history[-2]
         if t1 - t0 <= 0 or t1 - t0 > 3 * self.config.period_s:
             return p1
+        if t_s - t1 > self.config.extrapolate_max_s:
+            return p1  # invalid estimates stop the vehicle: hold the last pose
         rate = (p1 - p0) / (t1 - t0)
         rate[3:6] = [wrap_angle(float(x)) / (t1 - t0) for x in (p1 - p0)[3:6]]
         return p1 + rate * (t_s - t1)

@@ -24,6 +24,7 @@ class ValidityConfig:
 
     min_dots: int = 6  # dots needed for a pose (thesis: main lines need 6)
     max_reprojection_px: float = 2.0  # RMS reprojection error of a valid pose [px]
+    min_dot_coverage: float = 0.6  # dots used / dots expected in view at that altitude
     max_speed_m_s: float = 1.0  # faster apparent motion is a jump [m/s]
     max_rate_rad_s: float = 2.0  # faster apparent rotation is a jump [rad/s]
     position_tolerance_m: float = 0.03  # allowance on top of the speed limit [m]
