@@ -41,10 +41,10 @@ CONTROLLED_DOFS: tuple[str, ...] = ("surge", "heave", "pitch", "yaw")
 # close to the linearized drag at the nominal speed, PI on the error, no derivative (the velocity
 # estimate is already a differentiated, filtered signal).
 DEFAULT_GAINS: Mapping[str, PidGains] = {
-    "surge": PidGains(kp=40.0, ki=20.0, kd=0.0, kff=12.0, u_max=20.0, i_max=10.0),
-    "heave": PidGains(kp=40.0, ki=20.0, kd=0.0, kff=12.0, u_max=16.0, i_max=8.0),
+    "surge": PidGains(kp=60.0, ki=10.0, kd=0.0, kff=10.0, u_max=20.0, i_max=10.0),
+    "heave": PidGains(kp=30.0, ki=30.0, kd=0.0, kff=10.0, u_max=16.0, i_max=8.0),
     "pitch": PidGains(kp=1.0, ki=0.0, kd=0.0, kff=0.0, u_max=1.0, i_max=1.0),
-    "yaw": PidGains(kp=3.0, ki=2.0, kd=0.0, kff=0.8, u_max=3.6, i_max=1.5),
+    "yaw": PidGains(kp=0.6, ki=0.6, kd=0.0, kff=0.4, u_max=3.6, i_max=1.5),
 }
 
 
