@@ -70,12 +70,10 @@ class PeriodicThread:
             if end > deadline:
                 lateness = end - deadline
                 stats.overruns += 1
-                if self.policy == "skip":
-                    skipped = math.floor((end - release) / period)
-                    stats.missed_periods += max(0, skipped - 1)
-                    release += period * skipped
-                    if release <= end:
-                        release += period
+                if self.policy == "skip":  # next release: the first grid point after `end`
+                    k = math.floor((end - release) / period) + 1
+                    stats.missed_periods += k - 1
+                    release += period * k
                 else:
                     release = deadline
                 sv.notify(

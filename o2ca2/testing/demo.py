@@ -59,7 +59,6 @@ COUNTER = interface(
         *attribute("gain", float, readonly=False),
     ],
     period_s=0.05,
-    priority=30,
     published=("count",),
     exceptions=(TooBig,),
 )

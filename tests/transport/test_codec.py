@@ -1,0 +1,83 @@
+from __future__ import annotations
+
+import json
+import math
+
+import pytest
+from pydantic import BaseModel, ConfigDict
+
+from o2ca2 import errors
+from o2ca2.testing.demo import TooBig
+from o2ca2.transport.codec import decode_error, decode_model, encode_error, encode_model, has_binary
+
+
+class Frame(BaseModel):
+    width: int
+    height: int
+    data: bytes
+
+
+class Batch(BaseModel):
+    frames: list[Frame]
+    label: str
+    meta: dict[str, bytes] = {}
+
+
+class Plain(BaseModel):
+    model_config = ConfigDict(ser_json_inf_nan="constants")  # as the generated IdlStruct
+
+    x: float
+    names: list[str]
+
+
+def test_plain_model_is_json_without_attachment():
+    payload, attachment = encode_model(Plain(x=1.5, names=["a"]))
+    assert attachment is None
+    assert json.loads(payload) == {"x": 1.5, "names": ["a"]}
+    assert decode_model(Plain, payload) == Plain(x=1.5, names=["a"])
+    assert not has_binary(Plain)
+
+
+def test_bytes_travel_raw_in_the_attachment():
+    frame = bytes(range(256)) * 1296  # 384 x 288 x 3
+    msg = Batch(
+        frames=[Frame(width=384, height=288, data=frame), Frame(width=1, height=1, data=b"\x00")],
+        label="x",
+        meta={"k": b"\xff\xfe"},
+    )
+    payload, attachment = encode_model(msg)
+    assert has_binary(Batch)
+    assert len(payload) < 200  # no base64 in the JSON
+    assert attachment is not None and len(attachment) == len(frame) + 3
+    body = json.loads(payload)
+    assert body["frames"][0]["data"] == {"$bin": [0, len(frame)]}
+    assert decode_model(Batch, payload, attachment) == msg
+
+
+def test_bad_binary_reference_is_rejected():
+    with pytest.raises(ValueError):
+        decode_model(Frame, b'{"width":1,"height":1,"data":{"$bin":[0,10]}}', b"abc")
+
+
+def test_non_finite_floats_round_trip():
+    payload, _ = encode_model(Plain(x=math.inf, names=[]))
+    assert decode_model(Plain, payload).x == math.inf
+
+
+def test_errors_round_trip():
+    for exc in (
+        errors.Busy("o", "op", "queue full"),
+        errors.InvalidArgument("o", "op", "n: too big"),
+        errors.Disabled("o", "op", "disabled"),
+    ):
+        back = decode_error(encode_error(exc, "o", "op"), "o", "op")
+        assert type(back) is type(exc) and str(back) == str(exc)
+    back = decode_error(
+        encode_error(TooBig(value=3, limit=2), "o", "add"), "o", "add", {"demo::TooBig": TooBig}
+    )
+    assert isinstance(back, TooBig) and back.value == 3
+    back = decode_error(encode_error(KeyError("k"), "o", "op", "TB"), "o", "op")
+    assert isinstance(back, errors.RemoteError) and back.remote_type == "KeyError"
+    assert back.remote_traceback == "TB"
+    assert isinstance(decode_error(b"Timeout", "o", "op"), errors.CallTimeout)
+    assert isinstance(decode_error(b"\xff garbage", "o", "op"), errors.RemoteError)
