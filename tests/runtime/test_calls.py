@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import contextlib
 import threading
 import time
 
@@ -71,17 +72,15 @@ def test_timeout_fires():
             stub = system.connect("c", CounterStub)
             with pytest.raises(o2ca2.CallTimeout, match=r"c\.add: "):
                 # the remote sleep holds the lock, so the local call times out on the lock
-                threading.Thread(target=lambda: _quiet(stub.sleep, 0.6)).start()
+                threading.Thread(target=_quiet, args=(stub.sleep, 0.6)).start()
                 time.sleep(0.05)
                 stub.add(1, timeout=0.2)
             time.sleep(0.7)
 
 
 def _quiet(fn, *args):
-    try:
+    with contextlib.suppress(o2ca2.CallError):
         fn(*args)
-    except o2ca2.CallError:
-        pass
 
 
 def test_busy_when_queue_full():

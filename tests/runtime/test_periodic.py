@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import itertools
 import time
 
 import pytest
@@ -75,7 +76,7 @@ def test_skip_policy_releases_on_grid():
     for tick in ticks:
         k = (tick.scheduled_s - t0) / 0.02
         assert abs(k - round(k)) < 1e-6
-    gaps = [b.scheduled_s - a.scheduled_s for a, b in zip(ticks, ticks[1:], strict=False)]
+    gaps = [b.scheduled_s - a.scheduled_s for a, b in itertools.pairwise(ticks)]
     assert min(gaps) >= 0.06 - 1e-6  # never released for a period already past
 
 
@@ -85,7 +86,7 @@ def test_catch_up_policy_runs_missed_steps():
         h.serve(obj, "c", period_s=0.02, overrun="catch_up")
         time.sleep(0.3)
         ticks = list(obj.ticks)
-    gaps = [b.scheduled_s - a.scheduled_s for a, b in zip(ticks, ticks[1:], strict=False)]
+    gaps = [b.scheduled_s - a.scheduled_s for a, b in itertools.pairwise(ticks)]
     assert all(g == pytest.approx(0.02) for g in gaps)
     assert ticks[-1].lateness_s > 0.05  # it falls behind, running back to back
 
