@@ -8,6 +8,9 @@ Pipeline: ``grammar.lark`` → ``parser`` (preprocessing, includes, syntax error
 
 from __future__ import annotations
 
+import importlib
+import importlib.util
+import linecache
 import sys
 import types
 from collections.abc import Iterable, Sequence
@@ -114,36 +117,49 @@ def compile_tree(root: Path | str, include_dirs: Iterable[Path | str] = ()) -> l
 
 
 def load(path: Path | str, include_dirs: Sequence[Path | str] = ()) -> types.ModuleType:
-    """Compile ``path`` in memory and import the result (includes first), without writing.
+    """Compile ``path`` in memory and import the result, without writing anything.
 
-    Modules already importable are imported normally; the others are executed from the
-    generated source and registered in ``sys.modules`` under their dotted names.
+    The module of every included file is imported normally when it is importable (e.g. the
+    committed ``idl.common.types``), otherwise executed from its generated source and registered
+    in ``sys.modules`` under its dotted name. The module of ``path`` itself is always fresh.
     """
     compiler = Compiler(include_dirs)
     idl = compiler.parse(path)
-    module = None
-    for each in closure(idl):
-        module = _install(each.module_name, emit_module(each), each is idl)
-    assert module is not None
-    return module
+    for each in closure(idl)[:-1]:
+        _import_or_install(each.module_name, emit_module(each))
+    return _install(idl.module_name, emit_module(idl))
 
 
-def _install(name: str, source: str, fresh: bool) -> types.ModuleType:
-    if not fresh and name in sys.modules:
+def _import_or_install(name: str, source: str) -> types.ModuleType:
+    if name in sys.modules:
         return sys.modules[name]
-    parent = None
-    for i, part in enumerate(name.split(".")[:-1]):
-        package = ".".join(name.split(".")[: i + 1])
+    try:
+        if importlib.util.find_spec(name) is not None:
+            return importlib.import_module(name)
+    except ImportError:
+        pass
+    return _install(name, source)
+
+
+def _install(name: str, source: str) -> types.ModuleType:
+    """Execute generated ``source`` as module ``name`` (never replacing a real module)."""
+    existing = sys.modules.get(name)
+    if existing is not None and not getattr(existing, "__o2ca2_generated__", False):
+        name = f"_o2ca2_generated.{name}"
+    parts = name.split(".")
+    for i in range(1, len(parts)):
+        package = ".".join(parts[:i])
         if package not in sys.modules:
             stub = types.ModuleType(package)
             stub.__path__ = []  # type: ignore[attr-defined]
             sys.modules[package] = stub
-        parent = sys.modules[package]
-        del part
     module = types.ModuleType(name)
     module.__file__ = f"<generated {name}>"
+    # Registered so that inspect (and pydantic's attribute docstrings) can read the source.
+    linecache.cache[module.__file__] = (len(source), None, source.splitlines(True), module.__file__)
+    module.__o2ca2_generated__ = True  # type: ignore[attr-defined]
     sys.modules[name] = module
     exec(compile(source, module.__file__, "exec"), module.__dict__)
-    if parent is not None:
-        setattr(parent, name.rsplit(".", 1)[-1], module)
+    if len(parts) > 1:
+        setattr(sys.modules[".".join(parts[:-1])], parts[-1], module)
     return module

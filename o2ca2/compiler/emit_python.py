@@ -6,6 +6,8 @@ formatted, so regenerating an unchanged IDL file gives byte-identical text.
 
 from __future__ import annotations
 
+import re
+
 from o2ca2.compiler import model as m
 from o2ca2.compiler.codegen import docstring
 from o2ca2.compiler.emit_interfaces import emit_interface, spec_name
@@ -23,6 +25,8 @@ from o2ca2.compiler.pytypes import TypeMapper
 __all__ = ["GENERATOR_VERSION", "emit_module", "source_label"]
 
 GENERATOR_VERSION = "0.1"  # bump when the shape of generated code changes
+
+_INTERFACE_NAMES = ("InterfaceSpec", "OperationSpec", "ParameterSpec", "Skeleton", "Stub", "Tick")
 
 _EMITTERS = {
     m.Struct: emit_struct,
@@ -59,6 +63,8 @@ def emit_module(idl: m.IdlFile) -> str:
             exported.append(f"{home}Fields")
             uses["exception"] = True
         uses["enum"] |= isinstance(decl, m.Enum)
+    body = "\n\n\n".join(blocks)
+    names.used = {word for word in _INTERFACE_NAMES if re.search(rf"\b{word}\b", body)}
     doc = idl.doc or f"Types and interfaces of ``{source_label(idl)}``."
     header = [
         f"# Generated from {source_label(idl)} by o2ca2 {GENERATOR_VERSION} — do not edit.",
@@ -68,7 +74,7 @@ def emit_module(idl: m.IdlFile) -> str:
         "",
         _all(exported),
     ]
-    return "\n".join(header) + "\n\n\n" + "\n\n\n".join(blocks) + "\n"
+    return "\n".join(header) + "\n\n\n" + body + "\n"
 
 
 def _name_key(name: str) -> tuple[int, str]:
@@ -106,9 +112,7 @@ def _imports(names: NameTable, uses: dict[str, bool]) -> str:
     if names.runtime:
         first.setdefault("o2ca2.generated_runtime", set()).update(names.runtime)
     if uses["interface"]:
-        first.setdefault("o2ca2.interface", set()).update(
-            {"InterfaceSpec", "OperationSpec", "ParameterSpec", "Skeleton", "Stub", "Tick"}
-        )
+        first.setdefault("o2ca2.interface", set()).update(names.used)
     sections = ["\n".join(stdlib)]
     if third:
         sections.append("\n".join(third))

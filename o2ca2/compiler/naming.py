@@ -50,7 +50,8 @@ class NameTable:
         self.taken: set[str] = set(self._local.values())
         self.imports: dict[tuple[str, str], str] = {}  # (module, name) -> local alias
         self.runtime: set[str] = set()  # names from o2ca2.generated_runtime
-        self.typing: set[str] = set()
+        self.typing: set[str] = set()  # typing / pydantic names (Annotated, ClassVar, Field)
+        self.used: set[str] = set()  # o2ca2.interface names the module uses
 
     def _collect_files(self, idl: m.IdlFile) -> None:
         for included in idl.included_files:
