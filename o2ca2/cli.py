@@ -13,6 +13,7 @@ from collections.abc import Sequence
 COMMAND_MODULES: tuple[str, ...] = (
     "o2ca2.main_job",
     "o2ca2.compiler.commands",
+    "o2ca2.deploy.commands",
 )
 
 

@@ -177,6 +177,17 @@ def _check_references(spec: Deployment, label: str) -> None:
                     )
                 elif dep == obj.name:
                     problems.append(f"hosts.{host}.objects[{i}].depends_on[{j}]: depends on itself")
+            for key, value in obj.parameters.items():
+                if not (isinstance(value, dict) and "$connect" in value):
+                    continue
+                target = value["$connect"]
+                where = f"hosts.{host}.objects[{i}].parameters.{key}"
+                if target not in seen and target != "naming":
+                    close = difflib.get_close_matches(str(target), names, n=1)
+                    hint = f" (did you mean {close[0]!r}?)" if close else ""
+                    problems.append(f"{where}.$connect: unknown object {target!r}{hint}")
+                if not isinstance(value.get("stub"), str) or ":" not in value["stub"]:
+                    problems.append(f"{where}.stub: must be 'package.module:StubClass'")
     for i, host in enumerate(spec.system.name_servers):
         if host not in spec.hosts:
             problems.append(

@@ -29,6 +29,7 @@ from o2ca2.errors import ConfigError
 
 __all__ = [
     "HostNetwork",
+    "dependencies",
     "ProcessGroup",
     "dependency_order",
     "network_plan",
@@ -65,6 +66,16 @@ class HostNetwork:
     addresses: tuple[str, ...] = field(default=())  # IPs that must appear in the host certificate
 
 
+def dependencies(obj: ObjectSpec) -> list[str]:
+    """``depends_on`` plus every object a parameter connects to (``{"$connect": name, ...}``)."""
+    connected = [
+        value["$connect"]
+        for value in obj.parameters.values()
+        if isinstance(value, dict) and isinstance(value.get("$connect"), str)
+    ]
+    return list(dict.fromkeys([*obj.depends_on, *connected]))
+
+
 def process_groups(spec: Deployment) -> list[ProcessGroup]:
     """Every process group, in file order of its first object; a group must stay on one host."""
     members: dict[str, list[ObjectSpec]] = {}
@@ -83,7 +94,7 @@ def process_groups(spec: Deployment) -> list[ProcessGroup]:
     groups = []
     for name, objs in members.items():
         deps = dict.fromkeys(
-            group_of[d] for o in objs for d in o.depends_on if group_of.get(d, name) != name
+            group_of[d] for o in objs for d in dependencies(o) if group_of.get(d, name) != name
         )
         restart = next((o.restart for o in objs if o.restart is not None), spec.system.restart)
         groups.append(ProcessGroup(name, hosts[name], tuple(objs), tuple(deps), restart))

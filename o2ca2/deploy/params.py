@@ -1,0 +1,93 @@
+"""Check each object's ``class`` and ``parameters`` against the object's own parameter model.
+
+The parameter model of a class is its ``Parameters`` attribute when it is a pydantic model, else a
+model made from the signature of its ``__init__`` (annotations and defaults). Errors read like the
+schema's: ``uris.yaml: hosts.onboard.objects[1].parameters.max_rpm: input should be a valid number,
+got 'fast'``.
+"""
+
+from __future__ import annotations
+
+import importlib
+import inspect
+from typing import Any
+
+from pydantic import BaseModel, ConfigDict, ValidationError, create_model
+
+from o2ca2.deploy.loader import LoadedDeployment
+from o2ca2.errors import ConfigError
+
+__all__ = ["check_parameters", "import_class", "parameter_model"]
+
+
+def import_class(path: str) -> type:
+    """The class named by ``package.module:ClassName`` (ImportError/AttributeError if absent)."""
+    module_name, _, class_name = path.partition(":")
+    module = importlib.import_module(module_name)
+    return getattr(module, class_name)  # type: ignore[no-any-return]
+
+
+def parameter_model(cls: type) -> type[BaseModel]:
+    """The pydantic model of ``cls``'s constructor parameters."""
+    declared = getattr(cls, "Parameters", None)
+    if isinstance(declared, type) and issubclass(declared, BaseModel):
+        return declared
+    fields: dict[str, Any] = {}
+    extra = "forbid"
+    for name, param in inspect.signature(cls.__init__).parameters.items():
+        if name == "self" or param.kind is param.VAR_POSITIONAL:
+            continue
+        if param.kind is param.VAR_KEYWORD:
+            extra = "allow"
+            continue
+        annotation = Any if param.annotation is inspect.Parameter.empty else param.annotation
+        default = ... if param.default is inspect.Parameter.empty else param.default
+        fields[name] = (annotation, default)
+    config = ConfigDict(extra=extra, arbitrary_types_allowed=True)  # type: ignore[typeddict-item]
+    return create_model(f"{cls.__name__}Parameters", __config__=config, **fields)
+
+
+def check_parameters(loaded: LoadedDeployment, hosts: list[str] | None = None) -> list[str]:
+    """Problems with the classes and parameters of the objects on ``hosts`` (all by default)."""
+    problems: list[str] = []
+    for host, host_spec in loaded.spec.hosts.items():
+        if hosts is not None and host not in hosts:
+            continue
+        for i, obj in enumerate(host_spec.objects):
+            where = f"{loaded.label}: hosts.{host}.objects[{i}]"
+            try:
+                cls = import_class(obj.class_)
+            except (ImportError, AttributeError) as exc:
+                problems.append(f"{where}.class: cannot import {obj.class_!r}: {exc}")
+                continue
+            try:
+                model = parameter_model(cls)
+            except (TypeError, ValueError) as exc:
+                problems.append(f"{where}.class: cannot read the parameters of {obj.class_}: {exc}")
+                continue
+            connected = {
+                k for k, v in obj.parameters.items() if isinstance(v, dict) and "$connect" in v
+            }
+            values = {k: v for k, v in obj.parameters.items() if k not in connected}
+            try:
+                model.model_validate(values)
+            except ValidationError as exc:
+                for error in exc.errors():
+                    if error["type"] == "missing" and error["loc"][0] in connected:
+                        continue
+                    field = ".".join(str(p) for p in error["loc"])
+                    got = "" if error["type"] == "missing" else f", got {error.get('input')!r}"
+                    message = (
+                        "unknown parameter"
+                        if error["type"] == "extra_forbidden"
+                        else (str(error["msg"])[0].lower() + str(error["msg"])[1:])
+                    )
+                    problems.append(f"{where}.parameters.{field}: {message}{got}")
+    return problems
+
+
+def require_valid_parameters(loaded: LoadedDeployment, hosts: list[str] | None = None) -> None:
+    """Raise ConfigError listing every class or parameter problem."""
+    problems = check_parameters(loaded, hosts)
+    if problems:
+        raise ConfigError("\n".join(problems))
