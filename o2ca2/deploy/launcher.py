@@ -190,7 +190,7 @@ class Launcher:
         self._start_groups(groups, timeout)
 
     def _start_groups(self, groups: list[ProcessGroup], timeout: float) -> None:
-        begin = time.monotonic()
+        begin = time.monotonic()  # last progress: waits for other hosts' objects count from it
         pending = list(groups)
         started: dict[str, float] = {}  # group name -> monotonic start time
         up: set[str] = set()
@@ -207,6 +207,7 @@ class Launcher:
                     continue
                 if name not in up and all(o in present for o in names[name]):
                     up.add(name)
+                    begin = time.monotonic()
                     self._group_children[name].log.event("up")
             for group in list(pending):
                 if all(d in up or d not in names for d in group.depends_on):
@@ -223,12 +224,12 @@ class Launcher:
                 if name in up:
                     continue
                 if child.state in (State.FAILED, State.CRASH_LOOP, State.EXITED):
-                    raise LaunchError(self._not_up(child, names[name], "its process ended"))
+                    raise LaunchError(self._not_up(child, labels[name], "its process ended"))
                 if now - t0 > timeout:
                     raise LaunchError(
-                        self._not_up(child, names[name], f"not up within {timeout:g} s")
+                        self._not_up(child, labels[name], f"not up within {timeout:g} s")
                     )
-            if pending and now - begin > timeout:
+            if pending and len(up) == len(started) and now - begin > timeout:
                 waiting = {g.label: self._remote_missing(g, names, present) for g in pending}
                 raise LaunchError(
                     "not started, waiting for objects of other hosts: "

@@ -29,8 +29,8 @@ from o2ca2.errors import ConfigError
 
 __all__ = [
     "HostNetwork",
-    "dependencies",
     "ProcessGroup",
+    "dependencies",
     "dependency_order",
     "network_plan",
     "process_groups",
