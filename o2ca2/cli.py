@@ -14,6 +14,7 @@ COMMAND_MODULES: tuple[str, ...] = (
     "o2ca2.main_job",
     "o2ca2.compiler.commands",
     "o2ca2.deploy.commands",
+    "o2ca2.client.commands",
 )
 
 

@@ -86,6 +86,7 @@ class ZenohHarness(_Harness):
         super().__init__()
         self.port = free_port()
         self.endpoint = f"tcp/127.0.0.1:{self.port}"
+        overrides.setdefault("start_epoch", time.time())  # one clock for every process
         self.config = SystemConfig.loopback(self.port, **overrides)
         router_cfg = self.config.model_copy(
             update={"zenoh": ZenohConfig(mode="router", listen=(self.endpoint,))}
