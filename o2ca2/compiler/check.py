@@ -107,7 +107,8 @@ class _Checker:
             ):
                 raise self.diag.error(decl.pos, f"@range of '{decl.name}' needs numbers")
         if low is not None and high is not None and low > high:
-            raise self.diag.error(decl.pos, f"@range of '{decl.name}': min {low} > max {high}")
+            where = decl.annotation("range") or decl
+            raise self.diag.error(where.pos, f"@range of '{decl.name}': min {low} > max {high}")
 
     def _labels(self, union: m.Union_) -> None:
         seen: dict[object, m.Case] = {}
