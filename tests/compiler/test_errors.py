@@ -63,7 +63,7 @@ def test_type_of_a_file_that_is_not_included(tmp_path: Path) -> None:
     (tmp_path / "user.idl").write_text("struct User { Hidden h; };\n")
     compiler = Compiler([tmp_path])
     compiler.parse(tmp_path / "hidden.idl")
-    with pytest.raises(IdlError, match="user.idl:1:15: unknown type 'Hidden' .*not included"):
+    with pytest.raises(IdlError, match=r"user.idl:1:15: unknown type 'Hidden' .*not included"):
         compiler.parse(tmp_path / "user.idl")
 
 
