@@ -1,0 +1,169 @@
+"""``o2ca2 launch`` on one machine: three simulated hosts, readiness, clean stop, no leftovers."""
+
+from __future__ import annotations
+
+import os
+import re
+import select
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import pytest
+
+pytestmark = pytest.mark.zenoh
+
+DEMO = """
+system: {{name: demo, lease_s: 2, startup_timeout_s: {timeout}, stop_timeout_s: 5}}
+hosts:
+  onboard:
+    local_port: {0}
+    objects:
+      - {{name: counter_a, class: "o2ca2.testing.demo:Counter", parameters: {{limit: 100}}}}
+      - {{name: counter_b, class: "{klass}", depends_on: [counter_a]}}
+  vision:
+    local_port: {1}
+    objects:
+      - {{name: counter_c, class: "o2ca2.testing.demo:Counter", depends_on: [counter_a]}}
+  supervision:
+    local_port: {2}
+"""
+
+
+def _write(
+    tmp_path: Path, ports: list[int], klass: str = "o2ca2.testing.demo:Counter", timeout: float = 30
+) -> Path:
+    path = tmp_path / "demo.yaml"
+    path.write_text(DEMO.format(*ports, klass=klass, timeout=timeout))
+    return path
+
+
+def _launch(path: Path, tmp_path: Path, *extra: str) -> subprocess.Popen[bytes]:
+    return subprocess.Popen(
+        [
+            sys.executable,
+            "-m",
+            "o2ca2.cli",
+            "launch",
+            str(path),
+            "--log-dir",
+            str(tmp_path / "logs"),
+            *extra,
+        ],
+        stdout=subprocess.PIPE,
+        stderr=subprocess.STDOUT,
+    )
+
+
+def _read_until(process: subprocess.Popen[bytes], pattern: str, timeout: float) -> str:
+    assert process.stdout is not None
+    text = ""
+    deadline = time.monotonic() + timeout
+    while time.monotonic() < deadline:
+        ready, _, _ = select.select([process.stdout], [], [], 0.1)
+        if ready:
+            line = process.stdout.readline().decode()
+            if not line:
+                break
+            text += line
+            if re.search(pattern, line):
+                return text
+    raise AssertionError(f"no {pattern!r} within {timeout} s:\n{text}")
+
+
+def _pids(text: str) -> list[int]:
+    return [int(p) for p in re.findall(r"started, pid (\d+)", text)]
+
+
+def _gone(pids: list[int], timeout: float = 5.0) -> bool:
+    deadline = time.monotonic() + timeout
+    while time.monotonic() < deadline:
+        alive = []
+        for pid in pids:
+            try:
+                os.kill(pid, 0)
+                alive.append(pid)
+            except ProcessLookupError:
+                pass
+        if not alive:
+            return True
+        time.sleep(0.05)
+    return False
+
+
+def _finish(process: subprocess.Popen[bytes]) -> str:
+    out, _ = process.communicate(timeout=30)
+    return out.decode()
+
+
+@pytest.fixture
+def launched(processes):  # type: ignore[no-untyped-def]
+    return processes
+
+
+@pytest.mark.timeout(90)
+def test_launch_three_hosts_then_sigterm_stops_all_in_reverse(
+    tmp_path: Path, free_ports, launched
+) -> None:
+    process = _launch(_write(tmp_path, free_ports(3)), tmp_path)
+    launched.append(process)
+    text = _read_until(process, r"3 object process\(es\) up", timeout=60)
+    pids = _pids(text)
+    assert len(pids) == 3 + 1 + 3  # routers, name server, object processes
+    assert text.index("onboard/counter_a | --- up") < text.index("onboard/counter_b | --- started")
+    process.send_signal(signal.SIGTERM)
+    rest = _finish(process)
+    assert process.returncode == 0, rest
+    assert "stopped cleanly" in rest
+    stops = [m.group(1) for m in re.finditer(r"(\S+) \| --- stopped \(exit 0\)", rest)]
+    assert stops[:2] == ["vision/counter_c", "onboard/counter_b"]
+    assert stops[-3:] == ["supervision/router", "vision/router", "onboard/router"]
+    assert _gone(pids)
+    log = (tmp_path / "logs" / "vision" / "counter_c.log").read_text()
+    assert "o2ca2-host ready: counter_c" in log
+
+
+@pytest.mark.timeout(90)
+def test_object_that_does_not_come_up_is_named_with_its_log(
+    tmp_path: Path, free_ports, launched
+) -> None:
+    path = _write(tmp_path, free_ports(3), klass="o2ca2.testing.demo:NoSuchClass")
+    process = _launch(path, tmp_path, "--no-check")
+    launched.append(process)
+    text = _finish(process)
+    assert process.returncode == 1
+    assert re.search(r"error: onboard/counter_b \(counter_b\): (its process ended|not up)", text)
+    assert "NoSuchClass" in text.split("error:")[1]  # its last log lines are quoted
+    assert "stopped with errors" in text
+    assert _gone(_pids(text))
+
+
+@pytest.mark.timeout(60)
+def test_parameters_are_checked_before_anything_starts(tmp_path: Path, free_ports) -> None:
+    path = _write(tmp_path, free_ports(3))
+    path.write_text(path.read_text().replace("{limit: 100}", "{limit: many, colour: red}"))
+    result = subprocess.run(
+        [sys.executable, "-m", "o2ca2.cli", "launch", str(path)],
+        capture_output=True,
+        text=True,
+        timeout=50,
+    )
+    assert result.returncode == 2
+    assert "demo.yaml: hosts.onboard.objects[0].parameters.limit:" in result.stderr
+    assert (
+        "demo.yaml: hosts.onboard.objects[0].parameters.colour: unknown parameter" in result.stderr
+    )
+
+
+@pytest.mark.timeout(90)
+def test_killed_launcher_leaves_no_process_behind(tmp_path: Path, free_ports, launched) -> None:
+    process = _launch(_write(tmp_path, free_ports(3)), tmp_path, "--only", "counter_a")
+    launched.append(process)
+    text = _read_until(process, r"1 object process\(es\) up", timeout=60)
+    pids = _pids(text)
+    assert len(pids) == 3 + 1 + 1
+    process.kill()
+    process.wait()
+    assert _gone(pids)
