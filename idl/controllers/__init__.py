@@ -1,1 +1,1 @@
-"""IDL interfaces and the modules generated from them."""
+"""Generated modules and IDL of the controller interfaces."""

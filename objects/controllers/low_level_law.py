@@ -130,6 +130,13 @@ class LowLevelLaw:
         """New velocity set-points [m/s, m/s, rad/s] received at ``now_s`` [s]."""
         self.watchdog.set((surge_mps, heave_mps, yaw_radps), now_s)
 
+    def set_period(self, dt_s: float) -> None:
+        """Use a new sample time [s] in every PID (the period the object is really served at)."""
+        if dt_s != self.dt_s:
+            for pid in self.pids.values():
+                pid.dt = dt_s
+            self.dt_s = dt_s
+
     def set_gains(self, dof: str, gains: PidGains) -> None:
         if dof not in self.pids:
             raise ValueError(

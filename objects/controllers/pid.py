@@ -100,6 +100,13 @@ class Pid:
     def dt(self) -> float:
         return self._dt
 
+    @dt.setter
+    def dt(self, dt: float) -> None:
+        """Change the sample time [s] (e.g. when the object is served with another period)."""
+        if not (dt > 0.0 and math.isfinite(dt)):
+            raise ValueError(f"Pid.dt: must be a positive sample time [s], got {dt}")
+        self._dt = dt
+
     @property
     def state(self) -> PidState:
         return self._state

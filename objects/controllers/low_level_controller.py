@@ -1,0 +1,275 @@
+"""The low-level controller object of URIS (thesis §6.4.2): periodic thread at 0.1 s.
+
+Each step reads the water-leak sensors and the localization's body velocity, runs the control law
+of :mod:`objects.controllers.low_level_law` (four velocity PIDs, superposition, allocation,
+safety) and sends the four thruster speeds. Set-points come from the high-level controller through
+:meth:`LowLevelController.set_setpoint`; the pitch set-point is always 0.
+
+Safety, as reported in ``state.stop_reason`` (and by a ``control_stopped`` / ``control_resumed``
+notification whenever it changes):
+
+* ``STOP_WATER_LEAK``: any wet sensor stops the thrusters; latched until ``enable_control``;
+* ``STOP_LOCALIZATION_INVALID``: localization reports an invalid estimate, or one older than
+  ``localization_max_age_s``; ``STOP_LOCALIZATION_UNREACHABLE``: it does not answer;
+* ``STOP_DISABLED``: after ``disable_control`` the thrusters are set to 0 once and left alone
+  (the supervision console may then drive them directly);
+* expired set-points (older than ``setpoint_max_age_s``) are not a stop: they count as zero, so
+  the PIDs brake the vehicle to rest.
+
+Peers (names are constructor parameters): ``localization`` (any object whose ``odometry()`` returns
+a ``common::Odometry``-shaped value: ``valid``, ``stamp.time_s`` and body ``velocity`` u, v, w,
+p, q, r), ``water_leakage`` and ``thruster_x1`` … ``thruster_z2``.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Mapping
+from typing import Any
+
+import o2ca2
+from idl.actuators.thruster import DriverUnavailable, OutOfRange, ThrusterStub
+from idl.common.types import Velocity, VelocitySetpoint
+from idl.controllers.low_level_controller import (
+    ControlDof,
+    InvalidGains,
+    InvalidSetpoint,
+    LowLevelControllerSkeleton,
+    LowLevelState,
+    PidSettings,
+    PidVariables,
+    StopReason,
+)
+from idl.sensors.water_leakage import LeakSensorsUnavailable, WaterLeakageStub
+from objects.controllers.allocation import THRUSTERS
+from objects.controllers.link import Link, LinkDown
+from objects.controllers.low_level_law import BodyVelocity, LowLevelLaw, LowLevelStep
+from objects.controllers.low_level_law import StopReason as LawStop
+from objects.controllers.pid import PidGains, PidState
+
+__all__ = ["LOCALIZATION_STUB", "LowLevelController"]
+
+LOCALIZATION_STUB = "idl.sensors.localization:LocalizationStub"
+"""Where the vision engineer's generated localization stub lives (resolved on first use)."""
+
+_DOFS = {
+    ControlDof.DOF_SURGE: "surge",
+    ControlDof.DOF_HEAVE: "heave",
+    ControlDof.DOF_PITCH: "pitch",
+    ControlDof.DOF_YAW: "yaw",
+}
+_STOPS = {
+    LawStop.NONE: StopReason.STOP_NONE,
+    LawStop.DISABLED: StopReason.STOP_DISABLED,
+    LawStop.WATER_LEAK: StopReason.STOP_WATER_LEAK,
+    LawStop.LOCALIZATION_INVALID: StopReason.STOP_LOCALIZATION_INVALID,
+    LawStop.LOCALIZATION_UNREACHABLE: StopReason.STOP_LOCALIZATION_UNREACHABLE,
+}
+
+
+class LowLevelController(LowLevelControllerSkeleton):
+    """Velocity control of surge, heave, pitch and yaw on the four URIS thrusters."""
+
+    def __init__(
+        self,
+        localization: str | Any = "localization",
+        water_leakage: str | Any = "water_leakage",
+        thrusters: Mapping[str, str | Any] | None = None,
+        *,
+        gains: Mapping[str, Mapping[str, float]] | None = None,
+        setpoint_max_age_s: float = 1.0,
+        localization_max_age_s: float = 0.5,
+        max_surge_mps: float = 1.0,
+        max_heave_mps: float = 1.0,
+        max_yaw_radps: float = 2.0,
+        localization_stub: str = LOCALIZATION_STUB,
+    ) -> None:
+        custom = {dof: PidGains(**values) for dof, values in (gains or {}).items()}
+        self._law = LowLevelLaw(setpoint_max_age_s=setpoint_max_age_s)  # dt set by each tick
+        for dof, value in custom.items():
+            self._law.set_gains(dof, value)
+        self._localization: Link[Any] = Link(localization, localization_stub, owner=self)
+        self._leak: Link[Any] = Link(water_leakage, WaterLeakageStub, owner=self)
+        names = dict(thrusters or {name: f"thruster_{name}" for name in THRUSTERS})
+        if set(names) != set(THRUSTERS):
+            raise ValueError(f"LowLevelController.thrusters: need keys {THRUSTERS}, got {names}")
+        self._thrusters: dict[str, Link[Any]] = {
+            name: Link(names[name], ThrusterStub, owner=self) for name in THRUSTERS
+        }
+        self._localization_max_age_s = localization_max_age_s
+        self._limits = {"surge": max_surge_mps, "heave": max_heave_mps, "yaw": max_yaw_radps}
+        self._enabled = True
+        self._zero_pending = False
+        self._last_reason = StopReason.STOP_NONE
+        self._state = LowLevelState(control_enabled=True)
+
+    # ------------------------------------------------------------------ lifecycle
+
+    def on_start(self) -> None:
+        self._send({name: 0.0 for name in THRUSTERS})
+
+    def on_stop(self) -> None:
+        self._send({name: 0.0 for name in THRUSTERS})
+
+    # ------------------------------------------------------------------ periodic thread
+
+    def step(self, tick: o2ca2.Tick) -> None:
+        self._law.set_period(tick.period_s)
+        now = self.clock.now()
+        details: list[str] = []
+        if not self._enabled:
+            result = self._law.stopped(LawStop.DISABLED, now)
+            if self._zero_pending:
+                details += self._send(result.rpm)
+                self._zero_pending = False
+            self._finish(result, None, details)
+            return
+        leak = self._read_leak(details)
+        velocity = self._read_velocity(now, details)
+        result = self._law.step(now, velocity, leak)
+        details += self._send(result.rpm)
+        self._finish(result, velocity, details)
+
+    # ------------------------------------------------------------------ requests thread
+
+    def set_setpoint(self, surge: float, heave: float, yaw: float) -> None:
+        for name, value in (("surge", surge), ("heave", heave), ("yaw", yaw)):
+            limit = self._limits[name]
+            if not math.isfinite(value) or abs(value) > limit:
+                raise InvalidSetpoint(field=name, value=value, limit=limit)
+        self._law.set_setpoints(surge, heave, yaw, self.clock.now())
+
+    def get_gains(self, dof: ControlDof) -> PidSettings:
+        g = self._law.pids[_DOFS[ControlDof(dof)]].gains
+        return PidSettings(kp=g.kp, ki=g.ki, kd=g.kd, kff=g.kff, u_max=g.u_max, i_max=g.i_max)
+
+    def set_gains(self, dof: ControlDof, gains: PidSettings) -> None:
+        try:
+            new = PidGains(
+                kp=gains.kp,
+                ki=gains.ki,
+                kd=gains.kd,
+                kff=gains.kff,
+                u_max=gains.u_max,
+                i_max=gains.i_max,
+            )
+        except ValueError as exc:
+            raise InvalidGains(reason=str(exc)) from None
+        name = _DOFS[ControlDof(dof)]
+        self._law.set_gains(name, new)
+        self.log.info("%s gains set to %s", name, new)
+
+    def set_setpoint_max_age(self, age_s: float) -> None:
+        try:
+            self._law.watchdog.max_age_s = age_s
+        except ValueError as exc:
+            raise InvalidGains(reason=str(exc)) from None
+
+    def enable_control(self) -> None:
+        if not self._enabled:
+            self._law.reset()
+        elif self._law.leak_latched:
+            self._law.reset()  # re-latched at the next step if a sensor is still wet
+        self._enabled = True
+
+    def disable_control(self) -> None:
+        if self._enabled:
+            self._zero_pending = True
+        self._enabled = False
+
+    def state(self) -> LowLevelState:
+        return self._state
+
+    # ------------------------------------------------------------------ internals
+
+    def _read_leak(self, details: list[str]) -> bool:
+        try:
+            return bool(self._leak.call("state").leak)
+        except (LinkDown, LeakSensorsUnavailable) as exc:
+            details.append(f"water leakage unreadable: {exc}")
+            return False
+
+    def _read_velocity(self, now: float, details: list[str]) -> BodyVelocity | None:
+        try:
+            odometry = self._localization.call("odometry")
+        except LinkDown as exc:
+            details.append(str(exc))
+            return None
+        except o2ca2.IdlException as exc:
+            details.append(f"localization: {type(exc).__name__}: {exc}")
+            return None
+        nu = odometry.velocity
+        age = now - float(odometry.stamp.time_s)
+        valid = bool(odometry.valid) and age <= self._localization_max_age_s
+        if not odometry.valid:
+            details.append("localization reports an invalid estimate")
+        elif not valid:
+            details.append(f"localization estimate is {age:.2f} s old")
+        return BodyVelocity(float(nu.u), float(nu.w), float(nu.q), float(nu.r), valid=valid)
+
+    def _send(self, rpm: Mapping[str, float]) -> list[str]:
+        problems: list[str] = []
+        for name, link in self._thrusters.items():
+            try:
+                link.call("set_velocity", rpm[name])
+            except (LinkDown, DriverUnavailable, OutOfRange) as exc:
+                problems.append(f"thruster {name}: {exc}")
+        return problems
+
+    def _finish(
+        self, result: LowLevelStep, velocity: BodyVelocity | None, details: list[str]
+    ) -> None:
+        reason = _STOPS[result.stop_reason]
+        if reason != self._last_reason:
+            if reason == StopReason.STOP_NONE:
+                self.notify("control_resumed", f"{self.object_name}: thrusters driven again")
+            else:
+                self.notify(
+                    "control_stopped",
+                    f"{self.object_name}: thrusters stopped ({result.stop_reason.value})"
+                    + (f": {details[0]}" if details else ""),
+                    reason=result.stop_reason.value,
+                )
+            self._last_reason = reason
+        sp = result.setpoints
+        feedback = (
+            Velocity(
+                u=velocity.surge_mps,
+                w=velocity.heave_mps,
+                q=velocity.pitch_radps,
+                r=velocity.yaw_radps,
+            )
+            if velocity is not None and velocity.usable()
+            else Velocity()
+        )
+        self._state = LowLevelState(
+            control_enabled=self._enabled,
+            stop_reason=reason,
+            detail="; ".join(details),
+            setpoint=VelocitySetpoint(surge=sp["surge"], heave=sp["heave"], yaw=sp["yaw"]),
+            setpoint_expired=result.setpoints_expired,
+            setpoint_age_s=result.setpoint_age_s,
+            feedback=feedback,
+            surge=_variables(result.pids["surge"]),
+            heave=_variables(result.pids["heave"]),
+            pitch=_variables(result.pids["pitch"]),
+            yaw=_variables(result.pids["yaw"]),
+            rpm_x1=result.rpm["x1"],
+            rpm_x2=result.rpm["x2"],
+            rpm_z1=result.rpm["z1"],
+            rpm_z2=result.rpm["z2"],
+            stamp_s=result.time_s,
+        )
+
+
+def _variables(state: PidState) -> PidVariables:
+    return PidVariables(
+        setpoint=state.setpoint,
+        measurement=state.measurement,
+        error=state.error,
+        p_term=state.p_term,
+        integral=state.integral,
+        d_term=state.d_term,
+        output=state.output,
+        saturated=state.saturated,
+    )
