@@ -187,3 +187,23 @@ def fixed_policy_steps(kind, starts):
                 break
         out[e] = t
     return out
+
+
+@njit(cache=True)
+def sonql_maps(params, sizes, woff, aoff, ps, vs):
+    """Greedy action index and V(s) = max_a Q(s, a) of the network on a (p, v) grid."""
+    acts = np.empty((3, 1))
+    for k in range(3):
+        acts[k, 0] = ACTS[k]
+    s = np.empty(2)
+    x = np.empty(sizes[0])
+    y = np.empty(aoff[-1])
+    act = np.empty((ps.shape[0], vs.shape[0]), dtype=np.int64)
+    val = np.empty((ps.shape[0], vs.shape[0]))
+    for i in range(ps.shape[0]):
+        for j in range(vs.shape[0]):
+            _norm(ps[i], vs[j], s)
+            k, q = best_action(params, sizes, woff, aoff, s, acts, x, y)
+            act[i, j] = k
+            val[i, j] = q
+    return act, val

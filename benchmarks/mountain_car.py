@@ -1,0 +1,363 @@
+"""Mountain-car benchmark of thesis §7.2: baselines, optimal floor, Q-learning, SONQL, ablation.
+
+Every method is evaluated the same way as the thesis (500 greedy episodes from random starts, mean
+steps to goal, capped at 200) and on the same 500 start states (seed 2003), so differences of a
+step are real. Results go to a JSON file; ``--plots`` draws the PNG figures from it.
+
+    python benchmarks/mountain_car.py --quick                 # smoke test, ~30 s
+    nice -n 10 python benchmarks/mountain_car.py --only sonql --trials 20 --out docs/results
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+import time
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from objects.controllers.sonql.envs import mountain_car_jit as J
+from objects.controllers.sonql.envs import mountain_car_optimal as O
+from objects.controllers.sonql.envs.mountain_car import P_MAX, P_MIN, V_MAX, V_MIN, random_starts
+from objects.controllers.sonql.network import Layout, init_params
+
+EVAL_SEED = 2003
+VALID_SEED = 4242
+SECTIONS = ("baselines", "optimal", "qlearning", "sonql", "ablation", "timing")
+
+
+def summary(x: np.ndarray) -> dict[str, float]:
+    """Mean, standard deviation, min and max of a 1-D array (JSON-ready)."""
+    x = np.asarray(x, dtype=float)
+    return {
+        "mean": float(x.mean()),
+        "sd": float(x.std(ddof=1)) if x.size > 1 else 0.0,
+        "min": float(x.min()),
+        "max": float(x.max()),
+        "n": int(x.size),
+    }
+
+
+def log(msg: str) -> None:
+    print(msg, file=sys.stderr, flush=True)
+
+
+# -- baselines and floor ---------------------------------------------------------------------
+def run_baselines(starts: np.ndarray) -> dict[str, Any]:
+    """Always forward, a = sign(v), uniform random (and two readings of 'random policy')."""
+    J.seed(EVAL_SEED)
+    rand = J.fixed_policy_steps(2, starts)
+    tables = []
+    for k in range(20):  # a random Q table's greedy policy: a fixed random action per cell
+        rng = np.random.default_rng(k)
+        q = rng.random((180 * 150, 3))
+        tables.append(
+            J.tabular_greedy_steps(q, LOW, HIGH, BINS, starts).mean()
+        )  # fmt: skip
+    return {
+        "forward": summary(J.fixed_policy_steps(0, starts)),
+        "sign_v": summary(J.fixed_policy_steps(1, starts)),
+        "random_uniform": summary(rand),
+        "random_uniform_capped_fraction": float((rand >= 200).mean()),
+        "random_uniform_successful_only": float(rand[rand < 200].mean()),
+        "random_fixed_table": summary(np.array(tables)),
+    }
+
+
+def run_optimal(starts: np.ndarray, grid: int, n_extra: int) -> dict[str, Any]:
+    """Minimum-time value iteration floor on the evaluation starts and ``n_extra`` more."""
+    t0 = time.time()
+    tg, sweeps = O.value_iteration(grid, 1e-7, 5000)
+    steps = O.greedy_steps(tg, starts)
+    extra = O.greedy_steps(tg, random_starts(n_extra, np.random.default_rng(7)))
+    np.save(OUT / "mountain-car-optimal-T.npy", tg.astype(np.float32))
+    return {
+        "grid": grid,
+        "sweeps": int(sweeps),
+        "eval_starts": summary(steps),
+        "per_episode_sd": float(steps.std()),
+        "extra_starts": summary(extra),
+        "extra_per_episode_sd": float(extra.std()),
+        "seconds": time.time() - t0,
+    }
+
+
+# -- tabular Q-learning ------------------------------------------------------------------------
+LOW = np.array([P_MIN, V_MIN])
+HIGH = np.array([P_MAX, V_MAX])
+BINS = np.array([180, 150], dtype=np.int64)
+
+
+def run_qlearning(starts: np.ndarray, trials: int, iters: int) -> dict[str, Any]:
+    """Thesis §7.2.2: 180 × 150 grid, α 0.5, γ 0.95, ε 0.3, random table, log-spaced checks."""
+    checks = np.unique(np.round(np.logspace(3, np.log10(iters), 25)).astype(np.int64))
+    curves = np.zeros((trials, checks.size))
+    snaps: dict[str, list[list[float]]] = {}
+    t0 = time.time()
+    for trial in range(trials):
+        rng = np.random.default_rng(10_000 + trial)
+        q = rng.random((int(BINS.prod()), 3))
+        J.seed(10_000 + trial)
+        env = np.array([*random_starts(1, rng)[0], 0.0])
+        done = 0
+        for c, it in enumerate(checks):
+            J.tabular_run(q, LOW, HIGH, BINS, env, int(it - done), 0.5, 0.95, 0.3)
+            done = int(it)
+            curves[trial, c] = J.tabular_greedy_steps(q, LOW, HIGH, BINS, starts).mean()
+            if trial == 0 and c in (4, 12, 18, checks.size - 1):
+                snaps[str(int(it))] = q.tolist()
+        log(f"qlearning trial {trial}: {curves[trial, -1]:.2f} ({time.time() - t0:.0f} s)")
+    np.savez_compressed(
+        OUT / "mountain-car-qlearning-snaps.npz", **{k: np.array(v) for k, v in snaps.items()}
+    )
+    return {
+        "iterations": checks.tolist(),
+        "curves": curves.tolist(),
+        "final": summary(curves[:, -1]),
+        "seconds_per_trial": (time.time() - t0) / trials,
+    }
+
+
+# -- SONQL ---------------------------------------------------------------------------------------
+ORDERS = {"insertion": J.ORDER_INSERTION, "newest_first": J.ORDER_NEWEST_FIRST,
+          "shuffled": J.ORDER_SHUFFLED}  # fmt: skip
+
+
+def sonql_trial(
+    seed: int,
+    starts: np.ndarray,
+    valid: np.ndarray,
+    iters: int,
+    density: float,
+    max_samples: int = 0,
+    order: str = "insertion",
+    alpha: float = 1e-4,
+    alpha_end: float | None = None,
+    decay_from: float = 0.5,
+    eval_every: int = 1000,
+    init: str = "lecun",
+    chunk: int = 100,
+    snaps_at: tuple[int, ...] = (),
+) -> dict[str, Any]:
+    """One SONQL trial on mountain car with the thesis network (2 × 15) and γ 0.95, ε 0.3.
+
+    ``alpha_end``: if given, α stays at ``alpha`` until ``decay_from``·iters, then decays
+    linearly to ``alpha_end`` at the end (beyond the thesis). Checkpoints every ``eval_every``
+    iterations record the test score (500 starts) and a validation score (200 other starts)
+    used only to pick a network.
+    """
+    lay = Layout(3, (15, 15))
+    rng = np.random.default_rng(seed)
+    params = init_params(lay, init, rng)
+    cap = 16384
+    S, A, R = np.zeros((cap, 2)), np.zeros((cap, 1)), np.zeros(cap)
+    S2, T = np.zeros((cap, 2)), np.zeros(cap, dtype=np.bool_)
+    J.seed(seed)
+    env = np.array([*random_starts(1, rng)[0], 0.0])
+    n = updates = done = 0
+    rows: list[tuple[int, int, int, float, float]] = []
+    snaps: dict[str, list[float]] = {}
+    best_valid, best_test = np.inf, np.nan
+    t0 = time.time()
+    while done < iters:
+        k = min(chunk, iters - done)
+        a = alpha
+        if alpha_end is not None and done >= decay_from * iters:
+            a += (alpha_end - alpha) * (done - decay_from * iters) / ((1 - decay_from) * iters)
+        n, u = J.sonql_run(params, lay.sizes, lay.woff, lay.aoff, S, A, R, S2, T, n, env, k,
+                           a, 0.95, 0.3, density, max_samples, ORDERS[order])  # fmt: skip
+        updates += u
+        done += k
+        if done % eval_every == 0 or done == iters:
+            test = J.sonql_greedy_steps(params, lay.sizes, lay.woff, lay.aoff, starts).mean()
+            val = J.sonql_greedy_steps(params, lay.sizes, lay.woff, lay.aoff, valid).mean()
+            rows.append((done, updates, n, float(test), float(val)))
+            if val <= best_valid:
+                best_valid, best_test = val, test
+        if done in snaps_at:
+            snaps[str(done)] = params.tolist()
+    return {
+        "rows": rows,
+        "final": rows[-1][3],
+        "selected": float(best_test),
+        "db_final": int(n),
+        "updates": int(updates),
+        "seconds": time.time() - t0,
+        "params": params.tolist(),
+        "snaps": snaps,
+    }
+
+
+def run_sonql_config(
+    name: str, starts: np.ndarray, valid: np.ndarray, trials: int, seed0: int, **kw: Any
+) -> dict[str, Any]:
+    """Several trials of one SONQL configuration; keeps trial 0's network snapshots."""
+    out: list[dict[str, Any]] = []
+    for trial in range(trials):
+        res = sonql_trial(seed0 + trial, starts, valid, **kw)
+        if trial > 0:
+            res.pop("snaps")
+            res.pop("params")
+        out.append(res)
+        log(f"{name} trial {trial}: final {res['final']:.2f} selected {res['selected']:.2f} "
+            f"db {res['db_final']} updates {res['updates']} ({res['seconds']:.0f} s)")  # fmt: skip
+    finals = np.array([r["final"] for r in out])
+    return {
+        "config": {k: v for k, v in kw.items() if k != "snaps_at"},
+        "final": summary(finals),
+        "selected": summary(np.array([r["selected"] for r in out])),
+        "db_final": summary(np.array([r["db_final"] for r in out])),
+        "updates": summary(np.array([r["updates"] for r in out])),
+        "seconds_per_trial": float(np.mean([r["seconds"] for r in out])),
+        "trials": out,
+    }
+
+
+# -- timing ------------------------------------------------------------------------------------
+def _filled_database(density: float, iters: int) -> Any:
+    """A database filled by random-action driving (for timing at a realistic size)."""
+    from objects.controllers.sonql import LearningSample, SampleDatabase
+    from objects.controllers.sonql.envs.mountain_car import step
+
+    rng = np.random.default_rng(1)
+    db = SampleDatabase(2, 1, density)
+    p, v = random_starts(1, rng)[0]
+    t = 0
+    for _ in range(iters):
+        a = float(rng.integers(3) - 1)
+        p2, v2, goal = step(p, v, a)
+        db.add(LearningSample(np.array([(p + 0.35) / 0.85, v / 0.07]), np.array([a]),
+                              1.0 if goal else -1.0,
+                              np.array([(p2 + 0.35) / 0.85, v2 / 0.07]), goal))  # fmt: skip
+        p, v, t = p2, v2, t + 1
+        if goal or t >= 200:
+            (p, v), t = random_starts(1, rng)[0], 0
+    return db
+
+
+def run_timing(quick: bool) -> dict[str, Any]:
+    """Wall time per 1000 SONQL iterations (one full sweep each) of each implementation."""
+    import torch
+
+    from objects.controllers.sonql import SONQL, SONQLConfig
+    from objects.controllers.sonql.kernels import sweep
+    from objects.controllers.sonql.network import QNetwork
+    from objects.controllers.sonql.reference import torch_batched_step, torch_sweep
+
+    torch.set_num_threads(1)
+    db = _filled_database(0.09, 3000 if quick else 30_000)
+    n = len(db)
+    S, A, R, S2, T = db.S[:n], db.A[:n], db.R[:n], db.S2[:n], db.T[:n]
+    acts = np.array([[-1.0], [0.0], [1.0]])
+    lay = Layout(3, (15, 15))
+    params = init_params(lay, "lecun", np.random.default_rng(0))
+    out: dict[str, Any] = {"database_samples": n}
+
+    def per_1000(fn: Any, reps: int) -> float:
+        t0 = time.perf_counter()
+        for _ in range(reps):
+            fn()
+        return (time.perf_counter() - t0) / reps * 1000
+
+    order = np.arange(n, dtype=np.int64)
+    out["numba_sweep"] = per_1000(
+        lambda: sweep(params, lay.sizes, lay.woff, lay.aoff, S, A, R, S2, T, order, 0, n, acts,
+                      1e-4, 0.95), 20 if quick else 200)  # fmt: skip
+    agent = SONQL(SONQLConfig((-1.2, -0.07), (0.5, 0.07), (-1.0, 0.0, 1.0), seed=0))
+    agent.database = db
+    agent.assemble_sample((0.0, 0.0), -1.0)
+    out["library_api_step"] = per_1000(
+        lambda: agent.step((0.01, 0.001), -1.0), 20 if quick else 100
+    )
+    net = QNetwork(3, (15, 15))
+    net.load_flat(params)
+    m = min(n, 40)  # time the slow reference on a slice of the database, scaled to n samples
+    out["torch_autograd_per_sample"] = (
+        per_1000(lambda: torch_sweep(net, S[:m], A[:m], R[:m], S2[:m], T[:m], acts, 1e-4, 0.95), 1)
+        * n
+        / m
+    )
+    out["torch_batched_summed_step"] = per_1000(
+        lambda: torch_batched_step(net, S, A, R, S2, T, acts, 1e-4, 0.95), 20 if quick else 200
+    )
+    log(f"timing (s per 1000 iterations, {n} samples): {out}")
+    return out
+
+
+def main(argv: list[str] | None = None) -> int:
+    global OUT
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("--quick", action="store_true", help="few trials, few iterations (smoke test)")
+    ap.add_argument("--trials", type=int, default=None, help="trials per learning configuration")
+    ap.add_argument("--only", default=",".join(SECTIONS), help=f"comma list of {SECTIONS}")
+    ap.add_argument("--configs", default="literal,sized,improved", help="SONQL configurations")
+    ap.add_argument("--out", type=Path, default=Path("docs/results"), help="output directory")
+    ap.add_argument("--tag", default="", help="suffix of the JSON results file")
+    args = ap.parse_args(argv)
+    OUT = args.out
+    OUT.mkdir(parents=True, exist_ok=True)
+    quick = args.quick
+    trials = args.trials if args.trials is not None else (2 if quick else 10)
+    only = set(args.only.split(","))
+    starts = random_starts(500, np.random.default_rng(EVAL_SEED))
+    valid = random_starts(200, np.random.default_rng(VALID_SEED))
+    res: dict[str, Any] = {"quick": quick, "trials": trials, "argv": sys.argv[1:]}
+    t_all = time.time()
+    if "baselines" in only:
+        res["baselines"] = run_baselines(starts)
+        log(f"baselines: {json.dumps({k: v for k, v in res['baselines'].items()})}")
+    if "optimal" in only:
+        res["optimal"] = run_optimal(starts, 150 if quick else 1600, 2000 if quick else 200_000)
+        log(f"optimal: {res['optimal']['eval_starts']}")
+    if "qlearning" in only:
+        res["qlearning"] = run_qlearning(starts, trials, 20_000 if quick else 10_000_000)
+        log(f"qlearning: {res['qlearning']['final']}")
+    iters = 1000 if quick else 20_000
+    every = 500 if quick else 1000
+    snaps = (2000, 5000, 10000, 20000)
+    configs = {
+        "literal": dict(density=0.09),
+        "sized": dict(density=DENSITY_470),
+        "improved": dict(density=DENSITY_470, order="shuffled", alpha_end=0.0),
+        "sized_shuffled": dict(density=DENSITY_470, order="shuffled"),
+        "sized_anneal": dict(density=DENSITY_470, alpha_end=0.0),
+        "literal_anneal": dict(density=0.09, alpha_end=0.0),
+    }
+    if "sonql" in only:
+        res["sonql"] = {}
+        for i, name in enumerate(args.configs.split(",")):
+            res["sonql"][name] = run_sonql_config(
+                name, starts, valid, trials, 100 * (i + 1), iters=iters, eval_every=every,
+                snaps_at=snaps, **configs[name],
+            )  # fmt: skip
+    if "ablation" in only:
+        budget = 10_000 if quick else 8_000_000
+        res["ablation"] = {}
+        for size, density in ABLATION_DENSITIES.items():
+            d_iters = budget if size == 1 else int(budget / size)
+            ev = max(d_iters // (8 if quick else 20), 1)
+            ev = max(100, ev // 100 * 100)
+            d_iters = max(ev, d_iters // ev * ev)
+            res["ablation"][str(size)] = run_sonql_config(
+                f"D={size}", starts, valid, trials, 5000 + size, iters=d_iters, eval_every=ev,
+                density=density, max_samples=1 if size == 1 else 0,
+                chunk=100 if size > 1 else ev,
+            )  # fmt: skip
+    if "timing" in only:
+        res["timing"] = run_timing(quick)
+    res["seconds"] = time.time() - t_all
+    path = OUT / f"mountain-car{args.tag}.json"
+    path.write_text(json.dumps(res))
+    log(f"wrote {path} ({res['seconds']:.0f} s)")
+    return 0
+
+
+OUT = Path("docs/results")
+DENSITY_470 = 0.075  # gives ≈ 470–510 samples (measured; the literal t = 0.09 gives ≈ 330)
+ABLATION_DENSITIES = {1: 0.0, 85: 0.17, 150: 0.13, 280: 0.095}
+
+if __name__ == "__main__":
+    raise SystemExit(main())

@@ -1,0 +1,78 @@
+"""Smoke test of the mountain-car benchmark in quick mode, and the torch reference modes."""
+
+from __future__ import annotations
+
+import importlib.util
+import json
+import sys
+from pathlib import Path
+
+import numpy as np
+import torch
+
+from objects.controllers.sonql.kernels import sweep
+from objects.controllers.sonql.network import Layout, QNetwork, init_params
+from objects.controllers.sonql.reference import torch_batched_step, torch_sweep
+
+ROOT = Path(__file__).resolve().parents[4]
+
+
+def load_benchmark():  # type: ignore[no-untyped-def]
+    spec = importlib.util.spec_from_file_location("mc_bench", ROOT / "benchmarks/mountain_car.py")
+    assert spec is not None and spec.loader is not None
+    mod = importlib.util.module_from_spec(spec)
+    sys.modules["mc_bench"] = mod
+    spec.loader.exec_module(mod)
+    return mod
+
+
+def test_quick_benchmark_runs(tmp_path: Path) -> None:
+    bench = load_benchmark()
+    argv = ["--quick", "--trials", "1", "--only", "baselines,sonql,ablation",
+            "--configs", "improved", "--out", str(tmp_path)]  # fmt: skip
+    assert bench.main(argv) == 0
+    res = json.loads((tmp_path / "mountain-car.json").read_text())
+    b = res["baselines"]
+    assert b["sign_v"]["mean"] < b["forward"]["mean"] < b["random_uniform"]["mean"]
+    trial = res["sonql"]["improved"]["trials"][0]
+    assert trial["db_final"] > 10 and trial["updates"] > 1000
+    assert set(res["ablation"]) == {"1", "85", "150", "280"}
+
+
+def _samples(n: int, rng: np.random.Generator):  # type: ignore[no-untyped-def]
+    S = rng.uniform(-1, 1, (n, 2))
+    A = rng.choice([-1.0, 0.0, 1.0], (n, 1))
+    R = rng.choice([-1.0, 1.0], n)
+    S2 = rng.uniform(-1, 1, (n, 2))
+    T = rng.random(n) < 0.2
+    return S, A, R, S2, T
+
+
+def test_torch_reference_sweep_matches_kernel() -> None:
+    rng = np.random.default_rng(11)
+    lay = Layout(3, (6, 5))
+    params = init_params(lay, "bounded", rng)
+    net = QNetwork(3, (6, 5))
+    net.load_flat(params)
+    S, A, R, S2, T = _samples(30, rng)
+    acts = np.array([[-1.0], [0.0], [1.0]])
+    sweep(params, lay.sizes, lay.woff, lay.aoff, S, A, R, S2, T, np.arange(30), 0, 30, acts,
+          0.05, 0.9)  # fmt: skip
+    torch_sweep(net, S, A, R, S2, T, acts, 0.05, 0.9)
+    np.testing.assert_allclose(net.to_flat(), params, atol=1e-12, rtol=0)
+
+
+def test_batched_step_is_summed_gradient() -> None:
+    rng = np.random.default_rng(12)
+    net = QNetwork(3, (4,))
+    S, A, R, S2, T = _samples(10, rng)
+    acts = np.array([[-1.0], [1.0]])
+    before = net.to_flat()
+    loss = torch_batched_step(net, S, A, R, S2, T, acts, 0.0, 0.9)
+    assert np.array_equal(before, net.to_flat()) and loss > 0  # α = 0: no change
+    with torch.no_grad():
+        q = net(torch.tensor(np.concatenate([S, A], axis=1)))
+    torch_batched_step(net, S, A, R, S2, T, acts, 1e-3, 0.9)
+    with torch.no_grad():
+        q2 = net(torch.tensor(np.concatenate([S, A], axis=1)))
+    assert not torch.equal(q, q2)
