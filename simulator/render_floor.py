@@ -38,6 +38,8 @@ __all__ = ["DownwardRenderer", "floor_texture", "texture_from_tank"]
 _SUB = 16  # sub-pixel precision of cv2.circle (shift = 4)
 WALL_REFLECTANCE = 0.30
 """Reflectance painted outside the floor disc (seen only at the rim). [assumed]"""
+_CAUSTIC_WAVES = ((52.0, 14.0, 1.3), (-20.0, 61.0, 1.7), (-41.0, -47.0, 1.1))
+"""Wave vectors [rad/m] and angular speeds [rad/s] of the caustic line families. [assumed]"""
 SHADOW_RADIUS_M = 0.22
 """Radius of the sphere that casts the hard sun shadow (hull + thrusters) [m]. [assumed]"""
 
@@ -160,13 +162,14 @@ class DownwardRenderer:
         fy = (mapy + 0.5) * s - rad
         el, az = math.radians(p.sun_elevation_deg), math.radians(p.sun_azimuth_deg)
         sun = np.array([math.cos(el) * math.cos(az), math.cos(el) * math.sin(az), math.sin(el)])
-        # caustics: three travelling wave fronts; bright where they add up
-        waves = np.zeros_like(fx)
-        for k, (kx, ky, om) in enumerate(
-            ((31.0, 7.0, 1.3), (-12.0, 27.0, 1.7), (-19.0, -23.0, 1.1))
-        ):
-            waves += np.cos(kx * fx + ky * fy + om * time_s + k)
-        caustic = 0.4 + 1.8 * np.maximum(waves / 3.0, 0.0) ** 1.5
+        # caustics: a network of thin bright lines (three families of travelling, warped
+        # wave crests, ~8-14 cm apart) over a dimmer base
+        wx = fx + 0.025 * np.sin(23.0 * fy + 0.9 * time_s)
+        wy = fy + 0.025 * np.sin(19.0 * fx - 0.7 * time_s)
+        caustic = np.full_like(fx, 0.35)
+        for k, (kx, ky, om) in enumerate(_CAUSTIC_WAVES):
+            crest = 1.0 - np.cos(kx * wx + ky * wy + om * time_s + 2.1 * k)
+            caustic += 0.9 * np.exp(crest * -6.0)
         # hard shadow: floor points whose ray towards the sun passes through the hull
         wx, wy, wz = eta[0] - fx, eta[1] - fy, eta[2] - FLOOR_Z_M
         along = -(wx * sun[0] + wy * sun[1] + wz * sun[2])

@@ -39,8 +39,10 @@ SKY_RADIANCE = 1.25
 """Radiance of the surface inside Snell's window (relative to a white lit surface). [assumed]"""
 SNELL_COS = math.cos(math.asin(1.0 / 1.33))
 """cos of Snell's window half-angle (48.8°) for water n = 1.33."""
-AMBIENT, DIFFUSE = 0.35, 0.75
+AMBIENT, DIFFUSE = 0.6, 0.6
 """Daylight on the target: ambient part and Lambert part (light from straight above). [assumed]"""
+DAYLIGHT_FADE_PER_M = 0.25
+"""Fall of the daylight on the target with its depth [1/m]. [assumed]"""
 
 
 class ForwardRenderer:
@@ -157,7 +159,7 @@ class ForwardRenderer:
                 up,
                 AMBIENT,
                 DIFFUSE,
-                math.exp(-0.4 * float(target_t[2])),
+                math.exp(-DAYLIGHT_FADE_PER_M * float(target_t[2])),
                 self._refl,
                 self._atten,
                 self._veil,

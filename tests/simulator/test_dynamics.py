@@ -1,0 +1,138 @@
+"""URIS physics: terminal speed and rise time, stability, rest, walls, determinism."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from simulator import Simulator, SimulatorParams
+from simulator.thrusters import ThrusterBank
+
+
+def surge_reference(params: SimulatorParams, duration_s: float) -> tuple[float, float]:
+    """Terminal surge speed [m/s] and 63 % rise time [s] of the documented 1-DOF surge model."""
+    h, t = params.hull, params.thrusters
+    mass = h.mass_kg + h.added_mass_kg[0]
+    xu, xuu = h.linear_damping[0], h.quadratic_damping[0]
+    thrust = 2 * t.max_thrust_n
+    terminal = (-xu + math.sqrt(xu * xu + 4 * xuu * thrust)) / (2 * xuu)
+    dt, u, n, time = 1e-4, 0.0, 0.0, 0.0
+    rise = math.nan
+    while time < duration_s:
+        n += dt * (t.max_speed_rpm - n) / t.speed_time_constant_s
+        force = thrust * (n / t.max_speed_rpm) ** 2
+        u += dt * (force - xu * u - xuu * u * abs(u)) / mass
+        time += dt
+        if math.isnan(rise) and u >= 0.632 * terminal:
+            rise = time
+    return terminal, rise
+
+
+def test_terminal_surge_speed_and_rise_time_match_parameters() -> None:
+    sim = Simulator()
+    sim.set_pose((-2.0, 0.0, 0.6, 0.0, 0.0, 0.0))
+    sim.set_thruster("x1", 1500)
+    sim.set_thruster("x2", 1500)
+    speeds = []
+    for _ in range(600):
+        sim.step()
+        speeds.append(sim.ground_truth().nu[0])
+    terminal, rise = surge_reference(sim.params, 6.0)
+    assert terminal == pytest.approx(0.768, abs=0.005)  # documented: 20 N → 0.77 m/s
+    assert speeds[-1] == pytest.approx(terminal, rel=0.01)
+    measured_rise = 0.01 * (1 + next(i for i, u in enumerate(speeds) if u >= 0.632 * terminal))
+    assert measured_rise == pytest.approx(rise, abs=0.03)
+    assert sim.contacts.total == 0
+
+
+def test_thrust_is_10_n_at_1500_rpm_and_allocation_matches_layout() -> None:
+    bank = ThrusterBank(SimulatorParams().thrusters, np.random.default_rng(0))
+    bank.speed_rpm[:] = [1500, 1500, -1500, 750]
+    thrust = bank.thrusts_n()
+    assert thrust == pytest.approx([10.0, 10.0, -8.0, 2.5])
+    tau = bank.generalized_force()
+    d = SimulatorParams().thrusters.lever_arm_m
+    assert tau == pytest.approx([20.0, 0.0, -5.5, 0.0, d * (2.5 + 8.0), 0.0])
+
+
+@pytest.mark.parametrize("axis", [3, 4])
+def test_roll_and_pitch_disturbances_decay(axis: int) -> None:
+    sim = Simulator()
+    eta = [0.0, 0.0, 0.6, 0.0, 0.0, 0.0]
+    eta[axis] = math.radians(20)
+    sim.set_pose(eta)
+    peaks = []
+    for _ in range(5):
+        sim.run_for(1.0)
+        peaks.append(abs(sim.ground_truth().eta[axis]))
+    sim.run_for(5.0)
+    assert abs(sim.ground_truth().eta[axis]) < math.radians(0.5)
+    assert max(peaks[2:]) < math.radians(5)
+
+
+def test_zero_thrust_in_still_water_stays_near_rest() -> None:
+    sim = Simulator()
+    sim.run_for(10.0)
+    g = sim.ground_truth()
+    assert math.hypot(g.eta[0], g.eta[1]) < 1e-6
+    assert abs(g.eta[2] - 0.6) < 0.15  # trimmed slightly positive: rises ≈ 1 cm/s
+    assert np.abs(g.nu).max() < 0.02
+    assert sim.contacts.total == 0
+
+
+def test_full_yaw_and_pitch_commands() -> None:
+    sim = Simulator()
+    sim.set_thruster("x1", 1500)
+    sim.set_thruster("x2", -1500)
+    sim.run_for(6.0)
+    r = sim.ground_truth().nu[5]
+    assert 1.0 < r < 2.5  # documented ≈ 1.66 rad/s, turning to starboard
+    sim = Simulator()
+    sim.set_thruster("z1", -1500)
+    sim.set_thruster("z2", 1500)
+    sim.run_for(6.0)
+    pitch = math.degrees(sim.ground_truth().eta[4])
+    assert 8 < pitch < 20  # nose up by "a few degrees" only, thesis §6.1.1
+
+
+@pytest.mark.parametrize("yaw", [0.0, 1.0, 2.5])
+def test_walls_floor_and_surface_cannot_be_crossed(yaw: float) -> None:
+    sim = Simulator()
+    sim.set_pose((1.5, 0.5, 0.6, 0.0, 0.0, yaw))
+    sim.set_thruster("x1", 1500)
+    sim.set_thruster("x2", 1500)
+    sim.set_thruster("z1", 1500)
+    sim.set_thruster("z2", 1500)
+    tank = sim.params.tank
+    for _ in range(80):
+        sim.run_for(0.1)
+        x, y, z = sim.ground_truth().eta[:3]
+        assert math.hypot(x, y) <= tank.radius_m - tank.robot_radius_m + 1e-9
+        assert tank.robot_radius_m - 1e-9 <= z <= tank.depth_m - tank.robot_radius_m + 1e-9
+    c = sim.ground_truth().contacts
+    assert c["wall"] >= 1 and c["floor"] >= 1
+    for name in ("z1", "z2"):
+        sim.set_thruster(name, -1500)
+    sim.run_for(4.0)
+    assert sim.ground_truth().contacts["surface"] >= 1
+
+
+def test_identical_seeds_give_identical_runs() -> None:
+    def run(seed: int) -> tuple:
+        sim = Simulator(SimulatorParams(seed=seed))
+        sim.set_thruster("x1", 900)
+        sim.set_thruster("x2", 300)
+        sim.set_thruster("z1", -200)
+        readings = []
+        for _ in range(20):
+            sim.step(5)
+            readings.append(sim.read_thruster("x1"))
+        frame = sim.render_downward().image
+        return sim.state.copy(), readings, frame
+
+    a, b, c = run(7), run(7), run(8)
+    assert np.array_equal(a[0], b[0]) and a[1] == b[1] and np.array_equal(a[2], b[2])
+    assert np.array_equal(a[0], c[0])  # physics has no noise
+    assert a[1] != c[1] and not np.array_equal(a[2], c[2])
