@@ -1,4 +1,4 @@
-# Generated from thruster.idl by o2ca2 0.1 — do not edit.
+# Generated from idl/actuators/thruster.idl by o2ca2 0.1 — do not edit.
 """One URIS thruster actuator (thesis §6.1.2, §6.4.2): X1, X2 (surge, yaw), Z1, Z2 (heave, pitch).
 Requests thread only. Drives its motor driver device; monitors speed and current for faults.
 """
@@ -10,7 +10,7 @@ from abc import abstractmethod
 
 from o2ca2.errors import IdlException
 from o2ca2.generated_runtime import IdlStruct
-from o2ca2.interface import InterfaceSpec, OperationSpec, ParameterSpec, Skeleton, Stub, Tick
+from o2ca2.interface import InterfaceSpec, OperationSpec, ParameterSpec, Skeleton, Stub
 
 __all__ = [
     "THRUSTER_INTERFACE",

@@ -1,4 +1,4 @@
-# Generated from water_leakage.idl by o2ca2 0.1 — do not edit.
+# Generated from idl/sensors/water_leakage.idl by o2ca2 0.1 — do not edit.
 """Water leakage detection (thesis §6.1.3, §6.4.2): five conductivity sensors, one inside each
 thruster case and one in the lower part of the hull. Requests thread only.
 """
