@@ -16,11 +16,8 @@ pytestmark = [pytest.mark.zenoh, pytest.mark.slow, pytest.mark.timeout(120)]
 
 def _proc_stats(pid: int) -> tuple[int, int]:
     """(threads, RSS [kB]) of a process, from /proc."""
-    fields = dict(
-        line.split(":", 1)
-        for line in open(f"/proc/{pid}/status").read().splitlines()
-        if ":" in line
-    )
+    with open(f"/proc/{pid}/status") as f:
+        fields = dict(line.split(":", 1) for line in f.read().splitlines() if ":" in line)
     return int(fields["Threads"]), int(fields["VmRSS"].split()[0])
 
 
