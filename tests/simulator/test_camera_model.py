@@ -59,14 +59,14 @@ def test_mounts_look_along_plus_x_and_plus_z() -> None:
     ahead = fwd.pose_in_tank(eta)[1] + [2.0, 0.0, 0.0]
     uv, ok = fwd.project_tank_points(ahead[None], eta)
     assert ok[0] and np.allclose(uv[0], [fwd.intrinsics.u0_px, fwd.intrinsics.v0_px])
-    right, _ = fwd.project_tank_points((ahead + [0, 0.3, 0])[None], eta)
-    lower, _ = fwd.project_tank_points((ahead + [0, 0, 0.3])[None], eta)
+    right, _ = fwd.project_tank_points((ahead + np.array([0, 0.3, 0]))[None], eta)
+    lower, _ = fwd.project_tank_points((ahead + np.array([0, 0, 0.3]))[None], eta)
     assert right[0, 0] > uv[0, 0] and lower[0, 1] > uv[0, 1]
     below = down.pose_in_tank(eta)[1] + [0.0, 0.0, 0.4]
     uv, ok = down.project_tank_points(below[None], eta)
     assert ok[0] and np.allclose(uv[0], [down.intrinsics.u0_px, down.intrinsics.v0_px])
-    fore, _ = down.project_tank_points((below + [0.1, 0, 0])[None], eta)
-    stbd, _ = down.project_tank_points((below + [0, 0.1, 0])[None], eta)
+    fore, _ = down.project_tank_points((below + np.array([0.1, 0, 0]))[None], eta)
+    stbd, _ = down.project_tank_points((below + np.array([0, 0.1, 0]))[None], eta)
     assert fore[0, 0] > uv[0, 0] and abs(fore[0, 1] - uv[0, 1]) < 1e-9  # u ↔ robot +x
     assert stbd[0, 1] > uv[0, 1] and abs(stbd[0, 0] - uv[0, 0]) < 1e-9  # v ↔ robot +y
 

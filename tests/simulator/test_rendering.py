@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import itertools
 import math
 
 import cv2
@@ -118,7 +119,7 @@ def test_sphere_saturation_falls_with_distance(forward: ForwardRenderer) -> None
         if dist < 3.0:
             assert np.all((hue <= 8) | (hue >= 172))  # still red
         sats.append(float(centre[..., 2].mean()))
-    assert all(a > b for a, b in zip(sats, sats[1:], strict=False))
+    assert all(a > b for a, b in itertools.pairwise(sats))
     assert sats[0] > 150 and sats[2] < 110 and sats[3] < 60  # gone at ~3.5 m
 
 
