@@ -34,8 +34,10 @@ class TrackerConfig:
     min_region_pixels: int = 12  # grown region pixels needed to accept a detection
     window_scale: float = 3.0  # search-window half side = window_scale · previous size [px]
     window_min_half_px: int = 24  # smallest search-window half side [px]
-    size_min_px: float = 8.0  # target size mapped to f_x = +1 [px]
-    size_max_px: float = 120.0  # target size mapped to f_x = -1 [px]
+    # f_x = +1 / -1 sizes: a 0.2 m sphere at 3 m / 0.5 m through a 57° pinhole, 384 px wide
+    # (normalization.size_limits_px); scale both with the image width
+    size_min_px: float = 23.6  # target size mapped to f_x = +1 [px]
+    size_max_px: float = 144.4  # target size mapped to f_x = -1 [px]
     sg_window: int = 5  # samples in the Savitzky–Golay velocity filter
     period_s: float = 0.08  # sample period of the velocity filter [s]
 

@@ -130,3 +130,25 @@ def test_causal_savgol_coefficients_match_the_notes() -> None:
     assert value[0] == pytest.approx(3.0 * 0.08 * 5) and slope[0] == pytest.approx(3.0)
     _, slope = sg.update(10.0, np.array([0.0]))  # a gap resets the history
     assert slope[0] == 0.0
+
+
+def test_on_the_simulator_forward_camera(forward_renderer) -> None:
+    """Rendered red sphere: detected 0.5–3 m, signs of f_y/f_z, f_x grows with distance."""
+    eta = np.array([-0.8, 0.2, 0.6, 0.0, 0.0, 0.0])
+    tracker = TargetTracker(W, H)
+    f_x = []
+    for d in (0.6, 1.2, 2.0, 2.9):
+        tracker.reset()
+        m = tracker.process(
+            forward_renderer.render(eta, eta[:3] + np.array([0.21 + d, 0.0, 0.05])), 0.0
+        )
+        assert m.detected, d
+        f_x.append(m.f[0])
+    assert f_x == sorted(f_x)
+    tracker.reset()
+    right_low = tracker.process(
+        forward_renderer.render(eta, eta[:3] + np.array([1.5, 0.4, 0.3])), 0.0
+    )
+    assert right_low.detected and right_low.f[1] > 0.2 and right_low.f[2] > 0.2
+    tracker.reset()
+    assert not tracker.process(forward_renderer.render(eta, None), 0.0).detected
