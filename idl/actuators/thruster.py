@@ -173,7 +173,7 @@ THRUSTER_INTERFACE = InterfaceSpec(
             args_model=_Thruster_set_velocity_Args,
             reply_model=_Thruster_set_velocity_Reply,
             has_result=False,
-            raises=(OutOfRange, DriverUnavailable,),
+            raises=(OutOfRange, DriverUnavailable),
             timeout_s=0.2,
             doc="New velocity set-point [rpm], |rpm| <= max_rpm; ignored (held at 0) while disabled.",
         ),

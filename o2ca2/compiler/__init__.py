@@ -28,6 +28,7 @@ __all__ = [
     "Compiler",
     "compile_file",
     "compile_tree",
+    "ensure_package",
     "generate_source",
     "load",
     "output_path",
@@ -76,10 +77,24 @@ def output_path(path: Path | str, out_dir: Path | str | None = None) -> Path:
     return folder / (path.stem + ".py")
 
 
+def ensure_package(folder: Path) -> Path | None:
+    """Create ``folder/__init__.py`` when ``folder`` sits in a package but is not one itself.
+
+    Generated modules import each other by package path (``idl.common.types``), so every IDL
+    subfolder of a package must be a package too. Returns the created file, if any.
+    """
+    init = folder / "__init__.py"
+    if init.exists() or not (folder.parent / "__init__.py").is_file():
+        return None
+    init.write_text('"""IDL interfaces and the modules generated from them."""\n', encoding="utf-8")
+    return init
+
+
 def compile_file(
     path: Path | str, include_dirs: Sequence[Path | str] = (), out_dir: Path | str | None = None
 ) -> Path:
     """Generate the module of ``path``; write it only when its text changed; return its path."""
+    ensure_package(Path(path).resolve().parent)
     return _write(output_path(path, out_dir), generate_source(path, include_dirs))
 
 
@@ -98,20 +113,13 @@ def idl_files(root: Path | str) -> list[Path]:
 def compile_tree(root: Path | str, include_dirs: Iterable[Path | str] = ()) -> list[Path]:
     """Compile every ``**/*.idl`` under ``root`` beside itself (``root`` is an include dir).
 
-    Folders that hold IDL files get an ``__init__.py`` when they lack one, so the generated
-    modules import each other as a package (``idl.common.types``). Returns the written paths.
+    Subfolders of a package that hold IDL files get an ``__init__.py`` when they lack one
+    (:func:`ensure_package`). Returns the paths of the modules (written or already current).
     """
     root = Path(root)
     files = idl_files(root)
-    for folder in sorted({f.parent for f in files}):
-        current = folder
-        while True:
-            init = current / "__init__.py"
-            if not init.exists():
-                init.write_text('"""IDL interfaces and the modules generated from them."""\n')
-            if current == root or root not in current.parents:
-                break
-            current = current.parent
+    for folder in sorted({f.parent.resolve() for f in files}, key=lambda f: len(f.parts)):
+        ensure_package(folder)
     compiler = Compiler([root, *include_dirs])
     return [_write(output_path(f), compiler.source(f)) for f in files]
 

@@ -9,7 +9,15 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 
-__all__ = ["LINE_LENGTH", "call", "docstring", "python_literal", "signature", "string_lines"]
+__all__ = [
+    "LINE_LENGTH",
+    "call",
+    "docstring",
+    "python_literal",
+    "signature",
+    "string_lines",
+    "tuple_text",
+]
 
 LINE_LENGTH = 100
 INDENT = "    "
@@ -50,7 +58,7 @@ def docstring(text: str, indent: int) -> str:
     if text.endswith('"'):
         text += " "
     lines = [line.rstrip() for line in text.splitlines()] or [""]
-    if len(lines) == 1 and len(pad) + len(lines[0]) + 6 <= LINE_LENGTH:
+    if len(lines) == 1:  # ruff keeps a one-line docstring on one line, however long
         return f'{pad}"""{lines[0]}"""'
     body = "\n".join(pad + line if line else "" for line in lines)
     return f'{pad}"""{body.lstrip()}\n{pad}"""'
@@ -65,6 +73,13 @@ def string_lines(text: str, indent: int) -> str:
     inner = INDENT * (indent + 1)
     body = "\n".join(inner + python_literal(piece) for piece in pieces)
     return f"(\n{body}\n{INDENT * indent})"
+
+
+def tuple_text(items: Sequence[str]) -> str:
+    """A tuple display: ``()``, ``(a,)`` or ``(a, b)``."""
+    if len(items) == 1:
+        return f"({items[0]},)"
+    return f"({', '.join(items)})"
 
 
 def python_literal(value: object) -> str:

@@ -70,14 +70,20 @@ def _expand(paths: list[Path]) -> list[Path]:
 
 def run_compile(args: argparse.Namespace) -> int:
     """Handler of ``o2ca2 idl compile``."""
-    from o2ca2.compiler import Compiler, output_path
+    from o2ca2.compiler import Compiler, ensure_package, output_path
 
     include_dirs = list(args.include_dirs)
     include_dirs += [p for p in args.paths if p.is_dir() and p not in include_dirs]
+    files = _expand(args.paths)
+    if not args.check:
+        for folder in sorted({f.resolve().parent for f in files}, key=lambda f: len(f.parts)):
+            created = ensure_package(folder)
+            if created is not None:
+                print(f"created {created}")
     compiler = Compiler(include_dirs)
     stale: list[Path] = []
     try:
-        for path in _expand(args.paths):
+        for path in files:
             target = output_path(path, args.out_dir)
             text = compiler.source(path)
             current = target.read_text(encoding="utf-8") if target.is_file() else None

@@ -9,7 +9,15 @@ from dataclasses import dataclass
 from o2ca2.compiler import model as m
 from o2ca2.compiler.annotations import annotation_value
 from o2ca2.compiler.check import interface_items
-from o2ca2.compiler.codegen import INDENT, call, docstring, python_literal, signature, string_lines
+from o2ca2.compiler.codegen import (
+    INDENT,
+    call,
+    docstring,
+    python_literal,
+    signature,
+    string_lines,
+    tuple_text,
+)
 from o2ca2.compiler.normalize import full_text, normalized, version_hash
 from o2ca2.compiler.pytypes import TypeMapper
 
@@ -92,12 +100,8 @@ class _InterfaceEmitter:
             params.append(
                 call("ParameterSpec", [f'"{name}"', f'"{direction}"', self.types.expr(type_)], 0)
             )
-        param_text = (
-            "()"
-            if not params
-            else "(" + ", ".join(params) + ("," if len(params) == 1 else "") + ")"
-        )
-        if len(param_text) > 60:
+        param_text = tuple_text(params)
+        if len(INDENT * 3 + "parameters=" + param_text + ",") > 100:
             param_text = "(\n" + "".join(f"{INDENT}{p},\n" for p in params) + ")"
         item = entry.item
         args = [
@@ -111,7 +115,7 @@ class _InterfaceEmitter:
         ]
         if isinstance(item, m.Operation) and item.raises:
             raised = [self.names.ref(r.target) for r in item.raises if r.target is not None]
-            args.append(f"raises=({', '.join(raised)},)")
+            args.append(f"raises={tuple_text(raised)}")
         if isinstance(item, m.Operation) and item.oneway:
             args.append("oneway=True")
         timeout = self._timeout(item)
@@ -157,20 +161,10 @@ class _InterfaceEmitter:
             if isinstance(i, m.Attribute) and i.annotation("published")
         ]
         if published:
-            args.append(
-                "published=("
-                + ", ".join(f'"{p}"' for p in published)
-                + ("," if len(published) == 1 else "")
-                + ")"
-            )
+            args.append("published=" + tuple_text([f'"{p}"' for p in published]))
         bases = [b.scoped_name for b in self._bases()]
         if bases:
-            args.append(
-                "bases=("
-                + ", ".join(f'"{b}"' for b in bases)
-                + ("," if len(bases) == 1 else "")
-                + ")"
-            )
+            args.append("bases=" + tuple_text([f'"{b}"' for b in bases]))
         exceptions = self._exceptions()
         if exceptions:
             rows = "".join(f'{INDENT * 2}"{scoped}": {ref},\n' for scoped, ref in exceptions)
