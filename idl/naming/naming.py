@@ -29,7 +29,7 @@ class ObjectRecord(IdlStruct):
     name: str = ""
     """object name"""
     interface_name: str = ""
-    """fully scoped IDL interface, e.g. "actuators::Thruster""""
+    """fully scoped IDL interface (e.g. actuators::Thruster)"""
     version_hash: str = ""
     """hash of the interface's IDL"""
     host: str = ""
@@ -37,9 +37,9 @@ class ObjectRecord(IdlStruct):
     pid: Int32 = 0
     """process id on that host"""
     key_prefix: str = ""
-    """root of the object's keys, e.g. "o2ca2/obj/thruster_x1""""
+    """root of the object keys (e.g. o2ca2/obj/thruster_x1)"""
     state: str = ""
-    """"running" or "unknown" (alive but not describable yet)"""
+    """running, or unknown (alive but not describable yet)"""
     start_time_s: float = 0.0
     """o2ca2 clock [s]"""
 
