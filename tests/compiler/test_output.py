@@ -95,7 +95,10 @@ module m {
 
 def test_version_hash_ignores_layout_and_comments(tmp_path: Path) -> None:
     reference = _hash(tmp_path, BASE)
-    respaced = "// a comment\nmodule m{struct P{double x;/* c */long n;};\n interface I {P get(in long k);};};"
+    respaced = (
+        "// a comment\nmodule m{struct P{double x;/* c */long n;};\n"
+        " interface I {P get(in long k);};};"
+    )
     assert _hash(tmp_path, respaced) == reference
     assert _hash(tmp_path, BASE.replace("long n", "int32 n")) == reference
     assert len(reference) == 16 and reference == version_hash(
