@@ -1,0 +1,214 @@
+"""The high-level controller object of URIS (thesis §6.4.2, §7.1): periodic thread at 0.3 s.
+
+Each step:
+
+1. reads localization (pose, depth) and target tracking (f_x, f_y, fv_x, fv_y);
+2. sends each SONQL behaviour object (X DOF and yaw DOF) the new state of its DOF and the action
+   the coordinator really executed at the previous step, and gets the target-following actions;
+3. runs the behaviour layer (:mod:`objects.controllers.behaviour_layer`): wall avoidance,
+   teleoperation, target recovery, target following, three HHCNs with k = 2, rescaling;
+4. sends the surge, heave (depth hold) and yaw set-points to the low-level controller;
+5. publishes every behaviour's response, the coordinated response and what it saw (``state``).
+
+Missing or invalid data makes the affected behaviours inactive and is listed in
+``state.detail``; the controller itself never stops stepping. When disabled it sends zero
+set-points once and then nothing (the low-level controller's watchdog keeps them at zero).
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Mapping
+from typing import Any
+
+import o2ca2
+from idl.common.types import Pose, VelocitySetpoint
+from idl.controllers.high_level_controller import (
+    Behaviour,
+    HighLevelControllerSkeleton,
+    HighLevelState,
+    InvalidCommand,
+    ResponseReport,
+)
+from idl.controllers.low_level_controller import InvalidSetpoint, LowLevelControllerStub
+from idl.controllers.sonql_behaviour import SonqlBehaviourStub
+from objects.controllers.behaviour_layer import BehaviourLayer, LayerConfig, TargetObservation
+from objects.controllers.coordination import Response
+from objects.controllers.link import Link, LinkDown
+from objects.controllers.peer_readers import read_pose, read_target
+from objects.controllers.rewards import X_REWARD, YAW_REWARD
+
+__all__ = ["LOCALIZATION_STUB", "TARGET_TRACKING_STUB", "HighLevelController"]
+
+LOCALIZATION_STUB = "idl.sensors.localization:LocalizationStub"
+TARGET_TRACKING_STUB = "idl.sensors.target_tracking:TargetTrackingStub"
+
+_BEHAVIOURS = {
+    Behaviour.BEHAVIOUR_WALL_AVOIDANCE: "wall_avoidance",
+    Behaviour.BEHAVIOUR_TELEOPERATION: "teleoperation",
+    Behaviour.BEHAVIOUR_TARGET_RECOVERY: "target_recovery",
+    Behaviour.BEHAVIOUR_TARGET_FOLLOWING: "target_following",
+}
+
+
+class HighLevelController(HighLevelControllerSkeleton):
+    """Behaviour-based control of the target-following task with hybrid coordination."""
+
+    def __init__(
+        self,
+        localization: str | Any = "localization",
+        target_tracking: str | Any = "target_tracking",
+        low_level: str | Any = "low_level_controller",
+        sonql_x: str | Any = "sonql_x",
+        sonql_yaw: str | Any = "sonql_yaw",
+        *,
+        layer: Mapping[str, float] | None = None,
+        sensor_max_age_s: float = 0.5,
+        localization_stub: str = LOCALIZATION_STUB,
+        target_tracking_stub: str = TARGET_TRACKING_STUB,
+    ) -> None:
+        self._layer = BehaviourLayer(LayerConfig(**(layer or {})))
+        self._localization: Link[Any] = Link(localization, localization_stub, owner=self)
+        self._target: Link[Any] = Link(target_tracking, target_tracking_stub, owner=self)
+        self._low_level: Link[Any] = Link(low_level, LowLevelControllerStub, owner=self)
+        self._sonql = {
+            "x": Link(sonql_x, SonqlBehaviourStub, owner=self),
+            "yaw": Link(sonql_yaw, SonqlBehaviourStub, owner=self),
+        }
+        self._max_age_s = sensor_max_age_s
+        self._enabled = True
+        self._zero_pending = False
+        self._steps = 0
+        self._state = HighLevelState(controller_enabled=True)
+
+    # ------------------------------------------------------------------ periodic thread
+
+    def step(self, tick: o2ca2.Tick) -> None:
+        now = self.clock.now()
+        details: list[str] = []
+        pose = read_pose(self._localization, now, self._max_age_s, details)
+        target = read_target(self._target, now, self._max_age_s, details)
+        actions = self._sonql_actions(target, details)
+        result = self._layer.step(
+            now,
+            pose.pose if pose else None,
+            pose.depth_m if pose else None,
+            target,
+            actions,
+        )
+        setpoint = VelocitySetpoint(
+            surge=result.surge_mps, heave=result.heave_mps, yaw=result.yaw_radps
+        )
+        if self._enabled:
+            self._send(setpoint, details)
+        elif self._zero_pending:
+            self._send(VelocitySetpoint(), details)
+            self._zero_pending = False
+        self._steps += 1
+        detected = target is not None and target.usable
+        pose_ok = pose is not None and pose.pose.usable
+        self._state = HighLevelState(
+            controller_enabled=self._enabled,
+            step=self._steps,
+            stamp_s=now,
+            **{name: _report(r, result.enabled[name]) for name, r in result.responses.items()},
+            coordinated=_report(result.final, True),
+            setpoint=setpoint if self._enabled else VelocitySetpoint(),
+            target_available=target is not None,
+            target_detected=detected,
+            f_x=target.f_x if target else 0.0,
+            f_y=target.f_y if target else 0.0,
+            fv_x=target.fv_x if target else 0.0,
+            fv_y=target.fv_y if target else 0.0,
+            reward_x=X_REWARD(target.f_x if target else None, detected),
+            reward_yaw=YAW_REWARD(target.f_y if target else None, detected),
+            pose_valid=pose_ok,
+            pose=(
+                Pose(
+                    x=pose.pose.x_m,
+                    y=pose.pose.y_m,
+                    z=pose.depth_m,
+                    roll=pose.roll_rad,
+                    pitch=pose.pitch_rad,
+                    yaw=pose.pose.yaw_rad,
+                )
+                if pose is not None and pose_ok
+                else Pose()
+            ),
+            wall_distance=result.wall_distance_m or 0.0,
+            detail="; ".join(details),
+        )
+
+    # ------------------------------------------------------------------ requests thread
+
+    def enable_controller(self) -> None:
+        self._enabled = True
+
+    def disable_controller(self) -> None:
+        if self._enabled:
+            self._zero_pending = True
+        self._enabled = False
+
+    def enable_behaviour(self, behaviour: Behaviour) -> None:
+        self._layer.set_enabled(_BEHAVIOURS[Behaviour(behaviour)], True)
+
+    def disable_behaviour(self, behaviour: Behaviour) -> None:
+        self._layer.set_enabled(_BEHAVIOURS[Behaviour(behaviour)], False)
+
+    def teleoperate(self, surge: float, yaw: float) -> None:
+        for name, value in (("surge", surge), ("yaw", yaw)):
+            if not (math.isfinite(value) and -1.0 <= value <= 1.0):
+                raise InvalidCommand(field=name, value=value)
+        self._layer.teleoperation.command(surge, yaw, self.clock.now())
+
+    def release_teleoperation(self) -> None:
+        self._layer.teleoperation.command(0.0, 0.0, self.clock.now(), active=False)
+
+    def state(self) -> HighLevelState:
+        return self._state
+
+    # ------------------------------------------------------------------ internals
+
+    def _sonql_actions(
+        self, target: TargetObservation | None, details: list[str]
+    ) -> tuple[float, float] | None:
+        """Ask both SONQL objects; None when the target is unknown or a learner fails."""
+        if target is None:
+            return None
+        if not self._layer.enabled["target_following"]:
+            return None
+        detected = target.usable
+        executed_x, _, executed_yaw = self._layer.last_action
+        samples = {
+            "x": (target.f_x, target.fv_x, executed_x),
+            "yaw": (target.f_y, target.fv_y, executed_yaw),
+        }
+        actions: dict[str, float] = {}
+        for dof, (position, velocity, executed) in samples.items():
+            if not detected:
+                position, velocity = 0.0, 0.0
+            try:
+                value = float(
+                    self._sonql[dof].call("new_sample", position, velocity, detected, executed)
+                )
+            except (LinkDown, o2ca2.IdlException) as exc:
+                details.append(f"sonql {dof}: {exc}")
+                continue
+            if math.isfinite(value):
+                actions[dof] = max(-1.0, min(1.0, value))
+        if not detected or len(actions) != 2:
+            return None
+        return actions["x"], actions["yaw"]
+
+    def _send(self, setpoint: VelocitySetpoint, details: list[str]) -> None:
+        try:
+            self._low_level.call("set_setpoint", setpoint.surge, setpoint.heave, setpoint.yaw)
+        except (LinkDown, InvalidSetpoint) as exc:
+            details.append(f"low-level controller: {exc}")
+
+
+def _report(response: Response, enabled: bool) -> ResponseReport:
+    surge, heave, yaw = response.action
+    return ResponseReport(
+        activation=response.activation, surge=surge, heave=heave, yaw=yaw, enabled=enabled
+    )
