@@ -90,8 +90,7 @@ class InvalidGains(IdlException):
 
 
 class PidSettings(IdlStruct):
-    """Gains and limits of one PID; units of the DOF (surge/heave: N and m/s; pitch/yaw: N·m, rad/s).
-    """
+    """Gains and limits of one PID; units of the DOF (surge/heave: N and m/s; pitch/yaw: N·m, rad/s)."""
 
     kp: float = 0.0
     """[out / (in)]"""
@@ -432,8 +431,7 @@ class LowLevelControllerSkeleton(Skeleton):
 
     @abstractmethod
     def enable_control(self) -> None:
-        """Start controlling again (PIDs reset; clears a latched leak stop once every sensor is dry).
-        """
+        """Start controlling again (PIDs reset; clears a latched leak stop once every sensor is dry)."""
 
     @abstractmethod
     def disable_control(self) -> None:
@@ -489,8 +487,7 @@ class LowLevelControllerStub(Stub):
         return self._invoke("set_setpoint_max_age", timeout, age_s=age_s)
 
     def enable_control(self, *, timeout: float | None = None) -> None:
-        """Start controlling again (PIDs reset; clears a latched leak stop once every sensor is dry).
-        """
+        """Start controlling again (PIDs reset; clears a latched leak stop once every sensor is dry)."""
         return self._invoke("enable_control", timeout)
 
     def disable_control(self, *, timeout: float | None = None) -> None:
