@@ -75,6 +75,9 @@ class SystemConfig(_Strict):
     start_epoch: float | None = None  # UNIX time [s] when the clock read 0; None = now
     default_timeout_s: float = Field(default=2.0, gt=0)  # calls without @timeout or timeout= [s]
     request_queue_size: int = Field(default=64, ge=1)  # per object; a full queue answers Busy
+    # Thread priorities: "auto" = SCHED_FIFO where permitted, else nice; "nice" = never real-time;
+    # "off" = leave the OS defaults (test harnesses use it on shared machines).
+    priorities: Literal["auto", "nice", "off"] = "auto"
     naming: NamingConfig = NamingConfig()
 
     @classmethod

@@ -49,7 +49,9 @@ class PeriodicThread:
 
     def _run(self) -> None:
         sv = self.servant
-        sv.priority_applied["periodic"] = apply_thread_priority(sv.priority, sv.name)
+        sv.priority_applied["periodic"] = apply_thread_priority(
+            sv.priority, sv.name, sv.system.config.priorities
+        )
         clock, period, stats = sv.clock, self.period_s, sv.stats
         release = clock.now()
         index = 0

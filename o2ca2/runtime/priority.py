@@ -26,28 +26,30 @@ def nice_for(priority: int) -> int:
     return max(0, min(19, (DEFAULT_PRIORITY - priority) * 19 // (DEFAULT_PRIORITY - 1)))
 
 
-def apply_thread_priority(priority: int | None, who: str) -> str:
-    """Apply ``priority`` to the calling thread; return a description of what was applied."""
-    if priority is None:
+def apply_thread_priority(priority: int | None, who: str, mode: str = "auto") -> str:
+    """Apply ``priority`` to the calling thread; return a description of what was applied.
+
+    ``mode``: ``auto`` (real-time where permitted), ``nice`` (never real-time), ``off``.
+    """
+    if priority is None or mode == "off":
         return "default"
     priority = max(1, min(99, int(priority)))
     tid = threading.get_native_id()
-    if hasattr(os, "sched_setscheduler"):
+    reason = "real-time disabled by the system config"
+    if mode == "auto" and hasattr(os, "sched_setscheduler"):
         try:
             policy = os.SCHED_FIFO | getattr(os, "SCHED_RESET_ON_FORK", 0)
             os.sched_setscheduler(tid, policy, os.sched_param(priority))
             return f"SCHED_FIFO {priority}"
         except (PermissionError, OSError) as exc:
             reason = str(exc)
-    else:  # pragma: no cover - non-Linux
-        reason = "no sched_setscheduler on this OS"
     nice = nice_for(priority)
     try:
         os.setpriority(os.PRIO_PROCESS, tid, nice)
         applied = f"SCHED_OTHER nice {nice}"
     except (PermissionError, OSError) as exc:
         applied = f"SCHED_OTHER unchanged ({exc})"
-    if not _warned.is_set():
+    if mode == "auto" and not _warned.is_set():
         _warned.set()
         _log.warning(
             "real-time priorities are not permitted (%s): %s threads use %s "

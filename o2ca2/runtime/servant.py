@@ -321,7 +321,9 @@ class Servant:
             self.log.debug("could not send error reply", exc_info=True)
 
     def _serve_requests(self) -> None:
-        self.priority_applied["requests"] = apply_thread_priority(self.priority, self.name)
+        self.priority_applied["requests"] = apply_thread_priority(
+            self.priority, self.name, self.system.config.priorities
+        )
         while (item := self._queue.get()) is not None:
             self._serve_one(item)
 

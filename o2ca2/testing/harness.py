@@ -69,7 +69,7 @@ class MemoryHarness(_Harness):
     def __init__(self, config: SystemConfig | None = None) -> None:
         super().__init__()
         self.bus = MemoryBus()
-        self.config = config or SystemConfig()
+        self.config = config or SystemConfig(priorities="off")
         self.server = self.system()
         self.client = self.system()
 
@@ -87,6 +87,7 @@ class ZenohHarness(_Harness):
         self.port = free_port()
         self.endpoint = f"tcp/127.0.0.1:{self.port}"
         overrides.setdefault("start_epoch", time.time())  # one clock for every process
+        overrides.setdefault("priorities", "off")  # no real-time threads on shared test machines
         self.config = SystemConfig.loopback(self.port, **overrides)
         router_cfg = self.config.model_copy(
             update={"zenoh": ZenohConfig(mode="router", listen=(self.endpoint,))}

@@ -163,9 +163,9 @@ def test_lifecycle_hooks_and_stop_joins():
 
 
 def test_priority_fallback_is_reported():
-    with memory_system() as h:
+    with memory_system(o2ca2.SystemConfig(priorities="nice")) as h:
         handle = h.serve(Counter(), "c", period_s=0.01, priority=10)
         time.sleep(0.05)
         applied = handle.status().priority_applied
     assert "periodic" in applied and "requests" in applied
-    assert "SCHED_FIFO" in applied or "nice" in applied or "unchanged" in applied
+    assert "nice 15" in applied or "unchanged" in applied
