@@ -147,7 +147,7 @@ ALL_TYPES = [item for name in CASE_NAMES for item in model_types(name)]
 
 @pytest.mark.parametrize("label", [label for label, _ in ALL_TYPES])
 def test_json_round_trip(label: str) -> None:
-    case_name, type_name = label.split(".")
+    case_name = label.split(".")[0]
     idl, module = compiled(case_name)
     drawer = Drawer(idl, module)
     decl = next(d for lbl, d in model_types(case_name) if lbl == label)
@@ -204,7 +204,7 @@ def breaking_value(member: m.Member) -> Any:
 
 @pytest.mark.parametrize(("label", "member", "bad"), out_of_range_cases())
 def test_out_of_range_rejected_naming_the_field(label: str, member: str, bad: Any) -> None:
-    case_name, type_name = label.split(".")
+    case_name = label.split(".")[0]
     idl, module = compiled(case_name)
     decl = next(d for lbl, d in model_types(case_name) if lbl == label)
     model = Drawer(idl, module).python(decl)
