@@ -1,0 +1,95 @@
+"""Frames from a camera device object, as numpy images (vision computer side).
+
+The simulator's camera device (or a real frame grabber) is an o2ca2 object; this adapter reaches it
+through a :class:`~objects.controllers.link.Link` (lazy, self-healing), calls its frame operation
+and turns the reply into a :class:`Grab`: the image as a ``uint8`` array, its time stamp on the
+o2ca2 clock [s] and its frame number. Any object or test double with the same operation works.
+
+The reply is read by field name, so the adapter does not depend on one device IDL: the pixel bytes
+from ``data`` (or ``image``/``pixels``), the size from ``width_px``/``height_px`` (or
+``width``/``height``), ``channels`` (1 if absent), the time from ``stamp_s`` (or ``stamp.time_s``,
+``time_s``) and the number from ``number`` (or ``frame``/``seq``). A reply that already carries a
+numpy ``image`` is used as is.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+from numpy.typing import NDArray
+
+from objects.controllers.link import Link, LinkDown
+
+__all__ = ["CAMERA_STUB", "CameraSource", "Grab", "decode_frame"]
+
+CAMERA_STUB = "idl.devices.camera:CameraStub"
+"""Where the simulator's generated camera-device stub is expected (resolved on first use)."""
+
+
+@dataclass(frozen=True)
+class Grab:
+    """One frame: image (H, W) or (H, W, 3) uint8, time stamp [s], frame number."""
+
+    image: NDArray[np.uint8]
+    stamp_s: float
+    number: int
+
+
+def _field(reply: Any, *names: str, default: Any = None) -> Any:
+    for name in names:
+        value = getattr(reply, name, None)
+        if value is None and isinstance(reply, dict):
+            value = reply.get(name)
+        if value is not None:
+            return value
+    return default
+
+
+def decode_frame(reply: Any) -> Grab:
+    """A :class:`Grab` from a camera reply; raises ``ValueError`` when it cannot be read."""
+    stamp = _field(reply, "stamp_s", "time_s", "stamp", default=0.0)
+    stamp_s = float(_field(stamp, "time_s", default=stamp) if not np.isscalar(stamp) else stamp)
+    number = int(_field(reply, "number", "frame", "seq", "frame_number", default=-1))
+    image = _field(reply, "image", "data", "pixels")
+    if isinstance(image, np.ndarray):
+        return Grab(image, stamp_s, number)
+    if not isinstance(image, bytes | bytearray | memoryview):
+        raise ValueError(f"camera reply has no image bytes ({type(image).__name__})")
+    width = int(_field(reply, "width_px", "width", default=0))
+    height = int(_field(reply, "height_px", "height", default=0))
+    channels = int(_field(reply, "channels", default=1))
+    if width * height * channels != len(image):
+        raise ValueError(f"camera reply: {len(image)} bytes for {width}×{height}×{channels} pixels")
+    arr = np.frombuffer(bytes(image), dtype=np.uint8)
+    shape = (height, width) if channels == 1 else (height, width, channels)
+    return Grab(arr.reshape(shape), stamp_s, number)
+
+
+class CameraSource:
+    """Grabs frames from the camera device ``camera`` (a name or a client) with ``operation``."""
+
+    def __init__(
+        self, camera: str | Any, stub: str = CAMERA_STUB, operation: str = "grab", owner: Any = None
+    ) -> None:
+        self._link: Link[Any] = Link(camera, stub, owner=owner)
+        self._operation = operation
+        self.last_error = ""
+
+    @property
+    def name(self) -> str:
+        return self._link.name
+
+    def grab(self) -> Grab | None:
+        """The device's latest frame, or ``None`` (reason in :attr:`last_error`)."""
+        try:
+            grab = decode_frame(self._link.call(self._operation))
+        except (LinkDown, ValueError) as exc:
+            self.last_error = str(exc)
+            return None
+        except Exception as exc:  # a faulty device must not stop the periodic thread
+            self.last_error = f"{type(exc).__name__}: {exc}"
+            return None
+        self.last_error = ""
+        return grab

@@ -1,0 +1,119 @@
+"""The localization o2ca2 object (thesis §6.3, §6.4.2): vision computer, periodic 0.08 s.
+
+Every step grabs the latest downward frame from the camera device and, when it is a new one, runs
+:class:`~objects.sensors.localization.Localizer` on it. ``odometry()`` gives the last estimate —
+pose in {T}, velocity in {R}, validity and the frame's time stamp — which the low-level controller
+reads every 0.1 s; ``state`` (published after every step) adds the diagnostics.
+
+When the camera does not answer, the estimate keeps its old time stamp and is marked invalid, so
+its age tells clients it is stale. Constructed with the calibrated camera file (default
+``objects/sensors/cameras/downward.json``, written by the calibration tool).
+"""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+from typing import Any
+
+import o2ca2
+from idl.common.types import Odometry, Pose, TimeStamp, Velocity
+from idl.sensors.localization import LocalizationSkeleton, LocalizationState, PositionSource
+from objects.sensors.camera_source import CAMERA_STUB, CameraSource
+from objects.sensors.localization.localizer import LocalizationEstimate, Localizer, LocalizerConfig
+from simulator.camera_model import CameraModel
+
+__all__ = ["DEFAULT_CAMERA_FILE", "LocalizationObject"]
+
+DEFAULT_CAMERA_FILE = Path(__file__).resolve().parents[1] / "cameras" / "downward.json"
+_SOURCES = {"mark": PositionSource.SOURCE_MARK, "tracking": PositionSource.SOURCE_TRACKING}
+
+
+def _pose(eta: Any) -> Pose:
+    x, y, z, roll, pitch, yaw = (float(v) if math.isfinite(float(v)) else 0.0 for v in eta)
+    return Pose(x=x, y=y, z=z, roll=roll, pitch=pitch, yaw=yaw)
+
+
+class LocalizationObject(LocalizationSkeleton):
+    """Serves the localization of the downward camera ``camera`` (a device name or client)."""
+
+    def __init__(
+        self,
+        camera: str | Any = "camera_downward",
+        camera_file: str | Path = DEFAULT_CAMERA_FILE,
+        camera_stub: str = CAMERA_STUB,
+        camera_operation: str = "grab",
+        config: LocalizerConfig | None = None,
+    ) -> None:
+        self._camera = CameraSource(camera, camera_stub, camera_operation, owner=self)
+        self._localizer = Localizer(CameraModel.load(camera_file), config)
+        self._last_number: int | None = None
+        self._last_stamp: float | None = None
+        self._frames = 0
+        self._valid = 0
+        self._state = LocalizationState(
+            odometry=Odometry(
+                stamp=TimeStamp(time_s=0.0),
+                pose=_pose([0] * 6),
+                velocity=Velocity(u=0.0, v=0.0, w=0.0, p=0.0, q=0.0, r=0.0),
+                valid=False,
+            ),
+            raw_pose=_pose([0] * 6),
+            dots_used=0,
+            source=PositionSource.SOURCE_NONE,
+            reason="no frame yet",
+            reprojection_px=float("nan"),
+            frames=0,
+            valid_frames=0,
+        )
+
+    def step(self, tick: o2ca2.Tick) -> None:
+        grab = self._camera.grab()
+        if grab is None:
+            self._invalidate(f"camera {self._camera.name}: {self._camera.last_error}")
+            return
+        if grab.number == self._last_number and grab.stamp_s == self._last_stamp:
+            return  # no new frame since the last step
+        self._last_number, self._last_stamp = grab.number, grab.stamp_s
+        self._frames += 1
+        estimate = self._localizer.process(grab.image, grab.stamp_s)
+        self._valid += estimate.valid
+        self._state = self._to_state(estimate)
+
+    def _to_state(self, e: LocalizationEstimate) -> LocalizationState:
+        u, v, w, p, q, r = (float(x) for x in e.velocity)
+        odometry = Odometry(
+            stamp=TimeStamp(time_s=e.timestamp_s),
+            pose=_pose(e.pose),
+            velocity=Velocity(u=u, v=v, w=w, p=p, q=q, r=r),
+            valid=e.valid,
+        )
+        raw = e.raw_pose if all(math.isfinite(float(x)) for x in e.raw_pose) else e.pose
+        return LocalizationState(
+            odometry=odometry,
+            raw_pose=_pose(raw),
+            dots_used=e.dots_used,
+            source=_SOURCES.get(e.source, PositionSource.SOURCE_NONE),
+            reason=e.reason,
+            reprojection_px=float(e.reprojection_px),
+            frames=self._frames,
+            valid_frames=self._valid,
+        )
+
+    def _invalidate(self, reason: str) -> None:
+        old = self._state
+        zero = Velocity(u=0.0, v=0.0, w=0.0, p=0.0, q=0.0, r=0.0)
+        odometry = old.odometry.model_copy(update={"valid": False, "velocity": zero})
+        self._state = old.model_copy(update={"odometry": odometry, "reason": reason})
+
+    def odometry(self) -> Odometry:
+        return self._state.odometry
+
+    def last_state(self) -> LocalizationState:
+        return self._state
+
+    def reset(self) -> None:
+        self._localizer.reset()
+
+    def state(self) -> LocalizationState:
+        return self._state

@@ -1,0 +1,88 @@
+"""The target-tracking o2ca2 object (thesis §6.2, §6.4.2): vision computer, periodic 0.08 s.
+
+Every step grabs the latest forward colour frame from the camera device and, when it is a new one,
+runs :class:`~objects.sensors.target_tracking.TargetTracker` on it. ``target()`` gives the last
+normalized position f, its velocity df/dt, the detected flag and the frame's time stamp; ``state``
+is the same, published after every step. A camera that does not answer gives "not detected".
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+import o2ca2
+from idl.common.types import TimeStamp
+from idl.sensors.target_tracking import TargetState, TargetTrackingSkeleton, TargetVector
+from objects.sensors.camera_source import CAMERA_STUB, CameraSource
+from objects.sensors.target_tracking.tracker import (
+    TargetMeasurement,
+    TargetTracker,
+    TrackerConfig,
+)
+
+__all__ = ["TargetTrackingObject"]
+
+
+def _vector(f: Any) -> TargetVector:
+    return TargetVector(f_x=float(f[0]), f_y=float(f[1]), f_z=float(f[2]))
+
+
+class TargetTrackingObject(TargetTrackingSkeleton):
+    """Serves the target tracking of the forward camera ``camera`` (a device name or client)."""
+
+    def __init__(
+        self,
+        camera: str | Any = "camera_forward",
+        width_px: int = 384,
+        height_px: int = 288,
+        camera_stub: str = CAMERA_STUB,
+        camera_operation: str = "grab",
+        config: TrackerConfig | None = None,
+    ) -> None:
+        self._camera = CameraSource(camera, camera_stub, camera_operation, owner=self)
+        self._tracker = TargetTracker(width_px, height_px, config)
+        self._last: tuple[int, float] | None = None
+        self._frames = 0
+        self._detections = 0
+        self._state = self._to_state(
+            TargetMeasurement(0.0, False, [0.0] * 3, [0.0] * 3)  # type: ignore[arg-type]
+        )
+
+    def step(self, tick: o2ca2.Tick) -> None:
+        grab = self._camera.grab()
+        if grab is None:
+            self._tracker.reset()
+            self._state = self._state.model_copy(
+                update={
+                    "detected": False,
+                    "position": _vector([0.0] * 3),
+                    "velocity": _vector([0.0] * 3),
+                }
+            )
+            return
+        if self._last == (grab.number, grab.stamp_s):
+            return  # no new frame since the last step
+        self._last = (grab.number, grab.stamp_s)
+        self._frames += 1
+        m = self._tracker.process(grab.image, grab.stamp_s)
+        self._detections += m.detected
+        self._state = self._to_state(m)
+
+    def _to_state(self, m: TargetMeasurement) -> TargetState:
+        return TargetState(
+            stamp=TimeStamp(time_s=m.timestamp_s),
+            detected=m.detected,
+            position=_vector(m.f),
+            velocity=_vector(m.df),
+            size_px=float(m.size_px),
+            u_px=float(m.centre_px[0]),
+            v_px=float(m.centre_px[1]),
+            frames=self._frames,
+            detections=self._detections,
+        )
+
+    def target(self) -> TargetState:
+        return self._state
+
+    def state(self) -> TargetState:
+        return self._state
