@@ -21,6 +21,35 @@ __all__ = ["check_file", "interface_items"]
 # Names a generated member, parameter or method cannot take.
 _RESERVED_PARAMETERS = {"self", "timeout"}
 _RESERVED_METHODS = {"step", "interface"}
+# Member names that would shadow, inside the model class, a name its annotations use.
+_SHADOWING = {
+    "bool",
+    "int",
+    "float",
+    "str",
+    "bytes",
+    "list",
+    "tuple",
+    "dict",
+    "object",
+    "enum",
+    "Annotated",
+    "ClassVar",
+    "Field",
+    "Len",
+    "MaxLen",
+    "Char",
+    "WChar",
+    "Octet",
+    "Int8",
+    "Int16",
+    "Int32",
+    "Int64",
+    "UInt8",
+    "UInt16",
+    "UInt32",
+    "UInt64",
+}
 
 
 def check_file(idl: m.IdlFile, diagnostics: Diagnostics) -> None:
@@ -89,8 +118,10 @@ class _Checker:
                     f"duplicate {kind} '{member.name}' in '{owner.name}'"
                     f" (first at {seen[member.name].pos})",
                 )
-            if member.name.startswith("model_") or (
-                isinstance(owner, m.Union_) and member.name == "discriminator"
+            if (
+                member.name.startswith("model_")
+                or member.name in _SHADOWING
+                or (isinstance(owner, m.Union_) and member.name == "discriminator")
             ):
                 raise self.diag.error(
                     member.pos, f"member name '{member.name}' is reserved by the Python mapping"
