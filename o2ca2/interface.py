@@ -21,6 +21,7 @@ Operation argument and reply encoding:
 from __future__ import annotations
 
 import abc
+import functools
 import logging
 from collections.abc import Mapping
 from dataclasses import dataclass, field
@@ -71,7 +72,7 @@ class OperationSpec:
     allowed_when_disabled: bool = False  # getters are always allowed when disabled
     doc: str = ""
 
-    @property
+    @functools.cached_property
     def out_names(self) -> tuple[str, ...]:
         """Names of the values that come back besides the result (inout then out, in order)."""
         return tuple(p.name for p in self.parameters if p.direction != "in")

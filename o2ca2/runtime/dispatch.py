@@ -25,17 +25,28 @@ def invalid_argument(
     return errors.InvalidArgument(object_name, operation, "; ".join(parts) + more)
 
 
+def _plan(op: OperationSpec) -> tuple[tuple[str, ...], tuple[str, ...]]:
+    entry = _PLANS.get(id(op))
+    if entry is None or entry[0] is not op:
+        ins = tuple(p.name for p in op.parameters if p.direction != "out")
+        names = (("result",) if op.has_result else ()) + op.out_names
+        entry = _PLANS[id(op)] = (op, (ins, names))  # keeps op alive: the id stays unique
+    return entry[1]
+
+
+_PLANS: dict[int, tuple[OperationSpec, tuple[tuple[str, ...], tuple[str, ...]]]] = {}
+
+
 def invoke(obj: Any, op: OperationSpec, args: BaseModel, object_name: str) -> BaseModel | None:
     """Call ``obj``'s method for ``op`` with ``args``; return the reply model (None if oneway).
 
     Exceptions from the method propagate unchanged; a return value that does not fit the reply
     model becomes a :class:`RemoteError` (a bug in the object, not in the caller).
     """
-    values = [getattr(args, p.name) for p in op.parameters if p.direction != "out"]
-    returned = getattr(obj, op.method)(*values)
+    ins, names = _plan(op)
+    returned = getattr(obj, op.method)(*[getattr(args, n) for n in ins])
     if op.oneway:
         return None
-    names = (["result"] if op.has_result else []) + list(op.out_names)
     if not names:
         return op.reply_model()
     if len(names) == 1:

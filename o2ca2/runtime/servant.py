@@ -376,10 +376,12 @@ class Servant:
                 self.stats.busy += 1
                 raise errors.Busy(self.name, op.name, "request queue full") from None
             return None
-        self._check_enabled(op)
+        if not self.enabled:
+            self._check_enabled(op)
         t0 = time.perf_counter()
         self.stats.requests += 1
-        if not self.lock.acquire(timeout=self.clock.wall_duration(timeout_s)):
+        lock = self.lock
+        if not (lock.acquire(False) or lock.acquire(timeout=timeout_s / self.clock.scale)):
             self.stats.request_errors += 1
             raise errors.CallTimeout(
                 self.name, op.name, f"object busy for more than {timeout_s:g} s"
@@ -399,7 +401,7 @@ class Servant:
                 traceback.format_exc(),
             ) from exc
         finally:
-            self.lock.release()
+            lock.release()
             self.stats.latency.add(time.perf_counter() - t0)
 
     # ----------------------------------------------------------------------------- periodic

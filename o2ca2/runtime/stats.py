@@ -31,17 +31,18 @@ class DurationStats:
         self._max = 0.0
 
     def add(self, value_s: float) -> None:
-        with self._lock:
-            self._window.append(value_s)
-            self._count += 1
-            self._total += value_s
-            self._max = max(self._max, value_s)
+        # No lock: deque.append is atomic; the counters may at worst miss a concurrent sample.
+        self._window.append(value_s)
+        self._count += 1
+        self._total += value_s
+        if value_s > self._max:
+            self._max = value_s
 
     def summary(self) -> Summary:
         with self._lock:
             if not self._count:
                 return Summary()
-            ordered = sorted(self._window)
+            ordered = sorted(list(self._window))
             count, total, peak = self._count, self._total, self._max
 
         def pct(q: float) -> float:
