@@ -1,0 +1,255 @@
+"""A SONQL behaviour object (thesis §5.7, §6.4.2, §7.1.1): one DOF of target following.
+
+Two instances run on the onboard computer: ``sonql_x`` (state f_x, fv_x; action v_{f,x}) and
+``sonql_yaw`` (state f_y, fv_y; action v_{f,yaw}), both on the SONQL library
+(:mod:`objects.controllers.sonql`).
+
+*Requests thread* — :meth:`SonqlBehaviour.new_sample`, once per high-level step (0.3 s):
+
+1. the action the coordinator really executed at the previous step is recorded (off-policy);
+2. the reward of the new state is computed (thesis Fig. 7.3, :mod:`objects.controllers.rewards`);
+3. the learning sample is assembled and added to the database (density rule);
+4. the ε-greedy action for the new state is returned.
+
+A step without the target closes the episode with a terminal sample of reward -1 (the target was
+lost from the last state) and returns 0.
+
+*Periodic thread* — every ``step`` runs at most ``sweep_budget`` network updates with the database,
+resuming the sweep where the previous step stopped, so learning is continuous and requests are
+never kept waiting for more than one short step (thesis §5.7, Fig. 5.6).
+
+Parameters default to §7.1.1: one hidden layer of 6 neurons, α = 0.1, γ = 0.9, ε = 0.3, t = 0.5,
+learning with a_{t-1}.
+"""
+
+from __future__ import annotations
+
+import math
+from collections import deque
+from pathlib import Path
+
+import numpy as np
+
+import o2ca2
+from idl.controllers.sonql_behaviour import (
+    InvalidParameters,
+    PersistenceError,
+    SonqlBehaviourSkeleton,
+    SonqlParameters,
+    SonqlStatistics,
+)
+from objects.controllers.rewards import X_REWARD, YAW_REWARD, RewardBands
+from objects.controllers.sonql import SONQL, SONQLConfig
+from objects.controllers.sonql import load as load_agent
+from objects.controllers.sonql import save as save_agent
+
+__all__ = ["SonqlBehaviour"]
+
+_REWARDS: dict[str, RewardBands] = {"x": X_REWARD, "yaw": YAW_REWARD}
+
+
+class SonqlBehaviour(SonqlBehaviourSkeleton):
+    """SONQL learner of one DOF of the target-following behaviour, as an o2ca2 object."""
+
+    def __init__(
+        self,
+        dof: str = "x",
+        *,
+        hidden: int = 6,
+        alpha: float = 0.1,
+        gamma: float = 0.9,
+        epsilon: float = 0.3,
+        density: float = 0.5,
+        use_previous_action: bool = True,
+        action_count: int = 21,
+        sweep_budget: int = 40,
+        velocity_limit: float = 1.0,
+        seed: int | None = None,
+    ) -> None:
+        if dof not in _REWARDS:
+            raise ValueError(f"SonqlBehaviour.dof: expected one of {sorted(_REWARDS)}, got {dof!r}")
+        if not (velocity_limit > 0.0 and math.isfinite(velocity_limit)):
+            raise ValueError(f"SonqlBehaviour.velocity_limit: must be > 0, got {velocity_limit}")
+        self._dof = dof
+        self._reward = _REWARDS[dof]
+        self._velocity_limit = float(velocity_limit)
+        self._seed = seed
+        self._parameters = SonqlParameters(
+            hidden=hidden,
+            alpha=alpha,
+            gamma=gamma,
+            epsilon=epsilon,
+            density=density,
+            use_previous_action=use_previous_action,
+            action_count=action_count,
+            sweep_budget=sweep_budget,
+        )
+        self._agent = SONQL(self._config(self._parameters))
+        self._reset_statistics()
+        _warm_up(self._config(self._parameters))
+
+    # ------------------------------------------------------------------ periodic thread
+
+    def step(self, tick: o2ca2.Tick) -> None:
+        self._agent.learn_step(self._parameters.sweep_budget)
+
+    # ------------------------------------------------------------------ requests thread
+
+    def new_sample(
+        self, position: float, velocity: float, detected: bool, executed_action: float
+    ) -> float:
+        agent = self._agent
+        usable = detected and math.isfinite(position) and math.isfinite(velocity)
+        state = self._state(position, velocity) if usable else None
+        if math.isfinite(executed_action):
+            agent.record_action([max(-1.0, min(1.0, executed_action))])
+        reward = self._reward(position if usable else None, usable)
+        self._samples += 1
+        self._rewards.append(reward)
+        self._last_reward = reward
+        if state is None:
+            if self._last_state is not None:
+                agent.update_database(agent.assemble_sample(self._last_state, -1.0, terminal=True))
+            agent.reset_episode()
+            self._last_state = None
+            self._last_action = 0.0
+            return 0.0
+        agent.update_database(agent.assemble_sample(state, reward))
+        action = float(agent.select_action(state)[0])
+        self._last_state = state
+        self._last_action = action
+        self._last_position, self._last_velocity = float(state[0]), float(state[1])
+        return action
+
+    def get_parameters(self) -> SonqlParameters:
+        return self._parameters
+
+    def set_parameters(self, parameters: SonqlParameters) -> None:
+        try:
+            config = self._config(parameters)
+        except ValueError as exc:
+            raise InvalidParameters(reason=str(exc)) from None
+        if parameters.sweep_budget < 1:
+            raise InvalidParameters(reason="sweep_budget must be at least 1")
+        old = self._parameters
+        self._parameters = parameters
+        if (parameters.hidden, parameters.action_count) != (old.hidden, old.action_count):
+            self._agent = SONQL(config)
+            self._reset_statistics()
+            self.log.info(
+                "network reset: hidden=%d actions=%d", parameters.hidden, parameters.action_count
+            )
+            return
+        self._agent.config = config
+        self._agent.database.density = float(parameters.density)
+
+    def reset(self) -> None:
+        self._agent = SONQL(self._config(self._parameters))
+        self._reset_statistics()
+
+    def save(self, path: str) -> None:
+        try:
+            written = save_agent(self._agent, Path(path))
+        except (OSError, ValueError) as exc:
+            raise PersistenceError(reason=f"save {path}: {exc}") from None
+        self.log.info("learned network and database saved to %s", written)
+
+    def load(self, path: str) -> None:
+        try:
+            agent = load_agent(Path(path))
+        except (OSError, ValueError, KeyError) as exc:
+            raise PersistenceError(reason=f"load {path}: {exc}") from None
+        expected = self._config(self._parameters)
+        if not np.array_equal(agent.layout.sizes, SONQL(expected).layout.sizes):
+            raise PersistenceError(reason=f"load {path}: network shape differs from this object's")
+        self._agent = agent
+        self._last_state = None
+
+    def policy_map(
+        self,
+        position_min: float,
+        position_max: float,
+        n_position: int,
+        velocity_min: float,
+        velocity_max: float,
+        n_velocity: int,
+    ) -> tuple[list[float], list[float]]:
+        if not (1 <= n_position <= 200 and 1 <= n_velocity <= 200):
+            raise ValueError("policy_map: grid sizes must be in 1..200")
+        actions: list[float] = []
+        values: list[float] = []
+        for p in np.linspace(position_min, position_max, n_position):
+            for v in np.linspace(velocity_min, velocity_max, n_velocity):
+                state = self._state(float(p), float(v))
+                q = self._agent.q_values(state)
+                k = int(np.argmax(q))
+                actions.append(float(self._agent.actions[k, 0]))
+                values.append(float(q[k]))
+        return actions, values
+
+    def statistics(self) -> SonqlStatistics:
+        rewards = self._rewards
+        return SonqlStatistics(
+            samples=self._samples,
+            database_size=len(self._agent.database),
+            updates=self._agent.updates,
+            sweeps=self._agent.sweeps,
+            last_reward=self._last_reward,
+            mean_reward_20=float(np.mean(rewards)) if rewards else 0.0,
+            last_action=self._last_action,
+            last_position=self._last_position,
+            last_velocity=self._last_velocity,
+            stamp_s=self.clock.now(),
+        )
+
+    # ------------------------------------------------------------------ internals
+
+    def _config(self, p: SonqlParameters) -> SONQLConfig:
+        if p.action_count < 2:
+            raise ValueError("action_count must be at least 2")
+        limit = self._velocity_limit
+        return SONQLConfig(
+            state_low=(-1.0, -limit),
+            state_high=(1.0, limit),
+            actions=tuple(np.linspace(-1.0, 1.0, int(p.action_count)).tolist()),
+            hidden=(int(p.hidden),),
+            alpha=p.alpha,
+            gamma=p.gamma,
+            epsilon=p.epsilon,
+            density=p.density,
+            use_previous_action=p.use_previous_action,
+            init="bounded",
+            seed=self._seed,
+        )
+
+    def _state(self, position: float, velocity: float) -> np.ndarray:
+        limit = self._velocity_limit
+        return np.array([max(-1.0, min(1.0, position)), max(-limit, min(limit, velocity))])
+
+    def _reset_statistics(self) -> None:
+        self._samples = 0
+        self._rewards: deque[float] = deque(maxlen=20)
+        self._last_reward = 0.0
+        self._last_action = 0.0
+        self._last_position = 0.0
+        self._last_velocity = 0.0
+        self._last_state: np.ndarray | None = None
+
+
+_warmed = False
+
+
+def _warm_up(config: SONQLConfig) -> None:
+    """Run every compiled kernel once on a throwaway learner (numba loads or compiles them on the
+    first call, which can take a second: not something a request or a periodic step should wait
+    for)."""
+    global _warmed
+    if _warmed:
+        return
+    agent = SONQL(config)
+    for position in (0.0, 0.5):
+        agent.update_database(agent.assemble_sample(np.array([position, 0.0]), 0.0))
+        agent.select_action(np.array([position, 0.0]))
+    agent.learn_step(4)
+    agent.q_values(np.array([0.0, 0.0]))
+    _warmed = True

@@ -1,0 +1,92 @@
+"""The SONQL behaviour object through its generated stub: samples in, actions out, learning on."""
+
+from __future__ import annotations
+
+import math
+import time
+from pathlib import Path
+from typing import Any
+
+import pytest
+
+import o2ca2
+from idl.controllers.sonql_behaviour import (
+    InvalidParameters,
+    PersistenceError,
+    SonqlBehaviourStub,
+)
+from o2ca2.testing import check_object, memory_system
+from objects.controllers.sonql_behaviour import SonqlBehaviour
+
+PERIOD_S = 0.02
+
+
+@pytest.fixture
+def stub() -> Any:
+    with memory_system() as h:
+        yield h.serve_and_connect(
+            SonqlBehaviour("x", seed=3), "sonql_x", SonqlBehaviourStub, period_s=PERIOD_S
+        )
+
+
+def test_check_object() -> None:
+    assert check_object(SonqlBehaviour("yaw", seed=1)) == []
+
+
+def test_defaults_are_the_thesis_parameters(stub: SonqlBehaviourStub) -> None:
+    p = stub.get_parameters()
+    assert (p.hidden, p.alpha, p.gamma, p.epsilon, p.density) == (6, 0.1, 0.9, 0.3, 0.5)
+    assert p.use_previous_action
+
+
+def test_samples_in_actions_out_and_learning_continues(stub: SonqlBehaviourStub) -> None:
+    actions = []
+    for k in range(12):
+        position = -1.0 + k * 0.15
+        action = stub.new_sample(position, 0.1, True, actions[-1] if actions else 0.0)
+        assert -1.0 <= action <= 1.0
+        actions.append(action)
+    stats = stub.statistics()
+    assert stats.samples == 12 and stats.database_size >= 1
+    before = stats.updates
+    deadline = time.monotonic() + 2.0
+    while stub.statistics().updates <= before and time.monotonic() < deadline:
+        time.sleep(PERIOD_S)
+    assert stub.statistics().updates > before  # the periodic thread keeps learning
+    assert stub.new_sample(-0.25, 0.0, True, actions[-1]) is not None  # requests still answered
+    assert stub.statistics().last_reward == 1.0  # f_x = -0.25: goal of Fig. 7.3
+
+
+def test_lost_target_closes_the_episode(stub: SonqlBehaviourStub) -> None:
+    stub.new_sample(0.4, 0.0, True, 0.0)
+    assert stub.new_sample(0.0, 0.0, False, 0.5) == 0.0
+    stats = stub.statistics()
+    assert stats.last_reward == -1.0 and stats.last_action == 0.0
+
+
+def test_parameters_validation_and_reset(stub: SonqlBehaviourStub) -> None:
+    p = stub.get_parameters()
+    with pytest.raises(InvalidParameters, match="epsilon"):
+        stub.set_parameters(p.model_copy(update={"epsilon": 1.5}))
+    stub.set_parameters(p.model_copy(update={"epsilon": 0.0}))
+    assert stub.get_parameters().epsilon == 0.0
+    stub.new_sample(0.1, 0.0, True, 0.0)
+    stub.new_sample(0.2, 0.0, True, 0.0)
+    stub.reset()
+    assert stub.statistics().samples == 0 and stub.statistics().database_size == 0
+    with pytest.raises(o2ca2.InvalidArgument):
+        stub.new_sample("near", 0.0, True, 0.0)  # type: ignore[arg-type]
+
+
+def test_save_load_and_policy_map(stub: SonqlBehaviourStub, tmp_path: Path) -> None:
+    for k in range(8):
+        stub.new_sample(-0.8 + 0.2 * k, 0.0, True, 0.2)
+    stub.save(str(tmp_path / "x"))
+    actions, values = stub.policy_map(-1.0, 1.0, 5, -0.5, 0.5, 3)
+    assert len(actions) == len(values) == 15
+    assert all(-1.0 <= a <= 1.0 for a in actions) and all(math.isfinite(v) for v in values)
+    stub.reset()
+    stub.load(str(tmp_path / "x.npz"))
+    assert stub.statistics().database_size >= 1
+    with pytest.raises(PersistenceError):
+        stub.load(str(tmp_path / "missing.npz"))
