@@ -56,10 +56,11 @@ def track(
     err = np.linalg.norm(grid_xy - nearest, axis=1)
     pat = pattern()
     votes: Counter[tuple[int, tuple[int, int]]] = Counter()
-    matches = 0
+    matches = landed = 0
     for k in range(len(net)):
         if err[k] > max_error:
             continue
+        landed += 1
         i, j = int(nearest[k, 0]), int(nearest[k, 1])
         expected = pat.colour(i, j)
         seen = int(colours[net.dot_index[k]])
@@ -73,6 +74,7 @@ def track(
     if matches < min_matches or not votes:
         return None
     (q, offset), support = votes.most_common(1)[0]
-    if support < max(min_matches, min_support * matches):
+    # the map must explain most of the dots that landed on the lattice, colours included
+    if support < max(min_matches, min_support * landed):
         return None
     return LatticeMap(q, offset, "tracking")

@@ -230,3 +230,26 @@ def test_calibration_recovers_the_intrinsics(floor_renderer, downward_camera) ->
     assert abs(est.u0_px - true.u0_px) < 0.3 and abs(est.v0_px - true.v0_px) < 0.3
     assert est.f_mm == pytest.approx(true.f_mm, rel=0.005)
     assert est.k1_per_mm2 == pytest.approx(true.k1_per_mm2, rel=0.05)
+
+
+def test_a_shared_code_needs_a_prior_and_tracking_refuses_a_wrong_one(
+    floor_renderer, downward_camera
+) -> None:
+    from objects.sensors.localization.global_marks import find_mark
+    from objects.sensors.localization.tracking import track
+
+    pat = pattern()
+    shared = next(m for m in pat.marks if len(pat.marks_with_code(m.code)) == 2)
+    eta = np.array([shared.xy_m[0] - 0.08, shared.xy_m[1] + 0.01, 0.5, 0.0, 0.0, 0.05])
+    loc = Localizer(downward_camera)
+    first = loc.process(floor_renderer.render(eta), 0.0)
+    assert not first.valid and "no global position" in first.reason
+    a = loc.last_analysis
+    assert a.network is not None and a.colours is not None and a.rays is not None
+    near = find_mark(a.network, a.colours, (float(eta[0]), float(eta[1])))
+    assert near is not None and near.mark_code == shared.code
+    # tracking with a prior one cell off: every dot lands on the wrong colour → refused
+    r_tc, t_tc = downward_camera.pose_in_tank(eta)
+    wrong = track(a.network, a.rays, a.colours, r_tc, t_tc + np.array([0.1, 0.0, 0.0]))
+    right = track(a.network, a.rays, a.colours, r_tc, t_tc + np.array([0.02, -0.015, 0.0]))
+    assert wrong is None and right is not None
