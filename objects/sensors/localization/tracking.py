@@ -45,8 +45,10 @@ def track(
 
     ``rays`` and ``colours`` are indexed like the image's dots; ``rotation_tc``/``position_m``
     are the predicted camera pose in {T}. A dot matches when it lands within ``max_error`` grid
-    steps of a pattern dot of its colour (unknown colours match any). The winning map must
-    gather ``min_support`` of the matches and at least ``min_matches`` of them.
+    steps of a pattern dot of its colour (unknown colours match any). The winning map must be
+    supported by ``min_support`` of the dots that landed near a lattice node (so a prior one
+    cell off, which puts the checkerboard on the wrong colours, is refused) and by at least
+    ``min_matches`` dots.
     """
     if len(net) == 0:
         return None
