@@ -134,6 +134,9 @@ def _syntax_error(exc: UnexpectedInput, path: str, lines: list[str]):  # type: i
         message = f"syntax error: unexpected {found}"
         if 0 < len(expected) <= 6:
             message += f", expected {' or '.join(expected)}"
+        before = lines[line - 1][: column - 1] if 0 < line <= len(lines) else ""
+        if "'>'" in expected and ">>" in before:
+            message += " (write '> >' to close two templates after a bound)"
         if token.type == "$END":
             line, column = len(lines), len(lines[-1]) + 1 if lines else 1
     else:  # pragma: no cover - lark has no other kinds
