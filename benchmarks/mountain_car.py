@@ -141,13 +141,15 @@ def sonql_trial(
     init: str = "lecun",
     chunk: int = 100,
     snaps_at: tuple[int, ...] = (),
+    ensemble: int = 5,
 ) -> dict[str, Any]:
     """One SONQL trial on mountain car with the thesis network (2 × 15) and γ 0.95, ε 0.3.
 
     ``alpha_end``: if given, α stays at ``alpha`` until ``decay_from``·iters, then decays
     linearly to ``alpha_end`` at the end (beyond the thesis). Checkpoints every ``eval_every``
     iterations record the test score (500 starts) and a validation score (200 other starts)
-    used only to pick a network.
+    used only to pick a network. ``ensemble``: the final score is also measured for the greedy
+    policy of the mean Q of the last ``ensemble`` checkpoint networks (beyond the thesis).
     """
     lay = Layout(3, (15, 15))
     rng = np.random.default_rng(seed)
@@ -161,6 +163,7 @@ def sonql_trial(
     rows: list[tuple[int, int, int, float, float]] = []
     snaps: dict[str, list[float]] = {}
     best_valid, best_test = np.inf, np.nan
+    recent: list[np.ndarray] = []
     t0 = time.time()
     while done < iters:
         k = min(chunk, iters - done)
@@ -175,13 +178,17 @@ def sonql_trial(
             test = J.sonql_greedy_steps(params, lay.sizes, lay.woff, lay.aoff, starts).mean()
             val = J.sonql_greedy_steps(params, lay.sizes, lay.woff, lay.aoff, valid).mean()
             rows.append((done, updates, n, float(test), float(val)))
+            recent.append(params.copy())
             if val <= best_valid:
                 best_valid, best_test = val, test
         if done in snaps_at:
             snaps[str(done)] = params.tolist()
+    stack = np.array(recent[-ensemble:])
+    ens = J.ensemble_greedy_steps(stack, lay.sizes, lay.woff, lay.aoff, starts).mean()
     return {
         "rows": rows,
         "final": rows[-1][3],
+        "ensemble": float(ens),
         "selected": float(best_test),
         "db_final": int(n),
         "updates": int(updates),
@@ -203,12 +210,14 @@ def run_sonql_config(
             res.pop("params")
         out.append(res)
         log(f"{name} trial {trial}: final {res['final']:.2f} selected {res['selected']:.2f} "
+            f"ensemble {res['ensemble']:.2f} "
             f"db {res['db_final']} updates {res['updates']} ({res['seconds']:.0f} s)")  # fmt: skip
     finals = np.array([r["final"] for r in out])
     return {
         "config": {k: v for k, v in kw.items() if k != "snaps_at"},
         "final": summary(finals),
         "selected": summary(np.array([r["selected"] for r in out])),
+        "ensemble": summary(np.array([r["ensemble"] for r in out])),
         "db_final": summary(np.array([r["db_final"] for r in out])),
         "updates": summary(np.array([r["updates"] for r in out])),
         "seconds_per_trial": float(np.mean([r["seconds"] for r in out])),
@@ -321,8 +330,8 @@ def main(argv: list[str] | None = None) -> int:
     configs = {
         "literal": dict(density=0.09),
         "sized": dict(density=DENSITY_470),
-        "improved": dict(density=DENSITY_470, order="shuffled", alpha_end=0.0),
-        "sized_shuffled": dict(density=DENSITY_470, order="shuffled"),
+        "improved": dict(density=DENSITY_470, order="shuffled"),
+        "improved_anneal": dict(density=DENSITY_470, order="shuffled", alpha_end=0.0),
         "sized_anneal": dict(density=DENSITY_470, alpha_end=0.0),
         "literal_anneal": dict(density=0.09, alpha_end=0.0),
     }

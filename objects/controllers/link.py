@@ -103,6 +103,13 @@ class Link(Generic[T]):
         servant = getattr(self._owner, "_o2ca2_servant", None)
         return getattr(servant, "system", None)
 
+    def get_or_none(self) -> T | None:
+        """The client if it can be had now, else None (never raises)."""
+        try:
+            return self.get()
+        except LinkDown:
+            return None
+
     def call(self, method: str, *args: Any, **kwargs: Any) -> Any:
         """Call ``method`` on the peer; any failure becomes :class:`LinkDown`.
 

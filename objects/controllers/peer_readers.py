@@ -8,8 +8,8 @@ Shapes expected from the peers (the vision objects' IDL):
 
 * localization ``odometry()`` → ``common::Odometry``: ``valid``, ``stamp.time_s`` [s], ``pose``
   (x, y, z [m], roll, pitch, yaw [rad]) in the tank frame, ``velocity`` in the body frame;
-* target tracking ``target()`` → ``detected``, ``stamp_s`` [s], ``f_x``, ``f_y``, ``f_z`` and
-  ``fv_x``, ``fv_y``, ``fv_z`` [1/s] (thesis §6.2.2).
+* target tracking ``target()`` → ``sensors::TargetState``: ``stamp.time_s`` [s], ``detected``,
+  ``position`` (f_x, f_y, f_z) and ``velocity`` (their rates [1/s], thesis §6.2.2).
 
 An estimate older than ``max_age_s`` counts as invalid (localization) / not available (target).
 """
@@ -69,13 +69,13 @@ def read_target(
     if raw is None:
         return None
     try:
-        age = now_s - float(raw.stamp_s)
+        age = now_s - float(raw.stamp.time_s)
         observation = TargetObservation(
             detected=bool(raw.detected),
-            f_x=float(raw.f_x),
-            f_y=float(raw.f_y),
-            fv_x=float(raw.fv_x),
-            fv_y=float(raw.fv_y),
+            f_x=float(raw.position.f_x),
+            f_y=float(raw.position.f_y),
+            fv_x=float(raw.velocity.f_x),
+            fv_y=float(raw.velocity.f_y),
         )
     except (AttributeError, TypeError, ValueError) as exc:
         details.append(f"{link.name}: unexpected target ({exc})")

@@ -11,7 +11,7 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
-from ..kernels import best_action, db_insert, nql_update
+from ..kernels import best_action, db_insert, forward, nql_update
 from ..tabular import grid_index, q_update
 from .mountain_car import MAX_STEPS, P_MAX, P_MIN, V_MAX, V_MIN, step
 
@@ -207,3 +207,32 @@ def sonql_maps(params, sizes, woff, aoff, ps, vs):
             act[i, j] = k
             val[i, j] = q
     return act, val
+
+
+@njit(cache=True)
+def ensemble_greedy_steps(stack, sizes, woff, aoff, starts):
+    """Steps to goal of the greedy policy of the mean Q over the networks in ``stack`` (K, P)."""
+    s = np.empty(2)
+    x = np.empty(sizes[0])
+    y = np.empty(aoff[-1])
+    out = np.empty(starts.shape[0])
+    for e in range(starts.shape[0]):
+        p, v = starts[e, 0], starts[e, 1]
+        t = 0
+        while t < MAX_STEPS:
+            _norm(p, v, s)
+            x[0], x[1] = s[0], s[1]
+            best, best_q = 0, -np.inf
+            for k in range(3):
+                x[2] = ACTS[k]
+                q = 0.0
+                for m in range(stack.shape[0]):
+                    q += forward(stack[m], sizes, woff, aoff, x, y)
+                if q > best_q:
+                    best, best_q = k, q
+            p, v, goal = step(p, v, ACTS[best])
+            t += 1
+            if goal:
+                break
+        out[e] = t
+    return out
