@@ -20,6 +20,7 @@ from __future__ import annotations
 import math
 from typing import Any, Protocol
 
+import o2ca2
 from idl.actuators.thruster import (
     DriverUnavailable,
     OutOfRange,
@@ -43,7 +44,7 @@ _FAULTS = {
 
 
 class MotorDriverLike(Protocol):
-    """What a thruster needs from its motor driver device."""
+    """What a thruster needs from its motor driver device (``enable``/``disable`` optional)."""
 
     def set_speed(self, rpm: float) -> None: ...
 
@@ -94,6 +95,7 @@ class Thruster(ThrusterSkeleton):
         self._measure()
 
     def enable(self) -> None:
+        self._servo("enable")
         self._drive(0.0)
         self._requested_rpm = 0.0
         self._enabled = True
@@ -101,6 +103,7 @@ class Thruster(ThrusterSkeleton):
     def disable(self) -> None:
         self._enabled = False
         self._drive(0.0)
+        self._servo("disable")
 
     def read(self) -> ThrusterReading:
         return self._measure()
@@ -116,7 +119,19 @@ class Thruster(ThrusterSkeleton):
         except LinkDown as exc:
             self._driver_lost(str(exc))
             raise DriverUnavailable(reason=str(exc)) from None
+        except o2ca2.IdlException as exc:  # the driver's own range check (SpeedOutOfRange)
+            raise DriverUnavailable(reason=f"{self._motor.name} refused {rpm} rpm: {exc}") from None
         self._applied_rpm = rpm
+
+    def _servo(self, operation: str) -> None:
+        """Enable or disable the servo amplifier itself (drivers without it are left alone)."""
+        if not hasattr(self._motor.get_or_none(), operation):
+            return
+        try:
+            self._motor.call(operation)
+        except LinkDown as exc:
+            self._driver_lost(str(exc))
+            raise DriverUnavailable(reason=str(exc)) from None
 
     def _measure(self) -> ThrusterReading:
         try:

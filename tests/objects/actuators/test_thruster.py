@@ -15,6 +15,7 @@ from idl.actuators.thruster import (
     ThrusterFault,
     ThrusterStub,
 )
+from idl.devices.motor_driver import MotorDriverSkeleton, MotorState, SpeedOutOfRange
 from o2ca2.testing import check_object, memory_system
 from objects.actuators.fault import CurrentModel, FaultMonitor, PropellerCondition
 from objects.actuators.thruster import Thruster
@@ -165,3 +166,47 @@ def _wait_kinds(notes: list[o2ca2.Notification], wanted: set[str]) -> set[str]:
             return kinds
         time.sleep(0.01)
     return {n.kind for n in notes}
+
+
+class ServedMotor(MotorDriverSkeleton):
+    """A motor driver device double served as an o2ca2 object (the simulator's interface)."""
+
+    def __init__(self) -> None:
+        self.rpm, self.enabled = 0.0, True
+
+    def set_speed(self, rpm: float) -> None:
+        if abs(rpm) > 1500.0:
+            raise SpeedOutOfRange(value=rpm, limit=1500.0)
+        self.rpm = rpm
+
+    def enable(self) -> None:
+        self.enabled = True
+
+    def disable(self) -> None:
+        self.enabled, self.rpm = False, 0.0
+
+    def read(self) -> MotorState:
+        rpm = self.rpm if self.enabled else 0.0
+        return MotorState(
+            speed_rpm=rpm,
+            current_a=CurrentModel().normal_current_a(rpm),
+            setpoint_rpm=rpm,
+            enabled=self.enabled,
+        )
+
+    def max_speed_rpm(self) -> float:
+        return 1500.0
+
+
+def test_thruster_reaches_its_motor_driver_by_name() -> None:
+    motor = ServedMotor()
+    with memory_system() as h:
+        h.serve(motor, "motor_x1")
+        stub = h.serve_and_connect(Thruster("motor_x1"), "thruster_x1", ThrusterStub)
+        stub.set_velocity(-700.0)
+        assert motor.rpm == -700.0
+        assert stub.read().speed_rpm == -700.0
+        stub.disable()
+        assert not motor.enabled and motor.rpm == 0.0
+        stub.enable()
+        assert motor.enabled

@@ -18,6 +18,7 @@ from idl.controllers.high_level_controller import (
     HighLevelState,
     InvalidCommand,
 )
+from idl.sensors.target_tracking import TargetState, TargetVector
 from o2ca2.testing import check_object, memory_system
 from objects.controllers.high_level_controller import HighLevelController
 
@@ -42,11 +43,15 @@ class FakeTarget:
     fv_y: float = 0.0
     down: bool = False
 
-    def target(self) -> Any:
+    def target(self) -> TargetState:
         if self.down:
             raise o2ca2.Unavailable("target_tracking", "target", "went away")
-        self.stamp_s = o2ca2.clock.now()
-        return self
+        return TargetState(
+            stamp=TimeStamp(time_s=o2ca2.clock.now()),
+            detected=self.detected,
+            position=TargetVector(f_x=self.f_x, f_y=self.f_y),
+            velocity=TargetVector(f_x=self.fv_x, f_y=self.fv_y),
+        )
 
 
 @dataclass

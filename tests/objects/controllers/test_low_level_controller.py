@@ -21,8 +21,12 @@ from idl.controllers.low_level_controller import (
     PidSettings,
     StopReason,
 )
+from idl.devices.motor_driver import MotorDriverSkeleton, MotorState
+from idl.sensors.localization import LocalizationSkeleton, LocalizationState
 from o2ca2.testing import check_object, memory_system
+from objects.actuators.thruster import Thruster
 from objects.controllers.low_level_controller import LowLevelController
+from objects.sensors.water_leakage import WaterLeakage
 
 PERIOD_S = 0.02
 
@@ -222,3 +226,74 @@ def test_gains_online(rig: Rig) -> None:
         rig.stub.set_gains(ControlDof.DOF_YAW, new.model_copy(update={"u_max": -1.0}))
     with pytest.raises(InvalidGains, match="kp"):
         rig.stub.set_gains(ControlDof.DOF_SURGE, new.model_copy(update={"kp": math.nan}))
+
+
+class ServedLocalization(LocalizationSkeleton):
+    """The vision engineer's localization interface, served as an o2ca2 object."""
+
+    def __init__(self) -> None:
+        self.velocity = Velocity()
+
+    def step(self, tick: o2ca2.Tick) -> None:
+        pass
+
+    def odometry(self) -> Odometry:
+        return Odometry(
+            stamp=TimeStamp(time_s=self.clock.now()), velocity=self.velocity, valid=True
+        )
+
+    def last_state(self) -> LocalizationState:
+        return LocalizationState(odometry=self.odometry())
+
+    def reset(self) -> None:
+        pass
+
+    def state(self) -> LocalizationState:
+        return self.last_state()
+
+
+class DrySensors:
+    wet = (False,) * 5
+
+    def read(self) -> Any:
+        return self
+
+
+class ServedMotor(MotorDriverSkeleton):
+    def __init__(self) -> None:
+        self.rpm = 0.0
+
+    def set_speed(self, rpm: float) -> None:
+        self.rpm = rpm
+
+    def enable(self) -> None:
+        pass
+
+    def disable(self) -> None:
+        self.rpm = 0.0
+
+    def read(self) -> MotorState:
+        return MotorState(speed_rpm=self.rpm, current_a=0.83 * (self.rpm / 1500) ** 2)
+
+    def max_speed_rpm(self) -> float:
+        return 1500.0
+
+
+def test_onboard_chain_by_name() -> None:
+    """Low-level controller → thruster objects → motor drivers, localization, all by name."""
+    motors = {name: ServedMotor() for name in ("x1", "x2", "z1", "z2")}
+    with memory_system() as h:
+        h.serve(ServedLocalization(), "localization", period_s=1.0)
+        h.serve(WaterLeakage(DrySensors()), "water_leakage")
+        for name, motor in motors.items():
+            h.serve(motor, f"motor_{name}")
+            h.serve(Thruster(f"motor_{name}"), f"thruster_{name}")
+        stub = h.serve_and_connect(LowLevelController(), "low_level", LowLevelControllerStub,
+                                   period_s=PERIOD_S)  # fmt: skip
+        stub.set_setpoint(0.0, 0.0, -0.3)  # turn to port: X2 forward, X1 backward
+        deadline = time.monotonic() + 3.0
+        while motors["x2"].rpm <= 0.0 and time.monotonic() < deadline:
+            time.sleep(PERIOD_S)
+        assert motors["x2"].rpm > 0.0 > motors["x1"].rpm
+        state = stub.state()
+        assert state.stop_reason == StopReason.STOP_NONE and state.detail == ""

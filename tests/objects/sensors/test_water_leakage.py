@@ -9,6 +9,7 @@ from typing import Any
 import pytest
 
 import o2ca2
+from idl.devices.water_sensors import LeakInputs, WaterSensorsSkeleton
 from idl.sensors.water_leakage import LeakSensorsUnavailable, WaterLeakageStub
 from o2ca2.testing import check_object, memory_system
 from objects.sensors.water_leakage import WaterLeakage
@@ -76,3 +77,24 @@ def _wait(notes: list[o2ca2.Notification], count: int) -> list[str]:
     while time.monotonic() < deadline and len(notes) < count:
         time.sleep(0.01)
     return [n.kind for n in notes if n.kind.startswith("water_leak")]
+
+
+class ServedSensors(WaterSensorsSkeleton):
+    """The simulator's water-sensors device interface, served as an o2ca2 object."""
+
+    def __init__(self) -> None:
+        self.wet = [False] * 5
+
+    def read(self) -> LeakInputs:
+        return LeakInputs(wet=list(self.wet))
+
+
+def test_reaches_the_device_by_name() -> None:
+    device = ServedSensors()
+    with memory_system() as h:
+        h.serve(device, "water_sensors")
+        stub = h.serve_and_connect(WaterLeakage("water_sensors"), "water_leakage", WaterLeakageStub)
+        assert not stub.state().leak
+        device.wet[0] = True
+        state = stub.state()
+        assert state.leak and state.thruster_x1
