@@ -1,0 +1,1 @@
+"""The console's panels: objects, architecture control, teleoperation, monitoring."""

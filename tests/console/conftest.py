@@ -1,0 +1,51 @@
+"""Fixtures of the console tests: an in-memory robot of stand-in objects and a backend on it."""
+
+from __future__ import annotations
+
+import io
+import sys
+from collections.abc import Iterator
+from pathlib import Path
+from typing import Any
+
+import pytest
+
+sys.path.insert(0, str(Path(__file__).parent))
+
+from console_fakes import FakeHighLevel, FakeSimulator, FakeSonql, FakeThruster
+
+from o2ca2.console.backend import Backend
+from o2ca2.testing import memory_system
+
+
+class Robot:
+    """The stand-in objects served on a memory harness, and a console backend on its client."""
+
+    def __init__(self, harness: Any) -> None:
+        self.harness = harness
+        self.hlc = FakeHighLevel()
+        self.thrusters = {n: FakeThruster() for n in ("thruster_x1", "thruster_x2")}
+        self.sonql = FakeSonql()
+        self.sim = FakeSimulator()
+        harness.serve(self.hlc, "high_level")
+        for name, obj in self.thrusters.items():
+            harness.serve(obj, name)
+        harness.serve(self.sonql, "sonql_x")
+        harness.serve(self.sim, "simulator")
+        self.backend = Backend(harness.client, poll_s=0.1, status_timeout_s=0.3)
+
+
+@pytest.fixture
+def robot() -> Iterator[Robot]:
+    with memory_system() as harness:
+        yield Robot(harness)
+
+
+def screen_text(app: Any) -> str:
+    """The current screen as plain text (what a snapshot compares)."""
+    from rich.console import Console
+
+    width, height = app.size
+    console = Console(width=width, height=height, file=io.StringIO(), record=True)
+    console.print(app.screen._compositor.render_update(full=True))
+    return console.export_text()
