@@ -8,7 +8,6 @@ callers use :meth:`call_local`: the same checks and lock, no serialization, no t
 
 from __future__ import annotations
 
-import contextlib
 import difflib
 import logging
 import os
@@ -61,6 +60,28 @@ class _Request:
     enqueued: float  # perf_counter [s]
 
 
+class _BoundedQueue:
+    """A bounded FIFO on ``queue.SimpleQueue`` (C, about twice as fast to wake as ``Queue``)."""
+
+    def __init__(self, maxsize: int) -> None:
+        self.maxsize = maxsize
+        self._q: queue.SimpleQueue[_Request | None] = queue.SimpleQueue()
+
+    def put_nowait(self, item: _Request | None) -> None:
+        if item is not None and self._q.qsize() >= self.maxsize:
+            raise queue.Full
+        self._q.put(item)
+
+    def get(self) -> _Request | None:
+        return self._q.get()
+
+    def get_nowait(self) -> _Request | None:
+        return self._q.get_nowait()
+
+    def qsize(self) -> int:
+        return self._q.qsize()
+
+
 class Servant:
     """Runs one object in this process. Returned by :func:`o2ca2.serve`; a context manager."""
 
@@ -88,9 +109,7 @@ class Servant:
         self.stats = _Stats()
         self.priority_applied: dict[str, str] = {}
         self.start_time_s = self.clock.now()
-        self._queue: queue.Queue[_Request | None] = queue.Queue(
-            queue_size or system.config.request_queue_size
-        )
+        self._queue = _BoundedQueue(queue_size or system.config.request_queue_size)
         self._requests = threading.Thread(
             target=self._serve_requests, name=f"{name}:requests", daemon=True
         )
@@ -172,8 +191,7 @@ class Servant:
                 self._reply_error(
                     item.query, errors.Stopped(self.name, item.op.name, "object stopped")
                 )
-        with contextlib.suppress(queue.Full):  # just drained
-            self._queue.put_nowait(None)
+        self._queue.put_nowait(None)
 
     def wait(self, timeout: float | None = None) -> bool:
         """Block until the object stops (Ctrl-C still works); True if it stopped."""

@@ -18,6 +18,7 @@ import typing
 from functools import lru_cache
 from typing import Any
 
+import pydantic_core
 from pydantic import BaseModel
 
 from o2ca2 import errors
@@ -88,7 +89,7 @@ def encode_model(model: BaseModel) -> tuple[bytes, bytes | None]:
         return model.__pydantic_serializer__.to_json(model), None
     blobs: list[bytes] = []
     data = _cut(model.model_dump(mode="python"), blobs, [0])
-    return json.dumps(data, separators=(",", ":")).encode(), b"".join(blobs) if blobs else b""
+    return pydantic_core.to_json(data), b"".join(blobs) if blobs else b""
 
 
 def decode_model(
@@ -98,7 +99,7 @@ def decode_model(
     or ``ValueError`` for malformed JSON."""
     if not has_binary(model):
         return model.model_validate_json(payload or b"{}")
-    data = json.loads(payload or b"{}")
+    data = pydantic_core.from_json(payload or b"{}")
     return model.model_validate(_paste(data, attachment or b""))
 
 
