@@ -24,18 +24,26 @@ PYRO_PORT_ENV = "O2CA2_BENCH_PYRO_PORT"
 RAW_KEY = "bench/raw/echo"
 
 
-def _zenoh_client_config(endpoint: str):
+def _zenoh_client_config(endpoint: str, mode: str = "client"):
     import zenoh
 
     cfg = zenoh.Config()
-    cfg.insert_json5("mode", '"client"')
+    cfg.insert_json5("mode", json.dumps(mode))
     cfg.insert_json5("connect/endpoints", json.dumps([endpoint]))
+    if mode == "peer":
+        cfg.insert_json5("listen/endpoints", '["tcp/127.0.0.1:0"]')
     cfg.insert_json5("scouting/multicast/enabled", "false")
     cfg.insert_json5("transport/shared_memory/transport_optimization/messages", '["put"]')
     return cfg
 
 
-def serve(endpoint: str, pyro_port: int) -> None:
+def _o2ca2_config(endpoint: str, mode: str, **overrides: object):
+    import o2ca2
+
+    return o2ca2.SystemConfig.loopback(int(endpoint.rsplit(":", 1)[1]), mode=mode, **overrides)
+
+
+def serve(endpoint: str, pyro_port: int, mode: str) -> None:
     """The server process: raw queryable + o2ca2 object + Pyro5 daemon, until SIGTERM."""
     import threading
 
@@ -58,14 +66,14 @@ def serve(endpoint: str, pyro_port: int) -> None:
     daemon.register(PyroEcho(), "echo")
     threading.Thread(target=daemon.requestLoop, daemon=True).start()
 
-    with zenoh.open(_zenoh_client_config(endpoint)) as raw:
+    with zenoh.open(_zenoh_client_config(endpoint, mode)) as raw:
 
         def on_query(q: zenoh.Query) -> None:
             with q:
                 q.reply(q.key_expr, q.payload.to_bytes() if q.payload is not None else b"")
 
         raw.declare_queryable(RAW_KEY, on_query)
-        with o2ca2.init(o2ca2.SystemConfig.loopback(int(endpoint.rsplit(":", 1)[1]))):
+        with o2ca2.init(_o2ca2_config(endpoint, mode)):
             o2ca2.serve(Counter(), name="bench_echo")
             print("ready", flush=True)
             stop.wait()
@@ -90,9 +98,15 @@ def main() -> int:
     parser.add_argument("--role", default="client", help=argparse.SUPPRESS)
     parser.add_argument("--endpoint", default="", help=argparse.SUPPRESS)
     parser.add_argument("--pyro-port", type=int, default=0, help=argparse.SUPPRESS)
+    parser.add_argument(
+        "--mode",
+        choices=["client", "peer"],
+        default="client",
+        help="Zenoh mode of the server and client sessions (client: via router)",
+    )
     args = parser.parse_args()
     if args.role == "server":
-        serve(args.endpoint, args.pyro_port)
+        serve(args.endpoint, args.pyro_port, args.mode)
         return 0
 
     import Pyro5.api
@@ -106,15 +120,28 @@ def main() -> int:
     endpoint = f"tcp/127.0.0.1:{port}"
     procs: list[subprocess.Popen] = []
     try:
-        procs.append(subprocess.Popen(
-            [sys.executable, "-m", "o2ca2.cli", "router", "--listen", endpoint],
-            stdout=subprocess.DEVNULL,
-        ))
+        procs.append(
+            subprocess.Popen(
+                [sys.executable, "-m", "o2ca2.cli", "router", "--listen", endpoint],
+                stdout=subprocess.DEVNULL,
+            )
+        )
         time.sleep(1.0)
         server = subprocess.Popen(
-            [sys.executable, __file__, "--role", "server", "--endpoint", endpoint,
-             "--pyro-port", str(pyro_port)],
-            stdout=subprocess.PIPE, text=True,
+            [
+                sys.executable,
+                __file__,
+                "--role",
+                "server",
+                "--endpoint",
+                endpoint,
+                "--pyro-port",
+                str(pyro_port),
+                "--mode",
+                args.mode,
+            ],
+            stdout=subprocess.PIPE,
+            text=True,
         )
         procs.append(server)
         assert server.stdout is not None
@@ -122,26 +149,31 @@ def main() -> int:
             raise RuntimeError("benchmark server did not start")
         n_small, n_big = (200, 50) if args.quick else (3000, 600)
         rows = []
-        with zenoh.open(_zenoh_client_config(endpoint)) as raw, o2ca2.init(
-            o2ca2.SystemConfig.loopback(port, priorities="off")
-        ) as system:
-            querier = raw.declare_querier(RAW_KEY, timeout=2.0,
-                                          consolidation=zenoh.ConsolidationMode.NONE)
+        with (
+            zenoh.open(_zenoh_client_config(endpoint, args.mode)) as raw,
+            o2ca2.init(_o2ca2_config(endpoint, args.mode, priorities="off")) as system,
+        ):
+            querier = raw.declare_querier(
+                RAW_KEY, timeout=2.0, consolidation=zenoh.ConsolidationMode.NONE
+            )
             remote = o2ca2.connect("bench_echo", CounterStub, timeout_s=10.0)
             system.serve(Counter(), "bench_local")
             local = o2ca2.connect("bench_local", CounterStub)
             Pyro5.config.SERIALIZER = "marshal"
             pyro = Pyro5.api.Proxy(f"PYRO:echo@127.0.0.1:{pyro_port}")
             pyro._pyroBind()
+            path = "client→router→client" if args.mode == "client" else "peer↔peer"
             for size, n in ((64, n_small), (64 * 1024, n_big)):
                 data = os.urandom(size)
                 cases = {
-                    "raw zenoh get (client→router→client)":
-                        lambda: querier.get(payload=data).recv().ok.payload.to_bytes(),
+                    f"raw zenoh get ({path})": lambda: (
+                        querier.get(payload=data).recv().ok.payload.to_bytes()
+                    ),
                     "o2ca2 stub call (cross-process)": lambda: remote.echo(data),
                     "o2ca2 stub call (in-process)": lambda: local.echo(data),
                     "Pyro5 call (marshal, direct TCP)": lambda: pyro.echo(data),
                 }
+                time.sleep(0.5)
                 for name, fn in cases.items():
                     med, p99 = _measure(fn, n)
                     rows.append((name, size, med, p99, n))
@@ -154,7 +186,9 @@ def main() -> int:
         raw_small = {r[1]: r[2] for r in rows if r[0].startswith("raw")}
         o2_small = {r[1]: r[2] for r in rows if "cross-process" in r[0]}
         for size in raw_small:
-            print(f"o2ca2 / raw zenoh median ratio ({size} B): {o2_small[size] / raw_small[size]:.2f}")
+            print(
+                f"o2ca2 / raw zenoh median ratio ({size} B): {o2_small[size] / raw_small[size]:.2f}"
+            )
         return 0
     finally:
         for proc in reversed(procs):
