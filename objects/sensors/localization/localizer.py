@@ -54,7 +54,8 @@ class LocalizerConfig:
     lattice_tolerance: float = 0.3  # accepted lattice prediction error [grid steps]
     max_colour_mismatch: float = 0.2  # share of classified dots whose colour may disagree
     track_max_age_s: float = 3.0  # a tracking prior older than this is not used [s]
-    extrapolate_max_s: float = 0.25  # older priors are held, not moved on (vehicle stopped) [s]
+    extrapolate_max_s: float = 0.25  # older priors are held, not moved on [s]
+    static_speed_m_s: float = 0.03  # a held prior needs the vehicle slower than this [m/s]
     sg_window: int = 5  # samples of the SG pose/velocity filter
     period_s: float = 0.08  # sample period [s]
 
@@ -202,21 +203,31 @@ class Localizer:
 
     # ------------------------------------------------------------------ state
     def _predicted_camera_pose(self, t_s: float) -> NDArray | None:
+        """The camera pose expected at ``t_s`` from the last established ones, or ``None``.
+
+        Within ``extrapolate_max_s`` of the last estimate the pose is moved on at the velocity of
+        the last two estimates. After a longer outage the last pose is only trusted (held) when
+        the vehicle was static (a moving vehicle may have gone more than half a grid step);
+        otherwise a global mark is needed again.
+        """
+        cfg = self.config
         if not self._history:
             return None
         t1, p1 = self._history[-1]
-        if t_s - t1 > self.config.track_max_age_s:
+        age = t_s - t1
+        if age > cfg.track_max_age_s:
             return None
-        if len(self._history) < 2:
-            return p1
-        t0, p0 = self._history[-2]
-        if t1 - t0 <= 0 or t1 - t0 > 3 * self.config.period_s:
-            return p1
-        if t_s - t1 > self.config.extrapolate_max_s:
-            return p1  # invalid estimates stop the vehicle: hold the last pose
-        rate = (p1 - p0) / (t1 - t0)
-        rate[3:6] = [wrap_angle(float(x)) / (t1 - t0) for x in (p1 - p0)[3:6]]
-        return p1 + rate * (t_s - t1)
+        rate = None
+        if len(self._history) >= 2:
+            t0, p0 = self._history[-2]
+            if 0 < t1 - t0 <= 3 * cfg.period_s:
+                d = p1 - p0
+                d[3:6] = [wrap_angle(float(x)) for x in d[3:6]]
+                rate = d / (t1 - t0)
+        if age <= cfg.extrapolate_max_s:
+            return p1 if rate is None else p1 + rate * age
+        static = rate is not None and float(np.linalg.norm(rate[:3])) <= cfg.static_speed_m_s
+        return p1 if static else None
 
     def robot_pose(self, pose: CameraPose) -> NDArray[np.float64]:
         """Robot η in {T} from a camera pose, through the camera mount."""
