@@ -166,12 +166,12 @@ def main() -> int:
             for size, n in ((64, n_small), (64 * 1024, n_big)):
                 data = os.urandom(size)
                 cases = {
-                    f"raw zenoh get ({path})": lambda: (
-                        querier.get(payload=data).recv().ok.payload.to_bytes()
+                    f"raw zenoh get ({path})": lambda d=data: (
+                        querier.get(payload=d).recv().ok.payload.to_bytes()
                     ),
-                    "o2ca2 stub call (cross-process)": lambda: remote.echo(data),
-                    "o2ca2 stub call (in-process)": lambda: local.echo(data),
-                    "Pyro5 call (marshal, direct TCP)": lambda: pyro.echo(data),
+                    "o2ca2 stub call (cross-process)": lambda d=data: remote.echo(d),
+                    "o2ca2 stub call (in-process)": lambda d=data: local.echo(d),
+                    "Pyro5 call (marshal, direct TCP)": lambda d=data: pyro.echo(d),
                 }
                 time.sleep(0.5)
                 for name, fn in cases.items():
