@@ -15,6 +15,7 @@ COMMAND_MODULES: tuple[str, ...] = (
     "o2ca2.compiler.commands",
     "o2ca2.deploy.commands",
     "o2ca2.client.commands",
+    "o2ca2.console.commands",
 )
 
 
