@@ -178,6 +178,15 @@ class Backend:
         """Call ``listener(row)`` (on a backend thread) when an object's description arrives."""
         self._listeners.append(listener)
 
+    def refresh_once(self) -> None:
+        """Refresh the directory, statuses and descriptions once, now, on this thread."""
+        self._refresh_directory()
+        self._refresh_statuses()
+        with self._lock:
+            pending = any(r.description is None for r in self._rows.values())
+        if pending:
+            self._refresh_statuses()
+
     def refresh_now(self) -> None:
         """Refresh the directory and statuses now rather than at the next poll."""
         self._wake.set()
