@@ -20,8 +20,9 @@ from o2ca2.compiler.analyze import Analyzer, closure
 from o2ca2.compiler.check import check_file
 from o2ca2.compiler.diagnostics import Diagnostics
 from o2ca2.compiler.emit_python import GENERATOR_VERSION, emit_module
-from o2ca2.compiler.model import IdlFile
+from o2ca2.compiler.model import IdlFile, Position
 from o2ca2.compiler.parser import Loader
+from o2ca2.errors import IdlError
 
 __all__ = [
     "GENERATOR_VERSION",
@@ -57,7 +58,14 @@ class Compiler:
 
     def source(self, path: Path | str) -> str:
         """The generated Python source for ``path``."""
-        return emit_module(self.parse(path))
+        idl = self.parse(path)
+        try:
+            return emit_module(idl)
+        except IdlError as exc:  # raised without the source line: add it
+            if exc.source_line:
+                raise
+            position = Position(exc.path, exc.line, exc.column)
+            raise self.diagnostics.error(position, exc.message) from None
 
 
 def parse_file(path: Path | str, include_dirs: Sequence[Path | str] = ()) -> IdlFile:
@@ -134,8 +142,8 @@ def load(path: Path | str, include_dirs: Sequence[Path | str] = ()) -> types.Mod
     compiler = Compiler(include_dirs)
     idl = compiler.parse(path)
     for each in closure(idl)[:-1]:
-        _import_or_install(each.module_name, emit_module(each))
-    return _install(idl.module_name, emit_module(idl))
+        _import_or_install(each.module_name, compiler.source(each.path))
+    return _install(idl.module_name, compiler.source(idl.path))
 
 
 def _import_or_install(name: str, source: str) -> types.ModuleType:

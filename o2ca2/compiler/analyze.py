@@ -49,6 +49,10 @@ class Analyzer:
             for decl in idl.definitions:
                 self._definition(decl, ())
             self._finish_forwards()
+            for named in self._forwards:
+                raise self.diag.error(
+                    named.pos, f"'{named.text}' is declared (forward) but never defined"
+                )
         finally:
             self._file, self._visible = previous
         return idl
@@ -253,7 +257,10 @@ class Analyzer:
             raise self._unknown(named.text, named.pos, what, kinds)
         if not isinstance(decl, kinds):
             kind = type(decl).__name__.rstrip("_").lower().replace("exceptiondef", "exception")
-            raise self.diag.error(named.pos, f"'{named.text}' is a {kind}, not a {what}")
+            article = "an" if kind[0] in "aeiou" else "a"
+            raise self.diag.error(
+                named.pos, f"'{named.text}' is {article} {kind}, not {_article(what)} {what}"
+            )
         named.target = decl
         if getattr(decl, "forward", False):
             self._forwards.append(named)
@@ -321,6 +328,10 @@ class Analyzer:
                         value, value_type, expr.pos, f"@default of '{decl.name}'"
                     )
                 annotation.values[key] = value
+
+
+def _article(word: str) -> str:
+    return "an" if word[0] in "aeiou" else "a"
 
 
 def closure(idl: m.IdlFile) -> list[m.IdlFile]:

@@ -20,7 +20,7 @@ __all__ = ["check_file", "interface_items"]
 
 # Names a generated member, parameter or method cannot take.
 _RESERVED_PARAMETERS = {"self", "timeout"}
-_RESERVED_METHODS = {"step", "interface"}
+_RESERVED_METHODS = {"step", "interface", "object_name"}
 # Member names that would shadow, inside the model class, a name its annotations use.
 _SHADOWING = {
     "bool",

@@ -97,9 +97,6 @@ def run_compile(args: argparse.Namespace) -> int:
     except IdlError as exc:
         print(exc, file=sys.stderr)
         return 1
-    finally:
-        for warning in compiler.diagnostics.warnings:
-            print(warning, file=sys.stderr)
     if stale:
         for target in stale:
             print(f"stale: {target} (run o2ca2 idl compile)", file=sys.stderr)

@@ -10,6 +10,7 @@ import re
 
 from o2ca2.compiler import model as m
 from o2ca2.compiler.codegen import docstring
+from o2ca2.compiler.diagnostics import error_at
 from o2ca2.compiler.emit_interfaces import emit_interface, spec_name
 from o2ca2.compiler.emit_types import (
     emit_const,
@@ -38,6 +39,26 @@ _EMITTERS = {
 }
 
 
+def _python_names(decl: m.Decl, home: str) -> list[str]:
+    if isinstance(decl, m.Interface):
+        return [home, spec_name(home), f"{home}Skeleton", f"{home}Stub"]
+    if isinstance(decl, m.ExceptionDef):
+        return [home, f"{home}Fields"]
+    return [home]
+
+
+def _claim(owners: dict[str, m.Decl], decl: m.Decl, names: list[str]) -> None:
+    """Record the Python names ``decl`` generates; two declarations may not share one."""
+    for name in names:
+        other = owners.setdefault(name, decl)
+        if other is not decl:
+            raise error_at(
+                decl.pos,
+                f"'{decl.name}' generates the Python name '{name}', already used by"
+                f" '{other.scoped_name}' ({other.pos})",
+            )
+
+
 def source_label(idl: m.IdlFile) -> str:
     """The IDL path shown in the header: from the package root (``idl/common/types.idl``)."""
     return idl.module_name.replace(".", "/") + ".idl"
@@ -50,8 +71,10 @@ def emit_module(idl: m.IdlFile) -> str:
     blocks: list[str] = []
     exported: list[str] = []
     uses = {"interface": False, "exception": False, "enum": False, "abstract": False}
+    owners: dict[str, m.Decl] = {}
     for decl in exported_decls(idl.definitions):
         home = names.home_name(decl)
+        _claim(owners, decl, _python_names(decl, home))
         if isinstance(decl, m.Interface):
             blocks += emit_interface(decl, types)
             exported += [spec_name(home), f"{home}Skeleton", f"{home}Stub"]

@@ -11,7 +11,7 @@ from pathlib import Path
 
 import pytest
 
-from o2ca2.compiler import parse_file
+from o2ca2.compiler import generate_source, parse_file
 from o2ca2.errors import IdlError
 
 ERRORS = Path(__file__).parent / "errors"
@@ -29,7 +29,7 @@ def expectation(path: Path) -> tuple[int, int, str]:
 def test_error(path: Path) -> None:
     line, column, message = expectation(path)
     with pytest.raises(IdlError) as caught:
-        parse_file(path)
+        generate_source(path)
     error = caught.value
     assert (error.line, error.column) == (line, column), str(error)
     assert error.message.startswith(message), str(error)
