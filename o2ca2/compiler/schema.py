@@ -1,6 +1,6 @@
 """JSON Schema of every type an IDL file declares (``o2ca2 idl schema``).
 
-The document is ``{"$schema": ..., "title": <idl path>, "$defs": {<scoped name>: schema}}``;
+The document is ``{"$schema", "title": <idl path>, "$defs": {<name>: schema}, "operations"}``;
 each schema is pydantic's (draft 2020-12) for the generated model, so any JSON a generated
 model accepts validates, and non-Python clients can check their messages before sending.
 """
@@ -15,8 +15,9 @@ from typing import Any
 from pydantic import BaseModel, TypeAdapter
 
 from o2ca2.compiler.emit_python import source_label
+from o2ca2.interface import InterfaceSpec
 
-__all__ = ["file_schema", "module_schemas"]
+__all__ = ["file_schema", "module_schemas", "operation_schemas"]
 
 DRAFT = "https://json-schema.org/draft/2020-12/schema"
 
@@ -44,10 +45,36 @@ def _is_alias(value: Any) -> bool:
     )
 
 
+def operation_schemas(module: Any) -> dict[str, Any]:
+    """Per interface (scoped name), per operation: the schemas of its request and reply."""
+    interfaces: dict[str, Any] = {}
+    for name in getattr(module, "__all__", []):
+        spec = getattr(module, name)
+        if isinstance(spec, InterfaceSpec):
+            interfaces[spec.name] = {
+                op_name: {
+                    "request": op.args_model.model_json_schema(),
+                    "reply": op.reply_model.model_json_schema(),
+                    "oneway": op.oneway,
+                }
+                for op_name, op in spec.operations.items()
+            }
+    return interfaces
+
+
 def file_schema(path: Path | str, include_dirs: Sequence[Path | str] = ()) -> dict[str, Any]:
-    """The JSON Schema document of the IDL file at ``path``."""
+    """The JSON Schema document of the IDL file at ``path``.
+
+    ``$defs`` holds every type by Python name; ``operations`` holds, per interface and operation,
+    the schema of the request payload (``in``/``inout`` arguments) and of the reply payload.
+    """
     from o2ca2.compiler import Compiler, load
 
     idl = Compiler(include_dirs).parse(path)
     module = load(path, include_dirs)
-    return {"$schema": DRAFT, "title": source_label(idl), "$defs": module_schemas(module)}
+    return {
+        "$schema": DRAFT,
+        "title": source_label(idl),
+        "$defs": module_schemas(module),
+        "operations": operation_schemas(module),
+    }

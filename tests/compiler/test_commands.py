@@ -76,6 +76,8 @@ def test_schema(idl: Path, capsys: pytest.CaptureFixture[str]) -> None:
     assert definitions["Thing"]["properties"]["name"]["maxLength"] == 4
     assert definitions["Pair"]["maxItems"] == 2
     assert definitions["Colour"]["enum"] == [0, 1]
+    get = document["operations"]["t::Holder"]["get"]
+    assert get["request"]["properties"] == {} and "result" in get["reply"]["properties"]
 
 
 def test_main_job_compiles_the_tree(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
