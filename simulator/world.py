@@ -98,7 +98,7 @@ class Simulator:
         )
         self.ticks = 0
         self.state = np.zeros(12)
-        self.state[:6] = self._checked_pose(p.initial_pose if eta is None else eta)
+        self.state[:6] = self.check_pose(p.initial_pose if eta is None else eta)
         self.thrusters = ThrusterBank(p.thrusters, rngs["thrusters"])
         self.target = Target(p.target, p.tank)
         self.leaks = LeakSensors()
@@ -111,7 +111,8 @@ class Simulator:
         )
         self._frame_numbers = {"forward": 0, "downward": 0}
 
-    def _checked_pose(self, eta: NDArray | tuple[float, ...]) -> NDArray:
+    def check_pose(self, eta: NDArray | tuple[float, ...]) -> NDArray:
+        """``η`` as a (6,) array; ValueError when not finite or the hull would leave the tank."""
         e = np.asarray(eta, dtype=float).reshape(6)
         if not np.all(np.isfinite(e)):
             raise ValueError(f"pose must be finite, got {e.tolist()}")
@@ -122,7 +123,7 @@ class Simulator:
 
     def set_pose(self, eta: NDArray | tuple[float, ...]) -> None:
         """Teleport the robot to pose ``η`` and stop it (for experiments and tests)."""
-        self.state[:6] = self._checked_pose(eta)
+        self.state[:6] = self.check_pose(eta)
         self.state[6:] = 0.0
 
     # ------------------------------------------------------------------ time

@@ -1,0 +1,1 @@
+"""IDL interfaces and the modules generated from them."""

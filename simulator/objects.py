@@ -1,0 +1,307 @@
+"""The simulator as o2ca2 objects: simulation control plus the device objects the robot uses.
+
+All objects of one process share one :class:`~simulator.live.LiveWorld` (named by ``world``):
+
+========================  =======================  ===========================================
+name (default)            class                    interface (``idl/devices/``)
+========================  =======================  ===========================================
+``simulator``             :class:`SimulatorObject`  ``Simulation``: periodic 10 ms physics,
+                                                   scenarios, faults, leaks, pause, status
+``motor_x1`` … ``_z2``    :class:`MotorDriverDevice`  ``MotorDriver``: set speed, enable, read
+``camera_forward``,       :class:`CameraDevice`    ``Camera``: latest frame (binary), published
+``camera_downward``                                once per new frame (12.5 Hz)
+``water_sensors``         :class:`WaterSensorsDevice`  ``WaterSensors``: the five inputs
+``ground_truth``          :class:`GroundTruthDevice`  ``GroundTruth``: evaluation/console only
+========================  =======================  ===========================================
+
+They must run in one process (one deployment *group*); the device objects find the world
+lazily, so their start order does not matter. Bad arguments are rejected with the IDL
+exceptions and never change the simulation.
+"""
+
+from __future__ import annotations
+
+import math
+
+import o2ca2
+from idl.common.types import Pose, Velocity
+from idl.devices.camera import CameraInfo, CameraSkeleton, Frame, NoFrame
+from idl.devices.ground_truth import Contacts, GroundTruthSkeleton, WorldState
+from idl.devices.motor_driver import MotorDriverSkeleton, MotorState, SpeedOutOfRange
+from idl.devices.simulation import (
+    BadRequest,
+    PropellerFault,
+    SimulationSkeleton,
+    SimulationStatus,
+)
+from idl.devices.water_sensors import LeakInputs, WaterSensorsSkeleton
+from simulator.frames import CAMERA_TICKS, TICK_S
+from simulator.live import LiveWorld, world
+from simulator.params import SimulatorParams
+from simulator.thrusters import THRUSTER_NAMES
+
+__all__ = [
+    "CameraDevice",
+    "GroundTruthDevice",
+    "MotorDriverDevice",
+    "SimulatorObject",
+    "WaterSensorsDevice",
+]
+
+_FAULTS = {
+    PropellerFault.PROPELLER_OK: "none",
+    PropellerFault.PROPELLER_BLOCKED: "blocked",
+    PropellerFault.PROPELLER_LOST: "lost",
+}
+
+
+def _finite(**values: float) -> None:
+    for name, value in values.items():
+        if not math.isfinite(value):
+            raise BadRequest(reason=f"{name} must be a finite number, got {value}")
+
+
+class SimulatorObject(SimulationSkeleton):
+    """Steps the shared world every 10 ms of the o2ca2 clock and serves simulation control.
+
+    ``params`` is a :class:`~simulator.params.SimulatorParams` as a dict (from a deployment
+    file), ``params_file`` a JSON file of one; ``seed`` overrides the parameters' seed.
+    """
+
+    def __init__(
+        self,
+        params: dict | None = None,
+        params_file: str | None = None,
+        seed: int | None = None,
+        world_name: str = "uris",
+    ) -> None:
+        if params_file is not None:
+            with open(params_file, encoding="utf-8") as fh:
+                p = SimulatorParams.model_validate_json(fh.read())
+        else:
+            p = SimulatorParams.model_validate(params or {})
+        if seed is not None:
+            p = p.model_copy(update={"seed": int(seed)})
+        self._world = world(world_name)
+        self._world.configure(p)
+
+    def step(self, tick: o2ca2.Tick) -> None:
+        self._world.advance_to(self.clock.now())
+
+    def reset(self, seed: int, x: float, y: float, z: float, yaw: float) -> None:
+        _finite(x=x, y=y, z=z, yaw=yaw)
+        try:
+            self._world.reset(seed=seed if seed >= 0 else None, eta=(x, y, z, 0.0, 0.0, yaw))
+        except ValueError as exc:
+            raise BadRequest(reason=str(exc)) from None
+
+    def set_scenario(self, name: str, x: float, y: float, z: float, speed: float) -> None:
+        _finite(x=x, y=y, z=z, speed=speed)
+        if name == "static":
+            kwargs = {"x": x, "y": y, "z": z}
+        elif name == "moved":
+            kwargs = {"x": x, "y": y, "z": z, "speed": speed} if speed else {"x": x, "y": y, "z": z}
+        elif name == "circle":
+            kwargs = {"radius": x, "depth": z, "speed": speed}
+        else:
+            raise BadRequest(reason=f"unknown scenario {name!r}; expected static, moved or circle")
+        with self._world.lock:
+            try:
+                self._world.sim.set_scenario(name, **kwargs)
+            except ValueError as exc:
+                raise BadRequest(reason=str(exc)) from None
+
+    def move_target(self, x: float, y: float, z: float, speed: float) -> None:
+        self.set_scenario("moved", x, y, z, speed)
+
+    def inject_fault(self, thruster: str, fault: PropellerFault) -> None:
+        with self._world.lock:
+            try:
+                self._world.sim.inject_fault(thruster, _FAULTS[PropellerFault(fault)])
+            except ValueError as exc:
+                raise BadRequest(reason=str(exc)) from None
+
+    def set_leak(self, sensor: str, wet: bool) -> None:
+        with self._world.lock:
+            leaks = self._world.sim.leaks
+            try:
+                leaks.inject(sensor) if wet else leaks.clear(sensor)
+            except ValueError as exc:
+                raise BadRequest(reason=str(exc)) from None
+
+    def set_sunlight(self, on: bool) -> None:
+        with self._world.lock:
+            self._world.sim.sunlight = bool(on)
+
+    def pause(self) -> None:
+        with self._world.lock:
+            self._world.paused = True
+
+    def resume(self) -> None:
+        with self._world.lock:
+            self._world.paused = False
+
+    def status(self) -> SimulationStatus:
+        w = self._world
+        with w.lock:
+            rtf = w.real_time_factor()
+            return SimulationStatus(
+                sim_time_s=w.sim.time_s,
+                real_time_factor=rtf if math.isfinite(rtf) else 0.0,
+                paused=w.paused,
+                sunlight=w.sim.sunlight,
+                scenario=w.sim.target.scenario,
+                physics_steps=w.physics_steps,
+                frames=w.frame_pairs,
+                lagging_steps=w.lagging_steps,
+                seed=w.sim.params.seed,
+            )
+
+
+class MotorDriverDevice(MotorDriverSkeleton):
+    """The servo unit of thruster ``thruster`` (``x1``, ``x2``, ``z1`` or ``z2``)."""
+
+    def __init__(self, thruster: str = "x1", world_name: str = "uris") -> None:
+        if thruster.lower() not in THRUSTER_NAMES:
+            raise ValueError(f"MotorDriverDevice.thruster: expected one of {THRUSTER_NAMES}")
+        self._name = thruster.lower()
+        self._world_name = world_name
+
+    @property
+    def _world(self) -> LiveWorld:
+        return world(self._world_name)
+
+    def set_speed(self, rpm: float) -> None:
+        w = self._world
+        with w.lock:
+            limit = w.sim.params.thrusters.max_speed_rpm
+            if not math.isfinite(rpm) or abs(rpm) > limit:
+                raise SpeedOutOfRange(value=rpm, limit=limit)
+            w.sim.set_thruster(self._name, rpm)
+
+    def enable(self) -> None:
+        with self._world.lock:
+            self._world.sim.thrusters.set_enabled(self._name, True)
+
+    def disable(self) -> None:
+        with self._world.lock:
+            self._world.sim.thrusters.set_enabled(self._name, False)
+
+    def read(self) -> MotorState:
+        w = self._world
+        with w.lock:
+            bank = w.sim.thrusters
+            i = bank.index(self._name)
+            reading = bank.read(self._name)
+            return MotorState(
+                speed_rpm=reading.speed_rpm,
+                current_a=reading.current_a,
+                setpoint_rpm=float(bank.setpoint_rpm[i]) if bank.enabled[i] else 0.0,
+                enabled=bool(bank.enabled[i]),
+                stamp_s=w.stamp(),
+            )
+
+    def max_speed_rpm(self) -> float:
+        return self._world.sim.params.thrusters.max_speed_rpm
+
+
+class CameraDevice(CameraSkeleton):
+    """The frame grabber of camera ``camera`` (``forward`` or ``downward``)."""
+
+    def __init__(self, camera: str = "forward", world_name: str = "uris") -> None:
+        if camera not in ("forward", "downward"):
+            raise ValueError("CameraDevice.camera: expected 'forward' or 'downward'")
+        self._camera = camera
+        self._world_name = world_name
+        self._published = -1
+
+    def _latest(self) -> Frame | None:
+        w = world(self._world_name)
+        with w.lock:
+            live = w.frames[self._camera]
+        if live is None:
+            return None
+        img = live.image
+        channels = 1 if img.ndim == 2 else img.shape[2]
+        return Frame(
+            data=img.tobytes(),
+            width_px=img.shape[1],
+            height_px=img.shape[0],
+            channels=channels,
+            encoding="mono8" if channels == 1 else "bgr8",
+            stamp_s=live.stamp_s,
+            number=live.number,
+        )
+
+    def step(self, tick: o2ca2.Tick) -> None:
+        w = world(self._world_name)
+        with w.lock:
+            live = w.frames[self._camera]
+        if live is not None and live.number != self._published:
+            self._published = live.number
+            self.publish("frame")
+
+    def grab(self) -> Frame:
+        frame = self._latest()
+        if frame is None:
+            raise NoFrame(reason=f"camera {self._camera}: no frame taken yet")
+        return frame
+
+    def frame(self) -> Frame:
+        return self._latest() or Frame()
+
+    def info(self) -> CameraInfo:
+        cams = world(self._world_name).sim.params.cameras
+        colour = self._camera == "forward"
+        return CameraInfo(
+            name=self._camera,
+            width_px=cams.width_px,
+            height_px=cams.height_px,
+            channels=3 if colour else 1,
+            encoding="bgr8" if colour else "mono8",
+            period_s=CAMERA_TICKS * TICK_S,
+        )
+
+
+class WaterSensorsDevice(WaterSensorsSkeleton):
+    """The five leak inputs."""
+
+    def __init__(self, world_name: str = "uris") -> None:
+        self._world_name = world_name
+
+    def read(self) -> LeakInputs:
+        w = world(self._world_name)
+        with w.lock:
+            return LeakInputs(wet=list(w.sim.leaks.states()), stamp_s=w.stamp())
+
+
+class GroundTruthDevice(GroundTruthSkeleton):
+    """The true state, published at 10 Hz, for evaluation and the console only."""
+
+    def __init__(self, world_name: str = "uris") -> None:
+        self._world_name = world_name
+
+    def step(self, tick: o2ca2.Tick) -> None:
+        """Nothing to compute: ``world`` is published after every step."""
+
+    def state(self) -> WorldState:
+        w = world(self._world_name)
+        with w.lock:
+            g = w.sim.ground_truth()
+            eta, nu = g.eta, g.nu
+            return WorldState(
+                time_s=g.time_s,
+                stamp_s=w.stamp(),
+                pose=Pose(x=eta[0], y=eta[1], z=eta[2], roll=eta[3], pitch=eta[4], yaw=eta[5]),
+                velocity=Velocity(u=nu[0], v=nu[1], w=nu[2], p=nu[3], q=nu[4], r=nu[5]),
+                target_x=g.target_m[0],
+                target_y=g.target_m[1],
+                target_z=g.target_m[2],
+                scenario=w.sim.target.scenario,
+                thrust_n=list(g.thrust_n),
+                speed_rpm=list(g.speed_rpm),
+                contacts=Contacts(**g.contacts),
+            )
+
+    def world(self) -> WorldState:
+        return self.state()

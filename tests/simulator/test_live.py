@@ -1,0 +1,69 @@
+"""Pacing of the shared live world against a clock: steps due, pauses, lag, stamps, frames."""
+
+from __future__ import annotations
+
+import math
+
+import pytest
+
+from simulator.live import MAX_CATCH_UP_STEPS, LiveWorld
+
+
+def test_follows_the_clock_and_renders_every_80_ms() -> None:
+    w = LiveWorld()
+    clock = 100.0
+    w.advance_to(clock)  # first call: origin, first frame pair
+    assert w.frames["forward"] is not None and w.frames["forward"].stamp_s == pytest.approx(100.0)
+    for _ in range(100):  # 1 s in 10 ms periods
+        clock += 0.01
+        w.advance_to(clock)
+    assert w.sim.time_s == pytest.approx(1.0)
+    assert w.stamp() == pytest.approx(clock)
+    assert w.frame_pairs == 1 + 12  # t = 0, 0.08, …, 0.96
+    assert w.frames["downward"].number == 12
+    assert w.real_time_factor() == pytest.approx(1.0, abs=0.02)
+
+
+def test_time_scale_and_late_calls_catch_up() -> None:
+    w = LiveWorld()
+    w.advance_to(0.0)
+    assert w.advance_to(0.05) == 5  # a late period runs the steps that are due
+    assert w.sim.time_s == pytest.approx(0.05)
+
+
+def test_a_stalled_host_drops_steps_and_lowers_the_real_time_factor() -> None:
+    w = LiveWorld()
+    w.advance_to(0.0)
+    assert w.advance_to(1.0) == MAX_CATCH_UP_STEPS
+    assert w.lagging_steps == 100 - MAX_CATCH_UP_STEPS
+    assert w.stamp() == pytest.approx(1.0)  # stamps stay on the clock
+    assert w.real_time_factor() == pytest.approx(0.1)
+
+
+def test_pause_holds_simulated_time_and_resume_continues_without_a_jump() -> None:
+    w = LiveWorld()
+    for k in range(21):
+        w.advance_to(0.01 * k)
+    w.paused = True
+    for k in range(1, 51):
+        w.advance_to(0.2 + 0.01 * k)
+    assert w.sim.time_s == pytest.approx(0.2)
+    w.paused = False
+    w.advance_to(0.71)
+    assert w.sim.time_s == pytest.approx(0.21)
+    assert w.stamp() == pytest.approx(0.71)
+
+
+def test_reset_keeps_frame_numbers_growing_and_rejects_bad_poses() -> None:
+    w = LiveWorld()
+    w.advance_to(0.0)
+    w.advance_to(0.1)
+    n = w.frames["forward"].number
+    with pytest.raises(ValueError, match="outside the tank"):
+        w.reset(eta=(5.0, 0.0, 0.6, 0.0, 0.0, 0.0))
+    assert w.sim.time_s == pytest.approx(0.1)
+    w.reset(seed=3, eta=(0.5, 0.0, 0.6, 0.0, 0.0, math.pi / 2))
+    assert w.sim.time_s == 0.0 and w.sim.params.seed == 3
+    w.advance_to(5.0)
+    assert w.frames["forward"].number == n + 1
+    assert w.stamp() == pytest.approx(5.0)
