@@ -16,21 +16,31 @@ Run: ``python benchmarks/localization.py [--quick]``.
 
 from __future__ import annotations
 
-import argparse
-import math
-import time
+import sys
 from pathlib import Path
 
-import cv2
-import numpy as np
-from numpy.typing import NDArray
+# this folder holds benchmarks/simulator.py, which would shadow the simulator package
+_HERE = Path(__file__).resolve().parent
+sys.path[:] = [p for p in sys.path if Path(p or ".").resolve() != _HERE]
 
-from objects.sensors.localization import Localizer
-from objects.sensors.localization.calibration import calibrate_frames
-from simulator.camera_model import CameraModel, default_downward_camera, intrinsics_for_fov
-from simulator.frames import rotation_tank_from_robot
-from simulator.params import CameraRenderParams, TankParams, WaterParams
-from simulator.render_floor import DownwardRenderer
+import argparse  # noqa: E402
+import math  # noqa: E402
+import time  # noqa: E402
+
+import cv2  # noqa: E402
+import numpy as np  # noqa: E402
+from numpy.typing import NDArray  # noqa: E402
+
+from objects.sensors.localization import Localizer  # noqa: E402
+from objects.sensors.localization.calibration import calibrate_frames  # noqa: E402
+from simulator.camera_model import (  # noqa: E402
+    CameraModel,
+    default_downward_camera,
+    intrinsics_for_fov,
+)
+from simulator.frames import rotation_tank_from_robot  # noqa: E402
+from simulator.params import CameraRenderParams, TankParams, WaterParams  # noqa: E402
+from simulator.render_floor import DownwardRenderer  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[1]
 RESULTS = ROOT / "docs" / "results"
@@ -154,19 +164,21 @@ def histogram(raw: NDArray, filt: NDArray) -> None:
     print(f"histogram: {out.relative_to(ROOT)}\n")
 
 
-def trajectory(t: NDArray) -> tuple[NDArray, NDArray]:
+def trajectory(t: NDArray, speedup: float = 1.0) -> tuple[NDArray, NDArray]:
     """A smooth teleoperation-like run: poses η(t) and velocities ν(t) in {R}.
 
     It starts over the global mark at the tank centre (localization needs one global position
-    to start from), stays within 1.5 m of the centre and turns at most 0.3 rad/s.
+    to start from), stays within 1.5 m of the centre and, at ``speedup`` 1, moves at up to
+    0.27 m/s and turns at up to 0.3 rad/s; ``speedup`` runs the horizontal motion faster.
     """
 
-    def eta_at(tt: NDArray) -> NDArray:
+    def eta_at(t_s: NDArray) -> NDArray:
+        tt = speedup * t_s
         x = 1.25 * np.sin(0.11 * tt) + 0.25 * np.sin(0.37 * tt)
         y = 1.05 * np.sin(0.083 * tt) + 0.2 * np.sin(0.29 * tt)
-        z = 0.47 + 0.07 * np.sin(0.21 * tt)
-        roll = np.radians(1.5) * np.sin(1.9 * tt)
-        pitch = np.radians(2.5) * np.sin(1.4 * tt + 0.3)
+        z = 0.47 + 0.07 * np.sin(0.21 * t_s)
+        roll = np.radians(1.5) * np.sin(1.9 * t_s)
+        pitch = np.radians(2.5) * np.sin(1.4 * t_s + 0.3)
         yaw = 1.5 * np.sin(0.12 * tt) + 0.4 * np.sin(0.31 * tt)
         return np.column_stack([x, y, z, roll, pitch, yaw])
 
@@ -186,9 +198,11 @@ def trajectory(t: NDArray) -> tuple[NDArray, NDArray]:
     return eta, nu
 
 
-def moving(rend: DownwardRenderer, cam: CameraModel, duration_s: float) -> list[NDArray]:
+def moving(
+    rend: DownwardRenderer, cam: CameraModel, duration_s: float, speedup: float = 1.0
+) -> list[NDArray]:
     t = np.arange(0.0, duration_s, PERIOD_S)
-    eta, nu = trajectory(t)
+    eta, nu = trajectory(t, speedup)
     loc = Localizer(cam)
     err, verr, valid, frames, sources = [], [], 0, [], {"mark": 0, "tracking": 0}
     reasons: dict[str, int] = {}
@@ -208,7 +222,8 @@ def moving(rend: DownwardRenderer, cam: CameraModel, duration_s: float) -> list[
             reasons[key] = reasons.get(key, 0) + 1
     e, ve = np.array(err) * SCALE, np.array(verr) * SCALE
     speed = np.linalg.norm(nu[:, :3], axis=1)
-    print(f"## Moving run: {duration_s:.0f} s at 12.5 Hz, {len(t)} frames")
+    title = "Moving run" if speedup == 1.0 else f"Fast moving run (×{speedup:g})"
+    print(f"## {title}: {duration_s:.0f} s at 12.5 Hz, {len(t)} frames")
     print(
         f"(speed up to {speed.max():.2f} m/s, yaw rate up to {np.abs(nu[:, 5]).max():.2f} rad/s)\n"
     )
@@ -256,6 +271,7 @@ def main() -> None:
     cam = calibrate(rend, rng)
     static(rend, cam, 200 if args.quick else 2000)
     frames = moving(rend, cam, 30.0 if args.quick else 180.0)
+    moving(rend, cam, 20.0 if args.quick else 60.0, speedup=2.5)
     throughput(cam, frames)
 
 

@@ -15,19 +15,26 @@ Run: ``python benchmarks/tracking.py [--quick]``.
 
 from __future__ import annotations
 
-import argparse
-import math
-import time
+import sys
+from pathlib import Path
 
-import cv2
-import numpy as np
-from numpy.typing import NDArray
+# this folder holds benchmarks/simulator.py, which would shadow the simulator package
+_HERE = Path(__file__).resolve().parent
+sys.path[:] = [p for p in sys.path if Path(p or ".").resolve() != _HERE]
 
-from objects.sensors.target_tracking import TargetTracker
-from simulator.camera_model import default_forward_camera
-from simulator.frames import rotation_tank_from_robot
-from simulator.params import CameraRenderParams, TankParams, TargetParams, WaterParams
-from simulator.render_forward import ForwardRenderer
+import argparse  # noqa: E402
+import math  # noqa: E402
+import time  # noqa: E402
+
+import cv2  # noqa: E402
+import numpy as np  # noqa: E402
+from numpy.typing import NDArray  # noqa: E402
+
+from objects.sensors.target_tracking import TargetTracker  # noqa: E402
+from simulator.camera_model import default_forward_camera  # noqa: E402
+from simulator.frames import rotation_tank_from_robot  # noqa: E402
+from simulator.params import CameraRenderParams, TankParams, TargetParams, WaterParams  # noqa: E402
+from simulator.render_forward import ForwardRenderer  # noqa: E402
 
 W, H = 384, 288
 HFOV, VFOV = math.radians(57.0), math.radians(43.0)
