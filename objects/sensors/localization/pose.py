@@ -22,10 +22,11 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import NDArray
 
-from simulator.frames import euler_from_rotation, rotation_tank_from_robot
+from simulator.frames import rotation_tank_from_robot
 
 __all__ = [
     "CameraPose",
+    "camera_depths",
     "estimate_pose",
     "pair_indices",
     "phase1_depth_roll_pitch",
@@ -196,9 +197,3 @@ def reprojection_rms(pose: CameraPose, v: NDArray[np.float64], points_t: NDArray
     pc = (np.asarray(points_t) - pose.position_m) @ pose.rotation  # = R_TCᵀ (P − t), rows
     proj = pc[:, :2] / pc[:, 2:3]
     return float(np.sqrt(np.mean(np.sum((proj - v) ** 2, axis=1))))
-
-
-def pose_from_rotation(rotation: NDArray, position_m: NDArray) -> CameraPose:
-    """A :class:`CameraPose` from ``R_TC`` and the camera position [m] (used in cross-checks)."""
-    roll, pitch, yaw = euler_from_rotation(rotation)
-    return CameraPose(np.asarray(position_m, dtype=np.float64), roll, pitch, yaw)
