@@ -253,3 +253,48 @@ def test_a_shared_code_needs_a_prior_and_tracking_refuses_a_wrong_one(
     wrong = track(a.network, a.rays, a.colours, r_tc, t_tc + np.array([0.1, 0.0, 0.0]))
     right = track(a.network, a.rays, a.colours, r_tc, t_tc + np.array([0.02, -0.015, 0.0]))
     assert wrong is None and right is not None
+
+
+def test_calibration_command_line_writes_the_camera_file(
+    floor_renderer, downward_camera, tmp_path
+) -> None:
+    from objects.sensors.localization.calibration import main
+    from simulator.camera_model import CameraModel
+
+    rng = np.random.default_rng(9)
+    poses = np.array(
+        [[*rng.uniform(-1, 1, 2), 0.45, 0.0, 0.0, rng.uniform(-3, 3)] for _ in range(3)]
+    )
+    np.savez(
+        tmp_path / "data.npz",
+        frames=np.stack([floor_renderer.render(p) for p in poses]),
+        poses=poses,
+    )
+    nominal = downward_camera.model_copy(update={"intrinsics": intrinsics_for_fov()})
+    nominal.save(tmp_path / "nominal.json")
+    out = tmp_path / "camera.json"
+    assert (
+        main(
+            [
+                str(tmp_path / "data.npz"),
+                "--nominal",
+                str(tmp_path / "nominal.json"),
+                "--out",
+                str(out),
+            ]
+        )
+        == 0
+    )
+    cam = CameraModel.load(out)
+    assert abs(cam.intrinsics.u0_px - downward_camera.intrinsics.u0_px) < 0.5
+
+
+def test_committed_camera_file_matches_the_simulated_camera(downward_camera) -> None:
+    from objects.sensors.localization.service import DEFAULT_CAMERA_FILE
+    from simulator.camera_model import CameraModel
+
+    cam = CameraModel.load(DEFAULT_CAMERA_FILE)
+    true = downward_camera.intrinsics
+    assert (cam.intrinsics.width_px, cam.intrinsics.height_px) == (true.width_px, true.height_px)
+    assert cam.mount == downward_camera.mount
+    assert cam.intrinsics.f_mm == pytest.approx(true.f_mm, rel=0.01)  # calibrated, not copied
