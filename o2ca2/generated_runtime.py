@@ -7,6 +7,7 @@ one-character strings.
 
 from __future__ import annotations
 
+import warnings
 from typing import Annotated, Any, ClassVar
 
 from annotated_types import Len, MaxLen
@@ -29,6 +30,14 @@ __all__ = [
     "UInt64",
     "WChar",
 ]
+
+# IDL members may be called like pydantic v1's deprecated methods (json, copy, schema, validate):
+# the field shadows the method on that model only, which is what the IDL asks for.
+warnings.filterwarnings(
+    "ignore",
+    message=r'Field name ".*" in ".*" shadows an attribute in parent "Idl',
+    category=UserWarning,
+)
 
 Int8 = Annotated[int, Field(ge=-(2**7), le=2**7 - 1)]
 UInt8 = Annotated[int, Field(ge=0, le=2**8 - 1)]

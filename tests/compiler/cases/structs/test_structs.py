@@ -22,3 +22,13 @@ def test_json_round_trip(case):
     module = case("structs").module
     segment = module.Segment(start={"x": 1.5}, end=module.Point(y=-2))
     assert module.Segment.model_validate_json(segment.model_dump_json()) == segment
+
+
+def test_members_named_like_model_methods(case):
+    import warnings
+
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        model = case("structs").module.Shadowing
+    value = model(json=1, copy=2, schema=3, validate=4)
+    assert model.model_validate_json(value.model_dump_json()) == value
