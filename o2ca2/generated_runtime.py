@@ -12,6 +12,7 @@ from typing import Annotated, Any, ClassVar
 
 from annotated_types import Len, MaxLen
 from pydantic import BaseModel, ConfigDict, Field, model_validator
+from pydantic._internal._model_construction import ModelMetaclass
 
 __all__ = [
     "Char",
@@ -31,14 +32,6 @@ __all__ = [
     "WChar",
 ]
 
-# IDL members may be called like pydantic v1's deprecated methods (json, copy, schema, validate):
-# the field shadows the method on that model only, which is what the IDL asks for.
-warnings.filterwarnings(
-    "ignore",
-    message=r'Field name ".*" in ".*" shadows an attribute in parent "Idl',
-    category=UserWarning,
-)
-
 Int8 = Annotated[int, Field(ge=-(2**7), le=2**7 - 1)]
 UInt8 = Annotated[int, Field(ge=0, le=2**8 - 1)]
 Int16 = Annotated[int, Field(ge=-(2**15), le=2**15 - 1)]
@@ -52,7 +45,22 @@ Char = Annotated[str, Field(min_length=1, max_length=1)]
 WChar = Annotated[str, Field(min_length=1, max_length=1)]
 
 
-class IdlStruct(BaseModel):
+class _ModelMeta(ModelMetaclass):
+    """Creates generated models without pydantic's "shadows an attribute" warning.
+
+    IDL members may be called like pydantic v1's deprecated methods (``json``, ``copy``,
+    ``schema``, ``validate``): the field then shadows the method on that model, as the IDL asks.
+    """
+
+    def __new__(mcs, name: str, bases: tuple[type, ...], namespace: dict[str, Any], **kwargs: Any):
+        with warnings.catch_warnings():
+            warnings.filterwarnings(
+                "ignore", message=r"Field name .* shadows an attribute", category=UserWarning
+            )
+            return super().__new__(mcs, name, bases, namespace, **kwargs)
+
+
+class IdlStruct(BaseModel, metaclass=_ModelMeta):
     """Base of every generated struct, exception-members and operation-argument model.
 
     Unknown fields are rejected; assignments are validated; ``sequence<octet>`` travels as base64
