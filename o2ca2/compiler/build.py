@@ -1,4 +1,4 @@
-"""Lark parse tree → IDL model (``model.py``), with positions and comments kept as docs.
+"""Lark parse tree → IDL model (``model.py``), with positions, and comments kept as docs.
 
 Names, bounds and constant expressions stay unresolved here; ``analyze.py`` resolves them.
 """
@@ -6,14 +6,14 @@ Names, bounds and constant expressions stay unresolved here; ``analyze.py`` reso
 from __future__ import annotations
 
 import ast
-from dataclasses import dataclass
 from typing import Any
 
 from lark import Token, Transformer, Tree, v_args
 
 from o2ca2.compiler import model as m
+from o2ca2.compiler.comments import DocIndex
 
-__all__ = ["Comment", "DocIndex", "TreeBuilder"]
+__all__ = ["TreeBuilder"]
 
 _BASIC_KINDS = {
     "t_short": "int16",
@@ -51,70 +51,6 @@ _BINARY_OPS = (
     "div",
     "mod",
 )
-
-
-@dataclass(frozen=True)
-class Comment:
-    """One source comment: its first and last line, column and cleaned text."""
-
-    line: int
-    end_line: int
-    column: int
-    text: str
-
-
-def clean_comment(raw: str) -> str:
-    """The text of a ``//`` or ``/* */`` comment without its markers and leading stars."""
-    if raw.startswith("//"):
-        return raw.lstrip("/").strip()
-    body = raw[2:-2]
-    lines = [line.strip() for line in body.splitlines()]
-    lines = [line[1:].strip() if line.startswith("*") else line for line in lines]
-    while lines and not lines[0]:
-        lines.pop(0)
-    while lines and not lines[-1]:
-        lines.pop()
-    return "\n".join(lines)
-
-
-class DocIndex:
-    """Finds the comment that documents a declaration: the block right above it, or a comment
-    on the same line after it."""
-
-    def __init__(self, comments: list[Comment], lines: list[str]) -> None:
-        self._by_end = {c.end_line: c for c in comments if _starts_line(c, lines)}
-        self._trailing = {c.line: c for c in comments if not _starts_line(c, lines)}
-        self._ends = sorted(self._by_end)
-
-    def doc_for(self, first_line: int, last_line: int | None = None) -> str:
-        """The documentation of a declaration spanning ``first_line``..``last_line``."""
-        block: list[str] = []
-        line = first_line - 1
-        while line in self._by_end:
-            comment = self._by_end[line]
-            block.insert(0, comment.text)
-            line = comment.line - 1
-        if block:
-            return "\n".join(block).strip()
-        trailing = self._trailing.get(last_line or first_line) or self._trailing.get(first_line)
-        return trailing.text if trailing else ""
-
-    def file_doc(self) -> str:
-        """The comment block that starts on line 1 of the file, if any."""
-        block: list[str] = []
-        expected = 1
-        for end in self._ends:
-            comment = self._by_end[end]
-            if comment.line != expected:
-                break
-            block.append(comment.text)
-            expected = comment.end_line + 1
-        return "\n".join(block).strip()
-
-
-def _starts_line(comment: Comment, lines: list[str]) -> bool:
-    line = lines[comment.line - 1] if 0 < comment.line <= len(lines) else ""
-    return not line[: comment.column - 1].strip()
 
 
 def _ident(token: Token) -> str:
@@ -420,13 +356,3 @@ class TreeBuilder(Transformer):
 
     def annotation_param(self, meta: Any, children: list[Any]) -> tuple[str, m.Expr]:
         return str(children[0]), children[1]
-
-
-def comment_end(comment_token: Token) -> int:
-    """The last line of a comment token."""
-    return comment_token.line + str(comment_token).count("\n")
-
-
-def make_comment(token: Token) -> Comment:
-    """A :class:`Comment` from a lexed ``COMMENT`` token."""
-    return Comment(token.line, comment_end(token), token.column, clean_comment(str(token)))

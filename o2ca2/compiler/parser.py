@@ -19,7 +19,8 @@ from pathlib import Path
 from lark import Lark, Token
 from lark.exceptions import UnexpectedCharacters, UnexpectedEOF, UnexpectedInput, UnexpectedToken
 
-from o2ca2.compiler.build import Comment, DocIndex, TreeBuilder, make_comment
+from o2ca2.compiler.build import TreeBuilder
+from o2ca2.compiler.comments import Comment, DocIndex, make_comment
 from o2ca2.compiler.diagnostics import Diagnostics, error_at
 from o2ca2.compiler.model import IdlFile, Include, Position
 
