@@ -26,7 +26,7 @@ import math
 import o2ca2
 from idl.common.types import Pose, Velocity
 from idl.devices.camera import CameraInfo, CameraSkeleton, Frame, NoFrame
-from idl.devices.ground_truth import Contacts, GroundTruthSkeleton, WorldState
+from idl.devices.ground_truth import Contacts, GroundTruthSkeleton, Point, WorldState
 from idl.devices.motor_driver import MotorDriverSkeleton, MotorState, SpeedOutOfRange
 from idl.devices.simulation import (
     BadRequest,
@@ -294,9 +294,7 @@ class GroundTruthDevice(GroundTruthSkeleton):
                 stamp_s=w.stamp(),
                 pose=Pose(x=eta[0], y=eta[1], z=eta[2], roll=eta[3], pitch=eta[4], yaw=eta[5]),
                 velocity=Velocity(u=nu[0], v=nu[1], w=nu[2], p=nu[3], q=nu[4], r=nu[5]),
-                target_x=g.target_m[0],
-                target_y=g.target_m[1],
-                target_z=g.target_m[2],
+                target=Point(x=g.target_m[0], y=g.target_m[1], z=g.target_m[2]),
                 scenario=w.sim.target.scenario,
                 thrust_n=list(g.thrust_n),
                 speed_rpm=list(g.speed_rpm),

@@ -19,6 +19,7 @@ __all__ = [
     "Contacts",
     "GroundTruthSkeleton",
     "GroundTruthStub",
+    "Point",
     "WorldState",
 ]
 
@@ -32,6 +33,17 @@ class Contacts(IdlStruct):
     surface: UInt32 = 0
 
 
+class Point(IdlStruct):
+    """A point of the tank frame {T}."""
+
+    x: float = 0.0
+    """[m]"""
+    y: float = 0.0
+    """[m]"""
+    z: float = 0.0
+    """[m]"""
+
+
 class WorldState(IdlStruct):
     """IDL struct ``devices::WorldState``."""
 
@@ -43,12 +55,8 @@ class WorldState(IdlStruct):
     """robot pose in {T}"""
     velocity: Velocity = Field(default_factory=Velocity)
     """robot velocity in {R}"""
-    target_x: float = 0.0
-    """target centre in {T} [m]"""
-    target_y: float = 0.0
-    """[m]"""
-    target_z: float = 0.0
-    """[m]"""
+    target: Point = Field(default_factory=Point)
+    """target centre in {T}"""
     scenario: str = ""
     """'static', 'moved' or 'circle'"""
     thrust_n: Annotated[list[float], MaxLen(4)] = Field(default_factory=list)
@@ -104,14 +112,17 @@ _GROUND_TRUTH_IDL = (
     "  uint32 floor;\n"
     "  uint32 surface;\n"
     "};\n"
+    "struct devices::Point {\n"
+    '  @unit(value="m") double x;\n'
+    '  @unit(value="m") double y;\n'
+    '  @unit(value="m") double z;\n'
+    "};\n"
     "struct devices::WorldState {\n"
     '  @unit(value="s") double time_s;\n'
     '  @unit(value="s") double stamp_s;\n'
     "  common::Pose pose;\n"
     "  common::Velocity velocity;\n"
-    '  @unit(value="m") double target_x;\n'
-    '  @unit(value="m") double target_y;\n'
-    '  @unit(value="m") double target_z;\n'
+    "  devices::Point target;\n"
     "  string scenario;\n"
     "  sequence<double, 4> thrust_n;\n"
     "  sequence<double, 4> speed_rpm;\n"
@@ -122,7 +133,7 @@ _GROUND_TRUTH_IDL = (
 GROUND_TRUTH_INTERFACE = InterfaceSpec(
     name="devices::GroundTruth",
     idl_text=_GROUND_TRUTH_IDL,
-    version_hash="79e4a2449acac0da",
+    version_hash="b81811df6402fd9e",
     operations={
         "state": OperationSpec(
             name="state",

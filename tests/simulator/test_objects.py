@@ -138,7 +138,7 @@ def test_control_services(rig) -> None:
     wait_for(lambda: rig["truth"].state().scenario == "circle")
     sim.move_target(1.0, 0.5, 0.6, 0.0)
     t = rig["truth"].state()
-    assert (t.target_x, t.target_y, t.target_z) == pytest.approx((1.0, 0.5, 0.6))
+    assert (t.target.x, t.target.y, t.target.z) == pytest.approx((1.0, 0.5, 0.6))
     sim.set_sunlight(True)
     assert sim.status().sunlight
     sim.pause()
