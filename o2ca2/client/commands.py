@@ -238,6 +238,36 @@ def _cmd_host(args: argparse.Namespace) -> int:
     return main(["--config", args.host_config, "--log-level", args.log_level])
 
 
+def _cmd_stub_tests(args: argparse.Namespace) -> int:
+    import importlib
+    import inspect
+    from pathlib import Path
+
+    from o2ca2.interface import Stub
+    from o2ca2.testing.stubtests import emit_stub_tests, fixture_name
+
+    out = Path(args.out)
+    out.mkdir(parents=True, exist_ok=True)
+    for target in args.modules:
+        module_name = target
+        if target.endswith(".idl"):  # idl/actuators/thruster.idl -> idl.actuators.thruster
+            module_name = ".".join(Path(target).with_suffix("").parts)
+        module = importlib.import_module(module_name)
+        stubs = [
+            c
+            for _, c in inspect.getmembers(module, inspect.isclass)
+            if issubclass(c, Stub) and c is not Stub and c.__module__ == module.__name__
+        ]
+        if not stubs:
+            print(f"{target}: no generated stub", file=sys.stderr)
+            return 1
+        path = out / f"test_{module_name.rsplit('.', 1)[-1]}_stubs.py"
+        path.write_text(emit_stub_tests(module_name, stubs))
+        fixtures = ", ".join(fixture_name(s) for s in stubs)
+        print(f"wrote {path} (needs fixture(s): {fixtures})")
+    return 0
+
+
 def register(subparsers: argparse._SubParsersAction) -> None:
     """Add the runtime/client sub-commands to the ``o2ca2`` parser."""
     p = subparsers.add_parser("ls", help="list live objects")
@@ -291,6 +321,11 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     p.add_argument("--peer", action="append", default=[], help="other routers to connect to")
     p.add_argument("--lease-ms", type=int, default=0, help="link lease [ms] (default zenoh's)")
     p.set_defaults(func=_cmd_router)
+
+    p = subparsers.add_parser("stub-tests", help="write pytest modules testing generated stubs")
+    p.add_argument("modules", nargs="+", help="generated modules (idl.actuators.thruster) or .idl")
+    p.add_argument("--out", required=True, help="folder for the test modules")
+    p.set_defaults(func=_cmd_stub_tests)
 
     p = subparsers.add_parser("host", help="serve objects from a host config (launcher)")
     p.add_argument("--config", dest="host_config", required=True, help="JSON file or inline")

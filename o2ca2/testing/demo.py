@@ -143,6 +143,9 @@ class CounterStub(Stub):
 class Counter(CounterSkeleton):
     """The demo implementation: a counter, stepped every period (``steps`` counts them)."""
 
+    # arguments for the generated stub tests (o2ca2.testing.stubtests); fail() always raises
+    o2ca2_examples: ClassVar[dict] = {"divide": {"a": 7.0, "b": 2.0}, "fail": None}
+
     def __init__(self, limit: int = 500, step_work_s: float = 0.0) -> None:
         self._count = 0
         self._gain = 1.0
