@@ -3,7 +3,9 @@
 Rule (documented in ``docs/idl.md``): one IDL file becomes one Python module, so a declaration's
 Python name is its IDL identifier. When two declarations of one file share an identifier (in
 different IDL modules or interfaces), each of them is named by its scoped name joined with ``_``
-(``sensors::Reading`` → ``sensors_Reading``). A declaration of an included file is imported from
+(``sensors::Reading`` → ``sensors_Reading``); so is a declaration named like something the
+generated code imports (``Tick``, ``Field``, ``Int32``, ...; see :data:`RESERVED`), with a
+trailing ``_`` when it has no scope. A declaration of an included file is imported from
 that file's module under its own Python name, or as ``<module>_<Name>`` when that name is already
 taken in the importing module.
 """
@@ -15,7 +17,7 @@ from collections.abc import Iterator
 
 from o2ca2.compiler import model as m
 
-__all__ = ["NameTable", "exported_decls"]
+__all__ = ["RESERVED", "NameTable", "exported_decls"]
 
 # Declarations that become a Python name of their module.
 _NAMED = (m.Struct, m.Union_, m.Enum, m.Typedef, m.Const, m.ExceptionDef, m.Interface)
@@ -32,10 +34,51 @@ def exported_decls(definitions: list[m.Decl]) -> Iterator[m.Decl]:
             yield decl
 
 
+# Names the generated code imports or defines itself; a declaration called so is scoped.
+RESERVED = frozenset(
+    {
+        "Annotated",
+        "ClassVar",
+        "Field",
+        "IdlException",
+        "IdlStruct",
+        "IdlUnion",
+        "InterfaceSpec",
+        "OperationSpec",
+        "ParameterSpec",
+        "Skeleton",
+        "Stub",
+        "Tick",
+        "Len",
+        "MaxLen",
+        "Char",
+        "WChar",
+        "Octet",
+        "Int8",
+        "Int16",
+        "Int32",
+        "Int64",
+        "UInt8",
+        "UInt16",
+        "UInt32",
+        "UInt64",
+        "enum",
+        "abstractmethod",
+        "annotations",
+    }
+)
+
+
 def _home_names(definitions: list[m.Decl]) -> dict[int, str]:
     decls = list(exported_decls(definitions))
     counts = Counter(d.name for d in decls)
-    return {id(d): d.name if counts[d.name] == 1 else "_".join((*d.scope, d.name)) for d in decls}
+    names = {}
+    for d in decls:
+        name = d.name
+        if counts[name] > 1 or name in RESERVED:
+            name = "_".join((*d.scope, d.name))
+        names[id(d)] = name if name not in RESERVED else f"{name}_"
+    return names
 
 
 class NameTable:

@@ -19,3 +19,9 @@ def test_name_resolution(case):
     assert fields["b"].annotation is module.outer_other_Reading
     assert fields["c"].annotation is module.outer_other_Reading
     assert module.Late.model_fields["x"].annotation is module.Only
+
+
+def test_reserved_names_are_scoped(case):
+    module = case("modules").module
+    assert module.clock_Tick(n=1).n == 1 and module.Field_(x=2).x == 2
+    assert "Tick" not in module.__all__ and "Field" not in module.__all__
