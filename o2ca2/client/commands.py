@@ -8,12 +8,14 @@ Output is human-readable; ``--json`` prints JSON instead.
 from __future__ import annotations
 
 import argparse
+import contextlib
 import json
 import os
 import signal
 import sys
 import threading
 import time
+from collections.abc import Iterator
 from typing import Any
 
 from o2ca2.config import SystemConfig, ZenohConfig
@@ -47,11 +49,18 @@ def _open(args: argparse.Namespace) -> Any:
     return System(_system_config(args), configure_clock=False)
 
 
-def _stop_event() -> threading.Event:
+@contextlib.contextmanager
+def _stop_event() -> Iterator[threading.Event]:
+    """An event set by SIGTERM/SIGINT while the block runs (previous handlers restored)."""
     stop = threading.Event()
-    for sig in (signal.SIGTERM, signal.SIGINT):
-        signal.signal(sig, lambda *_: stop.set())
-    return stop
+    previous = {
+        sig: signal.signal(sig, lambda *_: stop.set()) for sig in (signal.SIGTERM, signal.SIGINT)
+    }
+    try:
+        yield stop
+    finally:
+        for sig, handler in previous.items():
+            signal.signal(sig, handler)
 
 
 def _table(rows: list[list[str]], header: list[str]) -> str:
@@ -130,8 +139,8 @@ def _cmd_call(args: argparse.Namespace) -> int:
 def _cmd_watch(args: argparse.Namespace) -> int:
     from o2ca2.client.directory import raw_watch
 
-    stop = _stop_event()
     seen = [0]
+    stop = threading.Event()
 
     def show(key: str, value: Any) -> None:
         seen[0] += 1
@@ -145,9 +154,10 @@ def _cmd_watch(args: argparse.Namespace) -> int:
         if args.count and seen[0] >= args.count:
             stop.set()
 
-    with _open(args) as system:
+    with _stop_event() as signalled, _open(args) as system:
         handle = raw_watch(system, args.name, args.topic, show)
-        stop.wait()
+        while not (stop.wait(0.1) or signalled.is_set()):
+            pass
         handle.undeclare()
     return 0
 
@@ -216,8 +226,7 @@ def _cmd_naming(args: argparse.Namespace) -> int:
                 )
             }
         )
-    stop = _stop_event()
-    with System(config) as system:
+    with _stop_event() as stop, System(config) as system:
         handle = serve_naming(system, args.name)
         print(f"o2ca2 name server {handle.name} ready", flush=True)
         while not stop.wait(0.2) and not handle.stopped:
