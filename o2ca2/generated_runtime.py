@@ -63,7 +63,9 @@ class _ModelMeta(ModelMetaclass):
 class IdlStruct(BaseModel, metaclass=_ModelMeta):
     """Base of every generated struct, exception-members and operation-argument model.
 
-    Unknown fields are rejected; assignments are validated; ``sequence<octet>`` travels as base64
+    Unknown fields are rejected; assignments are validated; a member named like a Python keyword
+    is the field ``name_`` with the IDL name as its alias (used in JSON and accepted on input);
+    ``sequence<octet>`` travels as base64
     in JSON; infinities and NaN travel as the JSON extensions ``Infinity`` / ``NaN``.
     """
 
@@ -75,7 +77,9 @@ class IdlStruct(BaseModel, metaclass=_ModelMeta):
         val_json_bytes="base64",
         ser_json_inf_nan="constants",
         use_attribute_docstrings=True,
-        populate_by_name=True,
+        validate_by_name=True,
+        validate_by_alias=True,
+        serialize_by_alias=True,
     )
 
 
@@ -96,10 +100,14 @@ class IdlUnion(IdlStruct):
     @classmethod
     def _unset_other_branches(cls, data: Any) -> Any:
         """When any branch or the discriminator is given, missing branches are ``None``."""
-        if isinstance(data, dict) and (
-            "discriminator" in data or set(cls._branch_names) & data.keys()
-        ):
-            data = {**{name: None for name in cls._branch_names}, **data}
+        if not isinstance(data, dict):
+            return data
+        fields = cls.model_fields
+        keys = {name: fields[name].alias or name for name in cls._branch_names}
+        given = set(data)
+        if "discriminator" in given or any(n in given or a in given for n, a in keys.items()):
+            unset = {a: None for n, a in keys.items() if n not in given and a not in given}
+            data = {**unset, **data}
         return data
 
     @model_validator(mode="after")

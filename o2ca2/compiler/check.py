@@ -102,9 +102,11 @@ class _Checker:
                 )
 
     def _python_name(self, decl: m.Decl) -> None:
-        if keyword.iskeyword(decl.name) or decl.name in ("None", "True", "False"):
+        """Python keywords are mapped to ``name_``; a declared ``name_`` would then clash."""
+        if keyword.iskeyword(decl.name.removesuffix("_")) and decl.name.endswith("_"):
             raise self.diag.error(
-                decl.pos, f"'{decl.name}' is a Python keyword and cannot be used as a name"
+                decl.pos,
+                f"'{decl.name}' is reserved: the Python mapping names '{decl.name[:-1]}' so",
             )
 
     def _members(self, owner: m.Decl, members: list[m.Member]) -> None:

@@ -7,12 +7,15 @@ The emitters never depend on a formatter: calls and signatures go on one line wh
 
 from __future__ import annotations
 
+import keyword
 from collections.abc import Sequence
 
 __all__ = [
     "LINE_LENGTH",
     "call",
     "docstring",
+    "field_line",
+    "py_name",
     "python_literal",
     "signature",
     "string_lines",
@@ -73,6 +76,44 @@ def string_lines(text: str, indent: int) -> str:
     inner = INDENT * (indent + 1)
     body = "\n".join(inner + python_literal(piece) for piece in pieces)
     return f"(\n{body}\n{INDENT * indent})"
+
+
+def py_name(name: str) -> str:
+    """An IDL identifier as a Python name: a Python keyword gets a trailing ``_`` (``from_``)."""
+    return f"{name}_" if keyword.iskeyword(name) else name
+
+
+def field_line(name: str, annotation: str, default: str | None, alias: str | None) -> str:
+    """A model field ``name: annotation = default`` (with ``Field(alias=...)`` when renamed)."""
+    if alias is not None:
+        if default is None:
+            default = f'Field(alias="{alias}")'
+        elif default.startswith("Field("):
+            default = f'{default[:-1]}, alias="{alias}")'
+        else:
+            default = f'Field({default}, alias="{alias}")'
+    text = f"{INDENT}{name}: {annotation}"
+    if default is None:
+        return text
+    if default.startswith("Field(") and len(text) + len(default) > LINE_LENGTH - 3:
+        return call(
+            f"{name}: {annotation} = Field", [a.strip() for a in _split_args(default[6:-1])], 1
+        )
+    return f"{text} = {default}"
+
+
+def _split_args(text: str) -> list[str]:
+    """Top-level comma-separated parts of an argument list."""
+    parts, depth, current = [], 0, ""
+    for char in text:
+        depth += char in "([{"
+        depth -= char in ")]}"
+        if char == "," and depth == 0:
+            parts.append(current)
+            current = ""
+        else:
+            current += char
+    return [*parts, current]
 
 
 def tuple_text(items: Sequence[str]) -> str:

@@ -13,6 +13,8 @@ from o2ca2.compiler.codegen import (
     INDENT,
     call,
     docstring,
+    field_line,
+    py_name,
     python_literal,
     signature,
     string_lines,
@@ -44,9 +46,9 @@ class _Entry:
 
 def _entries(item: m.Operation | m.Attribute) -> list[_Entry]:
     if isinstance(item, m.Operation):
-        params = tuple((p.name, p.direction, p.type) for p in item.parameters)
-        return [_Entry(item.name, item.name, "operation", item, params, item.result)]
-    entries = [_Entry(f"_get_{item.name}", item.name, "getter", item, (), item.type)]
+        params = tuple((py_name(p.name), p.direction, p.type) for p in item.parameters)
+        return [_Entry(item.name, py_name(item.name), "operation", item, params, item.result)]
+    entries = [_Entry(f"_get_{item.name}", py_name(item.name), "getter", item, (), item.type)]
     if not item.readonly:
         value = (("value", "in", item.type),)
         entries.append(_Entry(f"_set_{item.name}", f"set_{item.name}", "setter", item, value, None))
@@ -85,7 +87,13 @@ class _InterfaceEmitter:
                 ]
                 if fields:
                     lines.append("")
-                    lines += [f"{INDENT}{name}: {self.types.expr(t)}" for name, t in fields]
+                    for name, type_ in fields:
+                        alias = (
+                            name[:-1]
+                            if name.endswith("_") and name[:-1] != py_name(name[:-1])
+                            else None
+                        )
+                        lines.append(field_line(name, self.types.expr(type_), None, alias))
                 blocks.append("\n".join(lines))
         return blocks
 

@@ -4,7 +4,7 @@ exceptions (one function per kind, each returning a block of source text)."""
 from __future__ import annotations
 
 from o2ca2.compiler import model as m
-from o2ca2.compiler.codegen import INDENT, call, docstring
+from o2ca2.compiler.codegen import INDENT, docstring, field_line, py_name
 from o2ca2.compiler.constants import underlying
 from o2ca2.compiler.pytypes import TypeMapper
 
@@ -24,16 +24,19 @@ def _fields(members: list[m.Member], types: TypeMapper) -> list[str]:
     for member in members:
         annotation = types.member(member, member.type, member.dims)
         default = types.default(member, member.type, member.dims)
-        text = f"{INDENT}{member.name}: {annotation}"
-        if default is not None and default.startswith("Field(") and len(text) + len(default) > 97:
-            text = call(f"{member.name}: {annotation} = Field", [default[6:-1]], 1)
-        elif default is not None:
-            text += f" = {default}"
-        lines.append(text)
+        name = py_name(member.name)
+        lines.append(field_line(name, annotation, default, _alias(member.name)))
         doc = _doc(member, "")
         if doc:
             lines.append(docstring(doc, 1))
     return lines
+
+
+def _alias(name: str) -> str | None:
+    """The IDL name as the field's alias when the Python name differs from it."""
+    if py_name(name) != name:
+        return name
+    return None
 
 
 def emit_struct(struct: m.Struct, types: TypeMapper) -> str:
@@ -71,7 +74,8 @@ def emit_exception(exc: m.ExceptionDef, types: TypeMapper) -> str:
         f"{INDENT}fields_model = {model}",
     ]
     for member in exc.members:
-        lines.append(f"{INDENT}{member.name}: {types.member(member, member.type, member.dims)}")
+        annotation = types.member(member, member.type, member.dims)
+        lines.append(f"{INDENT}{py_name(member.name)}: {annotation}")
     return "\n".join(lines)
 
 
@@ -84,7 +88,7 @@ def emit_enum(enum: m.Enum, types: TypeMapper) -> str:
         "",
     ]
     for enumerator in enum.enumerators:
-        lines.append(f"{INDENT}{enumerator.name} = {enumerator.value}")
+        lines.append(f"{INDENT}{py_name(enumerator.name)} = {enumerator.value}")
         if enumerator.doc:
             lines.append(docstring(enumerator.doc, 1))
     return "\n".join(lines)
@@ -119,9 +123,9 @@ def emit_union(union: m.Union_, types: TypeMapper) -> str:
     default_branch: str | None = None
     for case in union.cases:
         for label in case.labels:
-            labels.append(f"{types.value(label)}: {case.member.name!r}".replace("'", '"'))
+            labels.append(f'{types.value(label)}: "{py_name(case.member.name)}"')
         if case.is_default:
-            default_branch = case.member.name
+            default_branch = py_name(case.member.name)
     first_value, first_branch = _first_selection(union, types)
     lines = [
         f"class {name}({types.names.rt('IdlUnion')}):",
@@ -136,11 +140,12 @@ def emit_union(union: m.Union_, types: TypeMapper) -> str:
         if member.name == first_branch:
             zero = types.default(_plain(member), member.type, member.dims)
             default = zero if zero is not None else "None"
-        lines.append(f"{INDENT}{member.name}: {annotation} | None = {default}")
+        name = py_name(member.name)
+        lines.append(field_line(name, f"{annotation} | None", default, _alias(member.name)))
         if member.doc:
             lines.append(docstring(member.doc, 1))
     types.names.typing.add("ClassVar")
-    branch_names = ", ".join(f'"{c.member.name}"' for c in union.cases)
+    branch_names = ", ".join(f'"{py_name(c.member.name)}"' for c in union.cases)
     if len(union.cases) == 1:
         branch_names += ","
     head = f"{INDENT}_branches: ClassVar[dict[object, str]] = "
@@ -177,8 +182,8 @@ def _first_selection(union: m.Union_, types: TypeMapper) -> tuple[str, str | Non
     if isinstance(switch, m.Enum):
         for enumerator in switch.enumerators:
             if enumerator.name not in used:
-                return f"{types.names.ref(switch)}.{enumerator.name}", first.member.name
-        return f"{types.names.ref(switch)}.{switch.enumerators[0].name}", None
+                return f"{types.names.ref(switch)}.{py_name(enumerator.name)}", first.member.name
+        return f"{types.names.ref(switch)}.{py_name(switch.enumerators[0].name)}", None
     if isinstance(switch, m.BasicType) and switch.kind == "boolean":
         for candidate in (False, True):
             if candidate not in used:

@@ -16,6 +16,7 @@ from collections import Counter
 from collections.abc import Iterator
 
 from o2ca2.compiler import model as m
+from o2ca2.compiler.codegen import py_name
 
 __all__ = ["RESERVED", "NameTable", "exported_decls"]
 
@@ -74,8 +75,8 @@ def _home_names(definitions: list[m.Decl]) -> dict[int, str]:
     counts = Counter(d.name for d in decls)
     names = {}
     for d in decls:
-        name = d.name
-        if counts[name] > 1 or name in RESERVED:
+        name = py_name(d.name)
+        if counts[d.name] > 1 or name in RESERVED:
             name = "_".join((*d.scope, d.name))
         names[id(d)] = name if name not in RESERVED else f"{name}_"
     return names

@@ -12,7 +12,7 @@ from typing import Any
 
 from o2ca2.compiler import model as m
 from o2ca2.compiler.annotations import annotation_value
-from o2ca2.compiler.codegen import python_literal
+from o2ca2.compiler.codegen import py_name, python_literal
 from o2ca2.compiler.constants import underlying
 from o2ca2.compiler.naming import NameTable
 
@@ -94,7 +94,7 @@ class TypeMapper:
     def value(self, value: Any) -> str:
         """A constant value as Python source (enumerators as ``Enum.NAME``)."""
         if isinstance(value, m.EnumValue):
-            return f"{self.names.ref(value.enum)}.{value.enumerator.name}"
+            return f"{self.names.ref(value.enum)}.{py_name(value.enumerator.name)}"
         return python_literal(value)
 
     def default(self, member: m.Decl, type_: m.TypeNode | None, dims: list[int]) -> str | None:
@@ -147,7 +147,7 @@ class TypeMapper:
             return self.zero(target.type, target.dims)
         if isinstance(target, m.Enum):
             first = min(target.enumerators, key=lambda e: e.value)
-            return f"{self.names.ref(target)}.{first.name}"
+            return f"{self.names.ref(target)}.{py_name(first.name)}"
         if isinstance(target, (m.Struct, m.Union_)):
             return f"{self.names.ref(target)}()"
         return None
