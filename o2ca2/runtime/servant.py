@@ -138,6 +138,8 @@ class Servant:
         self._requests.start()
         if self._periodic is not None:
             self._periodic.start()
+        # One queryable: its callback only enqueues operations (or answers an error at once) and
+        # answers meta-services inline. (direct=True, on zenoh's own thread, measured no faster.)
         self._declared.append(tr.declare_queryable(f"{self.root}/**", self.handle_query))
         self._declared.append(tr.declare_token(self.system.keys.token(self.name)))
         self.log.info("%s (%s) running", self.name, self.spec.name)

@@ -76,7 +76,11 @@ class Transport(Protocol):
 
     kind: str  # "memory" or "zenoh"
 
-    def declare_queryable(self, key: str, handler: Callable[[IncomingQuery], None]) -> Handle: ...
+    def declare_queryable(
+        self, key: str, handler: Callable[[IncomingQuery], None], *, direct: bool = False
+    ) -> Handle:
+        """``direct``: the handler only enqueues, so it may run on the transport's own thread."""
+        ...
 
     def query(self, key: str, payload: bytes, attachment: bytes | None, timeout_s: float) -> Reply:
         """First reply; raises :class:`NoRoute` or :class:`TransportTimeout`."""

@@ -152,7 +152,9 @@ class MemoryTransport:
             table[ident] = value
         return ident
 
-    def declare_queryable(self, key: str, handler: Callable[[IncomingQuery], None]) -> _Handle:
+    def declare_queryable(
+        self, key: str, handler: Callable[[IncomingQuery], None], *, direct: bool = False
+    ) -> _Handle:
         ident = self._add(self.bus.queryables, (key, handler, self.id))
         return _Handle(lambda: self.bus.queryables.pop(ident, None))
 

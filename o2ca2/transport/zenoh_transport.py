@@ -117,7 +117,12 @@ class ZenohTransport:
 
     # ------------------------------------------------------------------------------- queries
 
-    def declare_queryable(self, key: str, handler: Callable[[IncomingQuery], None]) -> _Entity:
+    def declare_queryable(
+        self, key: str, handler: Callable[[IncomingQuery], None], *, direct: bool = False
+    ) -> _Entity:
+        """Serve ``key``; ``direct`` runs ``handler`` on zenoh's own thread (it must only
+        enqueue: any blocking there stalls the session), saving one thread hop per query."""
+
         def on_query(q: zenoh.Query) -> None:
             zq = None
             try:
@@ -130,7 +135,8 @@ class ZenohTransport:
                         f'{{"code":"remote_error","message":"{type(exc).__name__}"}}'.encode()
                     )
 
-        return self._keep(self.session.declare_queryable(key, on_query))
+        callback: Any = zenoh.handlers.Callback(on_query, indirect=False) if direct else on_query
+        return self._keep(self.session.declare_queryable(key, callback))
 
     def _querier(self, key: str, timeout_s: float) -> zenoh.Querier:
         cache_key = (key, round(timeout_s, 3))
