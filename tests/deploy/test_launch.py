@@ -4,10 +4,10 @@ from __future__ import annotations
 
 import os
 import re
-import select
 import signal
 import subprocess
 import sys
+import threading
 import time
 from pathlib import Path
 
@@ -58,19 +58,23 @@ def _launch(path: Path, tmp_path: Path, *extra: str) -> subprocess.Popen[bytes]:
 
 
 def _read_until(process: subprocess.Popen[bytes], pattern: str, timeout: float) -> str:
+    """Read lines (on a thread: no blocking read here) until one matches ``pattern``."""
     assert process.stdout is not None
-    text = ""
-    deadline = time.monotonic() + timeout
-    while time.monotonic() < deadline:
-        ready, _, _ = select.select([process.stdout], [], [], 0.1)
-        if ready:
-            line = process.stdout.readline().decode()
-            if not line:
-                break
-            text += line
-            if re.search(pattern, line):
-                return text
-    raise AssertionError(f"no {pattern!r} within {timeout} s:\n{text}")
+    found = threading.Event()
+    lines: list[str] = []
+
+    def pump() -> None:
+        assert process.stdout is not None
+        for raw in iter(process.stdout.readline, b""):
+            lines.append(raw.decode())
+            if re.search(pattern, lines[-1]):
+                found.set()
+                return
+
+    threading.Thread(target=pump, daemon=True).start()
+    if not found.wait(timeout):
+        raise AssertionError(f"no {pattern!r} within {timeout} s:\n{''.join(lines)}")
+    return "".join(lines)
 
 
 def _pids(text: str) -> list[int]:
