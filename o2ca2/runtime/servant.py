@@ -121,6 +121,8 @@ class Servant:
         self._stopped = threading.Event()
         self._state_lock = threading.Lock()
         self._joined = False
+        self._last_miss_log = -1e9  # time.monotonic() of the last deadline-miss log line
+        self._missed_unlogged = 0
         if self._periodic is not None and not callable(getattr(obj, "step", None)):
             raise TypeError(f"{name}: a periodic object needs a step(tick) method")
         object.__setattr__(obj, "_o2ca2_servant", self)
@@ -467,14 +469,23 @@ class Servant:
 
     def notify(self, kind: str, message: str, **data: Any) -> None:
         """Publish a notification on ``notify/<kind>`` and log it."""
+        if kind == "deadline_missed":
+            now = time.monotonic()
+            if now - self._last_miss_log < 1.0:
+                self._missed_unlogged += 1
+                message_logged = None
+            else:
+                extra = f" (+{self._missed_unlogged} more)" if self._missed_unlogged else ""
+                message_logged = message + extra
+                self._last_miss_log, self._missed_unlogged = now, 0
+        else:
+            message_logged = message
         note = Notification(
             object=self.name, kind=kind, message=message, time_s=self.clock.now(), data=data
         )
-        self.log.log(
-            logging.WARNING if kind in ("deadline_missed", "step_error") else logging.INFO,
-            "%s",
-            message,
-        )
+        if message_logged is not None:  # deadline misses: at most one log line a second
+            level = logging.WARNING if kind in ("deadline_missed", "step_error") else logging.INFO
+            self.log.log(level, "%s", message_logged)
         if self.state == "stopped" and kind != "stopped":
             return
         try:

@@ -29,7 +29,7 @@ from o2ca2.errors import IdlException
 from o2ca2.interface import InterfaceSpec, Skeleton, Stub, Tick
 from o2ca2.testing.spec import attribute, interface, op
 
-__all__ = ["COUNTER", "Counter", "CounterSkeleton", "CounterStub", "TooBig"]
+__all__ = ["COUNTER", "Counter", "CounterSkeleton", "CounterStub", "Relay", "TooBig"]
 
 
 class _TooBigFields(BaseModel):
@@ -196,3 +196,14 @@ class Counter(CounterSkeleton):
             end = time.perf_counter() + self.step_work_s
             while time.perf_counter() < end:
                 pass
+
+
+class Relay(Counter):
+    """A counter whose ``add`` forwards to another counter (a call made from a request)."""
+
+    def __init__(self, peer: CounterStub) -> None:
+        super().__init__()
+        self.peer = peer
+
+    def add(self, n: int) -> int:
+        return self.peer.add(n)
