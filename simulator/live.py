@@ -57,9 +57,12 @@ class LiveWorld:
         """Replace the simulator with a fresh one built from ``params``."""
         with self.lock:
             self.sim = Simulator(params)
+            self.sim.render_forward()  # warm-up: floor texture, compiled kernels (~1 s, once)
+            self.sim.render_downward()
             self._restart()
 
     def _restart(self) -> None:
+        self._generation = getattr(self, "_generation", 0) + 1
         self.origin_s: float | None = None
         self.paused = False
         self.lagging_steps = 0
@@ -82,39 +85,56 @@ class LiveWorld:
             return (self.origin_s or 0.0) + self.sim.time_s
 
     def advance_to(self, clock_s: float) -> int:
-        """Run the physics steps due at clock time ``clock_s`` [s]; returns how many ran."""
+        """Run the physics steps due at clock time ``clock_s`` [s]; returns how many ran.
+
+        Only the physics holds :attr:`lock`; the frames of a camera tick are rendered from a
+        snapshot of the state after the lock is released, so device calls never wait for
+        rendering. Call it from one thread only (the simulator object's periodic thread).
+        """
+        shots: list[tuple[NDArray, NDArray, float, float]] = []
         with self.lock:
-            sim = self.sim
+            sim, generation = self.sim, self._generation
             if self.origin_s is None:
                 self.origin_s = clock_s - sim.time_s
-                self._render()
+                shots.append(self._snapshot())
             if self.paused:
                 self.origin_s = clock_s - sim.time_s
-                return 0
-            due = int((clock_s - self.origin_s - sim.time_s) / sim.dt_s + 1e-9)
-            run = min(max(due, 0), MAX_CATCH_UP_STEPS)
-            if due > run:
-                self.lagging_steps += due - run
-                self.origin_s += (due - run) * sim.dt_s
-            for _ in range(run):
-                sim.step()
-                self.physics_steps += 1
-                if sim.camera_due():
-                    self._render()
-            self._history.append((clock_s, sim.time_s))
-            while self._history and self._history[0][0] < clock_s - RTF_WINDOW_S:
-                self._history.popleft()
-            return run
+                run = 0
+            else:
+                due = int((clock_s - self.origin_s - sim.time_s) / sim.dt_s + 1e-9)
+                run = min(max(due, 0), MAX_CATCH_UP_STEPS)
+                if due > run:
+                    self.lagging_steps += due - run
+                    self.origin_s += (due - run) * sim.dt_s
+                for _ in range(run):
+                    sim.step()
+                    self.physics_steps += 1
+                    if sim.camera_due():
+                        shots.append(self._snapshot())
+                self._history.append((clock_s, sim.time_s))
+                while self._history and self._history[0][0] < clock_s - RTF_WINDOW_S:
+                    self._history.popleft()
+        for shot in shots[-1:]:  # a late call renders only the newest instant
+            self._render(sim, generation, *shot)
+        return run
 
-    def _render(self) -> None:
-        stamp = (self.origin_s or 0.0) + self.sim.time_s
-        for name, render in (
-            ("forward", self.sim.render_forward),
-            ("downward", self.sim.render_downward),
-        ):
-            self.frames[name] = LiveFrame(render().image, stamp, self._numbers[name])
-            self._numbers[name] += 1
-        self.frame_pairs += 1
+    def _snapshot(self) -> tuple[NDArray, NDArray, float, float]:
+        sim = self.sim
+        stamp = (self.origin_s or 0.0) + sim.time_s
+        return sim.state[:6].copy(), sim.target.position_m.copy(), sim.time_s, stamp
+
+    def _render(
+        self, sim: Simulator, generation: int, eta: NDArray, target: NDArray, t: float, stamp: float
+    ) -> None:
+        forward = sim.render_forward(eta, target).image
+        downward = sim.render_downward(eta, t).image
+        with self.lock:
+            if generation != self._generation:  # reset meanwhile: drop the stale frames
+                return
+            for name, image in (("forward", forward), ("downward", downward)):
+                self.frames[name] = LiveFrame(image, stamp, self._numbers[name])
+                self._numbers[name] += 1
+            self.frame_pairs += 1
 
     def real_time_factor(self) -> float:
         """Simulated seconds per clock second over the last ``RTF_WINDOW_S`` (NaN if unknown)."""

@@ -166,6 +166,7 @@ class MotorDriverDevice(MotorDriverSkeleton):
             raise ValueError(f"MotorDriverDevice.thruster: expected one of {THRUSTER_NAMES}")
         self._name = thruster.lower()
         self._world_name = world_name
+        world(world_name)  # create it now (not during a call) if no simulator object did yet
 
     @property
     def _world(self) -> LiveWorld:
@@ -214,6 +215,7 @@ class CameraDevice(CameraSkeleton):
         self._camera = camera
         self._world_name = world_name
         self._published = -1
+        world(world_name)
 
     def _latest(self) -> Frame | None:
         w = world(self._world_name)
@@ -268,6 +270,7 @@ class WaterSensorsDevice(WaterSensorsSkeleton):
 
     def __init__(self, world_name: str = "uris") -> None:
         self._world_name = world_name
+        world(world_name)
 
     def read(self) -> LeakInputs:
         w = world(self._world_name)
@@ -280,6 +283,7 @@ class GroundTruthDevice(GroundTruthSkeleton):
 
     def __init__(self, world_name: str = "uris") -> None:
         self._world_name = world_name
+        world(world_name)
 
     def step(self, tick: o2ca2.Tick) -> None:
         """Nothing to compute: ``world`` is published after every step."""

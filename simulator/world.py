@@ -171,20 +171,22 @@ class Simulator:
         """Propeller fault of thruster ``name``: ``"blocked"``, ``"lost"`` or ``"none"``."""
         self.thrusters.set_fault(name, fault)
 
-    def render_forward(self) -> Frame:
-        """A forward colour frame of the current state."""
-        img = self._forward.render(self.state[:6], self.target.position_m)
-        return self._frame("forward", img)
+    def render_forward(self, eta: NDArray | None = None, target_m: NDArray | None = None) -> Frame:
+        """A forward colour frame of the current state (or of pose ``eta``, target ``target_m``)."""
+        pose = self.state[:6] if eta is None else np.asarray(eta, dtype=float)
+        target = self.target.position_m if target_m is None else np.asarray(target_m, dtype=float)
+        return self._frame("forward", self._forward.render(pose, target))
 
-    def render_downward(self) -> Frame:
+    def render_downward(self, eta: NDArray | None = None, time_s: float | None = None) -> Frame:
         """A downward B/W frame of the current state (sunlight shadows if :attr:`sunlight`)."""
-        img = self._downward.render(self.state[:6], self.time_s, self.sunlight)
-        return self._frame("downward", img)
+        pose = self.state[:6] if eta is None else np.asarray(eta, dtype=float)
+        t = self.time_s if time_s is None else time_s
+        return self._frame("downward", self._downward.render(pose, t, self.sunlight), t)
 
-    def _frame(self, camera: str, img: NDArray[np.uint8]) -> Frame:
+    def _frame(self, camera: str, img: NDArray[np.uint8], time_s: float | None = None) -> Frame:
         n = self._frame_numbers[camera]
         self._frame_numbers[camera] = n + 1
-        return Frame(img, self.time_s, n, camera)
+        return Frame(img, self.time_s if time_s is None else time_s, n, camera)
 
     # ------------------------------------------------------------------ scenarios
     def set_scenario(self, name: str, **kwargs: float) -> None:
