@@ -4,10 +4,11 @@ Every host identity (its user name with usrpwd, its certificate common name with
 publish, query and answer anywhere under the system's key space. Deny rules, which win over the
 allow rule in Zenoh, then take away:
 
-* from hosts without the ``supervise`` role: queries on the lifecycle and supervision operations of
-  every object (enable, disable, shutdown, teleoperation);
-* from hosts without the ``command`` role: queries on any operation of an actuator object (objects
-  whose class lives in an ``actuators`` package) — they may still read their status meta-services.
+* from hosts without the ``supervise`` role: queries on the lifecycle and supervision operations
+  (enable, disable, shutdown, teleoperation) of every object of the *other* hosts and of the name
+  servers — a host still runs its own objects (onboard's controllers enable its thrusters);
+* from hosts without the ``command`` role: queries on any operation of an actuator object (see
+  :func:`actuator_objects`) — they may still read its status meta-services.
 
 The key patterns come from docs/protocol.md and are parameters (:class:`AclKeys`), so a change of
 the key scheme is a change of constants, not of this logic. Rules are enforced on ingress at every
@@ -45,24 +46,41 @@ class AclKeys:
 
     everything: str = "o2ca2/**"
     supervise: tuple[str, ...] = (
-        "o2ca2/obj/*/meta/enable",
-        "o2ca2/obj/*/meta/disable",
-        "o2ca2/obj/*/meta/shutdown",
-        "o2ca2/obj/*/call/enable$*",
-        "o2ca2/obj/*/call/disable$*",
-        "o2ca2/obj/*/call/shutdown",
-        "o2ca2/obj/*/call/$*teleop$*",
+        "o2ca2/obj/{name}/meta/enable",
+        "o2ca2/obj/{name}/meta/disable",
+        "o2ca2/obj/{name}/meta/shutdown",
+        "o2ca2/obj/{name}/call/enable$*",
+        "o2ca2/obj/{name}/call/disable$*",
+        "o2ca2/obj/{name}/call/shutdown",
+        "o2ca2/obj/{name}/call/$*teleop$*",
+    )
+    name_servers: str = "naming$*"  # object names of the name server and its replicas
+    name_server_alias: tuple[str, ...] = (  # the key every name-server replica also answers on
+        "o2ca2/ns/meta/enable",
+        "o2ca2/ns/meta/disable",
+        "o2ca2/ns/meta/shutdown",
     )
     actuator_operations: str = "o2ca2/obj/{name}/call/**"
 
 
 def actuator_objects(spec: Deployment) -> list[str]:
-    """Names of the objects whose class is in an ``actuators`` package (thrusters...)."""
-    return [
-        obj.name
-        for _, obj in spec.objects()
-        if "actuators" in obj.class_.partition(":")[0].split(".")
-    ]
+    """Objects that move the robot: ``actuator: true``, or by default classes in an ``actuators``
+    package and motor-driver devices."""
+
+    def is_actuator(class_path: str, flag: bool | None) -> bool:
+        if flag is not None:
+            return flag
+        module, _, name = class_path.partition(":")
+        return "actuators" in module.split(".") or "MotorDriver" in name
+
+    return [obj.name for _, obj in spec.objects() if is_actuator(obj.class_, obj.actuator)]
+
+
+def _supervise_keys(spec: Deployment, host: str, keys: AclKeys) -> list[str]:
+    """Lifecycle keys ``host`` may not query: other hosts' objects and the name servers."""
+    others = [obj.name for h, obj in spec.objects() if h != host]
+    names = [*others, keys.name_servers]
+    return [k.format(name=n) for n in names for k in keys.supervise] + list(keys.name_server_alias)
 
 
 def router_zid(system: str, host: str) -> str:
@@ -98,14 +116,21 @@ def acl_section(spec: Deployment, keys: AclKeys | None = None) -> dict[str, Any]
             "messages": _ALL_MESSAGES,
             "key_exprs": [keys.everything],
         },
-        {
-            "id": "deny_supervise",
-            "permission": "deny",
-            "flows": ["ingress"],
-            "messages": ["query"],
-            "key_exprs": list(keys.supervise),
-        },
     ]
+    policies: list[dict[str, Any]] = []
+    for host in hosts:
+        if "supervise" in spec.hosts[host].security.allow:
+            continue
+        rules.append(
+            {
+                "id": f"deny_supervise_{host}",
+                "permission": "deny",
+                "flows": ["ingress"],
+                "messages": ["query"],
+                "key_exprs": _supervise_keys(spec, host, keys),
+            }
+        )
+        policies.append({"rules": [f"deny_supervise_{host}"], "subjects": [f"host_{host}"]})
     actuators = [keys.actuator_operations.format(name=n) for n in actuator_objects(spec)]
     if actuators:
         rules.append(
@@ -118,10 +143,7 @@ def acl_section(spec: Deployment, keys: AclKeys | None = None) -> dict[str, Any]
             }
         )
     everyone = [f"host_{h}" for h in hosts] + [f"router_{h}" for h in hosts]
-    policies: list[dict[str, Any]] = [{"rules": ["allow_system"], "subjects": everyone}]
-    no_supervise = [f"host_{h}" for h in hosts if "supervise" not in spec.hosts[h].security.allow]
-    if no_supervise:
-        policies.append({"rules": ["deny_supervise"], "subjects": no_supervise})
+    policies.insert(0, {"rules": ["allow_system"], "subjects": everyone})
     no_command = [f"host_{h}" for h in hosts if "command" not in spec.hosts[h].security.allow]
     if actuators and no_command:
         policies.append({"rules": ["deny_command"], "subjects": no_command})

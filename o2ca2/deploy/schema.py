@@ -63,6 +63,7 @@ class ObjectSpec(_Strict):
     group: str | None = Field(None, pattern=NAME_PATTERN)  # objects of one group share a process
     depends_on: list[str] = Field(default_factory=list)  # objects that must be up first
     restart: RestartPolicy | None = None  # default: the system's restart policy
+    actuator: bool | None = None  # moves the robot (ACL "command" role); None: from the class
 
     @field_validator("class_")
     @classmethod

@@ -33,6 +33,8 @@ SERVANT = str(Path(__file__).with_name("fake_servant.py"))
 SET_POINT = "o2ca2/obj/thruster_x1/call/set_velocity"
 STATUS = "o2ca2/obj/thruster_x1/meta/status"
 ENABLE = "o2ca2/obj/thruster_x1/meta/enable"
+TRACKER_DISABLE = "o2ca2/obj/tracker/meta/disable"
+TRACKER_STATUS = "o2ca2/obj/tracker/meta/status"
 
 DEPLOYMENT = """
 system: {{name: sectest, lease_s: 2}}
@@ -45,6 +47,8 @@ hosts:
       - {{name: thruster_x1, class: "objects.actuators.thruster:Thruster"}}
   vision:
     local_port: {1}
+    objects:
+      - {{name: tracker, class: "objects.sensors.target_tracking.service:TargetTrackingObject"}}
   supervision:
     local_port: {2}
     security: {{allow: [command, supervise]}}
@@ -111,14 +115,15 @@ def secured(tmp_path_factory: pytest.TempPathFactory) -> Iterator[Secured]:
             )
             system.processes.append(router)
             _wait_line(router, "up:")
-        servant_cfg = write_config(system.client("onboard"), tmp / "onboard-client.json5")
-        servant = subprocess.Popen(
-            [sys.executable, SERVANT, str(servant_cfg), "thruster_x1"],
-            stdout=subprocess.PIPE,
-            stderr=subprocess.STDOUT,
-        )
-        system.processes.append(servant)
-        _wait_line(servant, "ready")
+        for host, name in (("onboard", "thruster_x1"), ("vision", "tracker")):
+            servant_cfg = write_config(system.client(host), tmp / f"{host}-client.json5")
+            servant = subprocess.Popen(
+                [sys.executable, SERVANT, str(servant_cfg), name],
+                stdout=subprocess.PIPE,
+                stderr=subprocess.STDOUT,
+            )
+            system.processes.append(servant)
+            _wait_line(servant, "ready")
         time.sleep(0.5)  # declarations propagate across the router mesh
         yield system
     finally:
@@ -150,6 +155,7 @@ def test_supervision_identity_may_command_and_supervise(secured: Secured) -> Non
     with secured.open(secured.client("supervision")) as session:
         assert _call(session, SET_POINT) == ["ok"]
         assert _call(session, ENABLE) == ["ok"]
+        assert _call(session, TRACKER_DISABLE) == ["ok"]
 
 
 @pytest.mark.timeout(60)
@@ -161,10 +167,12 @@ def test_vision_identity_reads_but_cannot_command(secured: Secured) -> None:
 
 
 @pytest.mark.timeout(60)
-def test_onboard_identity_commands_but_cannot_supervise(secured: Secured) -> None:
+def test_onboard_runs_its_own_objects_but_cannot_supervise_others(secured: Secured) -> None:
     with secured.open(secured.client("onboard")) as session:
         assert _call(session, SET_POINT) == ["ok"]
-        assert _call(session, ENABLE, attempts=2) == []
+        assert _call(session, ENABLE) == ["ok"]  # its own thruster
+        assert _call(session, TRACKER_STATUS) == ["ok"]
+        assert _call(session, TRACKER_DISABLE, attempts=2) == []  # vision's object
 
 
 @pytest.mark.timeout(60)
