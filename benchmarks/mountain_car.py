@@ -73,7 +73,6 @@ def run_optimal(starts: np.ndarray, grid: int, n_extra: int) -> dict[str, Any]:
     tg, sweeps = O.value_iteration(grid, 1e-7, 5000)
     steps = O.greedy_steps(tg, starts)
     extra = O.greedy_steps(tg, random_starts(n_extra, np.random.default_rng(7)))
-    np.save(OUT / "mountain-car-optimal-T.npy", tg.astype(np.float32))
     return {
         "grid": grid,
         "sweeps": int(sweeps),
@@ -95,7 +94,7 @@ def run_qlearning(starts: np.ndarray, trials: int, iters: int) -> dict[str, Any]
     """Thesis §7.2.2: 180 × 150 grid, α 0.5, γ 0.95, ε 0.3, random table, log-spaced checks."""
     checks = np.unique(np.round(np.logspace(3, np.log10(iters), 25)).astype(np.int64))
     curves = np.zeros((trials, checks.size))
-    snaps: dict[str, list[list[float]]] = {}
+    snaps: dict[str, np.ndarray] = {}
     t0 = time.time()
     for trial in range(trials):
         rng = np.random.default_rng(10_000 + trial)
@@ -108,7 +107,9 @@ def run_qlearning(starts: np.ndarray, trials: int, iters: int) -> dict[str, Any]
             done = int(it)
             curves[trial, c] = J.tabular_greedy_steps(q, LOW, HIGH, BINS, starts).mean()
             if trial == 0 and c in (4, 12, 18, checks.size - 1):
-                snaps[str(int(it))] = q.tolist()
+                q3 = q.reshape(180, 150, 3)
+                snaps[f"act_{int(it)}"] = q3.argmax(axis=2).astype(np.int8)
+                snaps[f"val_{int(it)}"] = q3.max(axis=2).astype(np.float32)
         log(f"qlearning trial {trial}: {curves[trial, -1]:.2f} ({time.time() - t0:.0f} s)")
     np.savez_compressed(
         OUT / "mountain-car-qlearning-snaps.npz", **{k: np.array(v) for k, v in snaps.items()}

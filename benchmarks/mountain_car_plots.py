@@ -105,18 +105,14 @@ def sonql_maps(params: list[float]) -> tuple[np.ndarray, np.ndarray]:
     return J.sonql_maps(np.array(params), lay.sizes, lay.woff, lay.aoff, PS, VS)
 
 
-def table_maps(q: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    q3 = q.reshape(180, 150, 3)
-    return q3.argmax(axis=2), q3.max(axis=2)
-
-
 def fig_policies(res: dict[str, Any], out: Path) -> None:
     rows: list[tuple[str, list[tuple[str, np.ndarray, np.ndarray]]]] = []
     qpath = out / "mountain-car-qlearning-snaps.npz"
     if qpath.exists():
         with np.load(qpath) as data:
-            keys = sorted(data.files, key=int)
-            rows.append(("Q-learning", [(f"{int(k):.0e} it.", *table_maps(data[k])) for k in keys]))
+            its = sorted({int(k.split("_")[1]) for k in data.files})
+            panels = [(f"{i:.0e} it.", data[f"act_{i}"], data[f"val_{i}"]) for i in its]
+            rows.append(("Q-learning", panels))
     for name, cfg in res.get("sonql", {}).items():
         snaps = cfg["trials"][0].get("snaps", {})
         if snaps:

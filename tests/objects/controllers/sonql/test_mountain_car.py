@@ -76,3 +76,14 @@ def test_value_iteration_floor_on_coarse_grid() -> None:
     starts = random_starts(300, np.random.default_rng(0))
     opt = greedy_steps(tg, starts).mean()
     assert 40 < opt < J.fixed_policy_steps(1, starts).mean() + 3
+
+
+def test_ensemble_of_one_equals_single_network() -> None:
+    from objects.controllers.sonql.network import Layout, init_params
+
+    lay = Layout(3, (15, 15))
+    params = init_params(lay, "lecun", np.random.default_rng(4))
+    starts = random_starts(50, np.random.default_rng(1))
+    one = J.sonql_greedy_steps(params, lay.sizes, lay.woff, lay.aoff, starts)
+    ens = J.ensemble_greedy_steps(params[None], lay.sizes, lay.woff, lay.aoff, starts)
+    np.testing.assert_array_equal(one, ens)
