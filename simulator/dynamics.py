@@ -21,6 +21,7 @@ import math
 import numpy as np
 from numpy.typing import NDArray
 
+from simulator._dynamics_kernel import rk4_step
 from simulator.params import HullParams, WaterParams
 
 __all__ = ["HullDynamics", "skew"]
@@ -51,8 +52,8 @@ class HullDynamics:
         m_a = np.diag([*hull.added_mass_kg, *hull.added_inertia_kg_m2])
         self.mass_matrix = m_rb + m_a
         self._m_inv = np.linalg.inv(self.mass_matrix)
-        self._d_lin = np.array(hull.linear_damping)
-        self._d_quad = np.array(hull.quadratic_damping)
+        self._d_lin = np.array(hull.linear_damping, dtype=np.float64)
+        self._d_quad = np.array(hull.quadratic_damping, dtype=np.float64)
         self.weight_n = m * water.gravity_m_s2
         self.buoyancy_n = self.weight_n + hull.buoyancy_excess_n
         self._zg = hull.cg_below_cb_m
@@ -109,7 +110,27 @@ class HullDynamics:
         return out
 
     def step(self, x: NDArray, tau: NDArray, dt_s: float) -> NDArray:
-        """One classical RK4 step of ``dt_s`` [s], ``tau`` held constant; returns the new state."""
+        """One classical RK4 step of ``dt_s`` [s], ``tau`` held constant; returns the new state.
+
+        Runs the compiled kernel (:mod:`simulator._dynamics_kernel`); :meth:`step_reference`
+        is the same step on :meth:`derivative` (numpy).
+        """
+        return rk4_step(
+            np.ascontiguousarray(x, dtype=np.float64),
+            np.ascontiguousarray(tau, dtype=np.float64),
+            dt_s,
+            self.mass_matrix,
+            self._m_inv,
+            self._d_lin,
+            self._d_quad,
+            self.weight_n,
+            self.buoyancy_n,
+            self._zg * self.weight_n,
+            self._current_t,
+        )
+
+    def step_reference(self, x: NDArray, tau: NDArray, dt_s: float) -> NDArray:
+        """:meth:`step` in plain numpy (the reference the kernel is tested against)."""
         k1 = self.derivative(x, tau)
         k2 = self.derivative(x + 0.5 * dt_s * k1, tau)
         k3 = self.derivative(x + 0.5 * dt_s * k2, tau)

@@ -136,3 +136,15 @@ def test_identical_seeds_give_identical_runs() -> None:
     assert np.array_equal(a[0], b[0]) and a[1] == b[1] and np.array_equal(a[2], b[2])
     assert np.array_equal(a[0], c[0])  # physics has no noise
     assert a[1] != c[1] and not np.array_equal(a[2], c[2])
+
+
+def test_compiled_step_matches_the_numpy_reference() -> None:
+    from simulator.dynamics import HullDynamics
+
+    params = SimulatorParams(water={"current_m_s": (0.05, -0.02, 0.0)})
+    dyn = HullDynamics(params.hull, params.water)
+    rng = np.random.default_rng(3)
+    for _ in range(50):
+        x = np.concatenate([rng.normal(0, 0.5, 6), rng.normal(0, 0.4, 6)])
+        tau = rng.normal(0, 8, 6)
+        assert np.allclose(dyn.step(x, tau, 0.01), dyn.step_reference(x, tau, 0.01), atol=1e-12)
