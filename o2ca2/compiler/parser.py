@@ -166,7 +166,7 @@ class Loader:
             return self._files[path]
         display = display_path(path)
         try:
-            text = path.read_text(encoding="utf-8")
+            text = path.read_text(encoding="utf-8-sig")
         except OSError as exc:
             raise error_at(
                 Position(display, 0, 0), f"cannot read IDL file: {exc.strerror}"

@@ -5,6 +5,7 @@ from __future__ import annotations
 import types
 from collections.abc import Callable
 from dataclasses import dataclass
+from functools import cache
 from pathlib import Path
 
 import pytest
@@ -30,8 +31,12 @@ class CompiledCase:
         return [str(w) for w in self.diagnostics.warnings]
 
 
+@cache
 def compile_case(name: str, file: str | None = None) -> CompiledCase:
-    """Compile ``cases/<name>/<file or name>.idl`` (its folder is an include directory)."""
+    """Compile ``cases/<name>/<file or name>.idl`` (its folder is an include directory).
+
+    Compiled once per test session: tests must not change the module they get.
+    """
     folder = CASES / name
     path = folder / f"{file or name}.idl"
     compiler = Compiler([folder, folder / "include"])
