@@ -2,18 +2,21 @@
 
 The simulator object calls :meth:`LiveWorld.advance_to` from its 10 ms periodic thread with the
 o2ca2 clock time; the world runs as many physics steps as are due (so simulated time follows the
-clock, including a deployment's time scale), renders both cameras at every camera tick, and
-keeps the latest frames for the camera device objects. When the host is too slow, at most
-:data:`MAX_CATCH_UP_STEPS` steps run per call and the rest are dropped (counted in
-``lagging_steps``): simulated time then runs slower than the clock, which the real-time factor
-shows.
+clock, including a deployment's time scale) and, at every camera tick (80 ms), takes a
+*snapshot* of what the cameras see. Frames are rendered from the latest snapshot by whoever
+asks first (:meth:`LiveWorld.frame`: the camera objects, in their own threads), so the 10 ms
+physics period never waits for rendering and a camera nobody serves costs nothing.
+
+When the host is too slow, at most :data:`MAX_CATCH_UP_STEPS` steps run per call and the rest
+are dropped (counted in ``lagging_steps``): simulated time then runs slower than the clock, which
+the real-time factor shows.
 
 Time stamps handed to device clients are on the o2ca2 clock: ``stamp = origin + sim_time``,
 where ``origin`` is the clock time of simulated time 0 (shifted forward by pauses and dropped
 steps, so a stamp is always the clock time at which the state was current).
 
-Every access goes through :attr:`LiveWorld.lock` (the device objects are separate o2ca2
-objects, each with its own object lock, sharing this one simulator).
+Every access to the simulator goes through :attr:`LiveWorld.lock` (the device objects are
+separate o2ca2 objects, each with its own object lock, sharing this one simulator).
 """
 
 from __future__ import annotations
@@ -28,12 +31,13 @@ from numpy.typing import NDArray
 from simulator.params import SimulatorParams
 from simulator.world import Simulator
 
-__all__ = ["MAX_CATCH_UP_STEPS", "LiveFrame", "LiveWorld", "world"]
+__all__ = ["CAMERAS", "MAX_CATCH_UP_STEPS", "LiveFrame", "LiveWorld", "world"]
 
 MAX_CATCH_UP_STEPS = 10
 """Largest number of 10 ms physics steps run in one call (100 ms of simulated time)."""
 RTF_WINDOW_S = 2.0
 """Window of the real-time factor [clock s]."""
+CAMERAS: tuple[str, ...] = ("forward", "downward")
 
 
 @dataclass(frozen=True)
@@ -45,12 +49,27 @@ class LiveFrame:
     number: int
 
 
+@dataclass(frozen=True)
+class _Snapshot:
+    """What the cameras see at one camera tick."""
+
+    serial: int
+    generation: int
+    eta: NDArray
+    target_m: NDArray
+    time_s: float
+    stamp_s: float
+
+
 class LiveWorld:
     """One simulator, its pacing against the clock, and its latest camera frames."""
 
     def __init__(self, params: SimulatorParams | None = None) -> None:
         self.lock = threading.RLock()
-        self._numbers = {"forward": 0, "downward": 0}  # never reset: clients see new frames
+        self._render_locks = {c: threading.Lock() for c in CAMERAS}
+        self._numbers = dict.fromkeys(CAMERAS, 0)  # never reset: clients always see new frames
+        self._serial = 0
+        self._generation = 0
         self.configure(params)
 
     def configure(self, params: SimulatorParams | None) -> None:
@@ -62,13 +81,14 @@ class LiveWorld:
             self._restart()
 
     def _restart(self) -> None:
-        self._generation = getattr(self, "_generation", 0) + 1
+        self._generation += 1
         self.origin_s: float | None = None
         self.paused = False
         self.lagging_steps = 0
         self.physics_steps = 0
-        self.frame_pairs = 0
-        self.frames: dict[str, LiveFrame | None] = {"forward": None, "downward": None}
+        self.frames_rendered = 0
+        self._snapshot: _Snapshot | None = None
+        self._frames: dict[str, tuple[int, LiveFrame] | None] = dict.fromkeys(CAMERAS)
         self._history: deque[tuple[float, float]] = deque()
 
     def reset(self, seed: int | None = None, eta: NDArray | None = None) -> None:
@@ -85,56 +105,66 @@ class LiveWorld:
             return (self.origin_s or 0.0) + self.sim.time_s
 
     def advance_to(self, clock_s: float) -> int:
-        """Run the physics steps due at clock time ``clock_s`` [s]; returns how many ran.
-
-        Only the physics holds :attr:`lock`; the frames of a camera tick are rendered from a
-        snapshot of the state after the lock is released, so device calls never wait for
-        rendering. Call it from one thread only (the simulator object's periodic thread).
-        """
-        shots: list[tuple[NDArray, NDArray, float, float]] = []
+        """Run the physics steps due at clock time ``clock_s`` [s]; returns how many ran."""
         with self.lock:
-            sim, generation = self.sim, self._generation
+            sim = self.sim
             if self.origin_s is None:
                 self.origin_s = clock_s - sim.time_s
-                shots.append(self._snapshot())
+                self._take_snapshot()
             if self.paused:
                 self.origin_s = clock_s - sim.time_s
-                run = 0
-            else:
-                due = int((clock_s - self.origin_s - sim.time_s) / sim.dt_s + 1e-9)
-                run = min(max(due, 0), MAX_CATCH_UP_STEPS)
-                if due > run:
-                    self.lagging_steps += due - run
-                    self.origin_s += (due - run) * sim.dt_s
-                for _ in range(run):
-                    sim.step()
-                    self.physics_steps += 1
-                    if sim.camera_due():
-                        shots.append(self._snapshot())
-                self._history.append((clock_s, sim.time_s))
-                while self._history and self._history[0][0] < clock_s - RTF_WINDOW_S:
-                    self._history.popleft()
-        for shot in shots[-1:]:  # a late call renders only the newest instant
-            self._render(sim, generation, *shot)
-        return run
+                return 0
+            due = int((clock_s - self.origin_s - sim.time_s) / sim.dt_s + 1e-9)
+            run = min(max(due, 0), MAX_CATCH_UP_STEPS)
+            if due > run:
+                self.lagging_steps += due - run
+                self.origin_s += (due - run) * sim.dt_s
+            for _ in range(run):
+                sim.step()
+                self.physics_steps += 1
+                if sim.camera_due():
+                    self._take_snapshot()
+            self._history.append((clock_s, sim.time_s))
+            while self._history and self._history[0][0] < clock_s - RTF_WINDOW_S:
+                self._history.popleft()
+            return run
 
-    def _snapshot(self) -> tuple[NDArray, NDArray, float, float]:
+    def _take_snapshot(self) -> None:
         sim = self.sim
-        stamp = (self.origin_s or 0.0) + sim.time_s
-        return sim.state[:6].copy(), sim.target.position_m.copy(), sim.time_s, stamp
+        self._serial += 1
+        self._snapshot = _Snapshot(
+            self._serial,
+            self._generation,
+            sim.state[:6].copy(),
+            sim.target.position_m.copy(),
+            sim.time_s,
+            (self.origin_s or 0.0) + sim.time_s,
+        )
 
-    def _render(
-        self, sim: Simulator, generation: int, eta: NDArray, target: NDArray, t: float, stamp: float
-    ) -> None:
-        forward = sim.render_forward(eta, target).image
-        downward = sim.render_downward(eta, t).image
-        with self.lock:
-            if generation != self._generation:  # reset meanwhile: drop the stale frames
-                return
-            for name, image in (("forward", forward), ("downward", downward)):
-                self.frames[name] = LiveFrame(image, stamp, self._numbers[name])
-                self._numbers[name] += 1
-            self.frame_pairs += 1
+    def frame(self, camera: str) -> LiveFrame | None:
+        """The latest frame of ``camera`` (rendered now if the latest camera tick is newer).
+
+        ``None`` before the first camera tick. Rendering happens outside :attr:`lock`.
+        """
+        with self._render_locks[camera]:
+            with self.lock:
+                shot, done, sim = self._snapshot, self._frames[camera], self.sim
+            if shot is None:
+                return None
+            if done is not None and done[0] == shot.serial:
+                return done[1]
+            if camera == "forward":
+                image = sim.render_forward(shot.eta, shot.target_m).image
+            else:
+                image = sim.render_downward(shot.eta, shot.time_s).image
+            with self.lock:
+                if shot.generation != self._generation:  # reset meanwhile: stale
+                    return None
+                live = LiveFrame(image, shot.stamp_s, self._numbers[camera])
+                self._numbers[camera] += 1
+                self._frames[camera] = (shot.serial, live)
+                self.frames_rendered += 1
+                return live
 
     def real_time_factor(self) -> float:
         """Simulated seconds per clock second over the last ``RTF_WINDOW_S`` (NaN if unknown)."""

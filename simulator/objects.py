@@ -152,7 +152,7 @@ class SimulatorObject(SimulationSkeleton):
                 sunlight=w.sim.sunlight,
                 scenario=w.sim.target.scenario,
                 physics_steps=w.physics_steps,
-                frames=w.frame_pairs,
+                frames=w.frames_rendered,
                 lagging_steps=w.lagging_steps,
                 seed=w.sim.params.seed,
             )
@@ -218,9 +218,7 @@ class CameraDevice(CameraSkeleton):
         world(world_name)
 
     def _latest(self) -> Frame | None:
-        w = world(self._world_name)
-        with w.lock:
-            live = w.frames[self._camera]
+        live = world(self._world_name).frame(self._camera)
         if live is None:
             return None
         img = live.image
@@ -236,9 +234,8 @@ class CameraDevice(CameraSkeleton):
         )
 
     def step(self, tick: o2ca2.Tick) -> None:
-        w = world(self._world_name)
-        with w.lock:
-            live = w.frames[self._camera]
+        """Render the newest camera tick (if any) and publish it once."""
+        live = world(self._world_name).frame(self._camera)
         if live is not None and live.number != self._published:
             self._published = live.number
             self.publish("frame")

@@ -1,7 +1,8 @@
 # Generated from idl/devices/simulation.idl by o2ca2 0.1 — do not edit.
 """Control of the URIS simulator (the object 'simulator'): it steps the physics every 10 ms of the
-o2ca2 clock (so it follows the system's time scale), renders both cameras every 80 ms, and
-serves the device objects (motor drivers, cameras, water sensors, ground truth) of its process.
+o2ca2 clock (so it follows the system's time scale) and takes a camera snapshot every 80 ms,
+which the camera device objects of its process render; it shares its world with the device
+objects (motor drivers, cameras, water sensors, ground truth) of its process.
 """
 
 from __future__ import annotations
@@ -59,7 +60,7 @@ class SimulationStatus(IdlStruct):
     scenario: str = ""
     physics_steps: UInt64 = 0
     frames: UInt64 = 0
-    """frame pairs rendered"""
+    """camera frames rendered (both cameras)"""
     lagging_steps: UInt64 = 0
     """physics steps dropped because the host was too slow"""
     seed: UInt32 = 0

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import math
 
+import numpy as np
 import pytest
 
 from simulator.live import MAX_CATCH_UP_STEPS, LiveWorld
@@ -12,15 +13,23 @@ from simulator.live import MAX_CATCH_UP_STEPS, LiveWorld
 def test_follows_the_clock_and_renders_every_80_ms() -> None:
     w = LiveWorld()
     clock = 100.0
-    w.advance_to(clock)  # first call: origin, first frame pair
-    assert w.frames["forward"] is not None and w.frames["forward"].stamp_s == pytest.approx(100.0)
+    assert w.frame("forward") is None  # nothing before the first step
+    w.advance_to(clock)  # first call: origin, first camera snapshot
+    first = w.frame("forward")
+    assert first is not None and first.stamp_s == pytest.approx(100.0)
+    assert w.frame("forward") is first  # rendered once per camera tick
+    numbers = []
     for _ in range(100):  # 1 s in 10 ms periods
         clock += 0.01
         w.advance_to(clock)
+        f = w.frame("downward")
+        if not numbers or f.number != numbers[-1][0]:
+            numbers.append((f.number, f.stamp_s))
     assert w.sim.time_s == pytest.approx(1.0)
     assert w.stamp() == pytest.approx(clock)
-    assert w.frame_pairs == 1 + 12  # t = 0, 0.08, …, 0.96
-    assert w.frames["downward"].number == 12
+    assert len(numbers) == 12 + 1  # t = 0, 0.08, …, 0.96
+    stamps = [s for _, s in numbers]
+    assert np.allclose(np.diff(stamps), 0.08)
     assert w.real_time_factor() == pytest.approx(1.0, abs=0.02)
 
 
@@ -58,12 +67,12 @@ def test_reset_keeps_frame_numbers_growing_and_rejects_bad_poses() -> None:
     w = LiveWorld()
     w.advance_to(0.0)
     w.advance_to(0.1)
-    n = w.frames["forward"].number
+    n = w.frame("forward").number
     with pytest.raises(ValueError, match="outside the tank"):
         w.reset(eta=(5.0, 0.0, 0.6, 0.0, 0.0, 0.0))
     assert w.sim.time_s == pytest.approx(0.1)
     w.reset(seed=3, eta=(0.5, 0.0, 0.6, 0.0, 0.0, math.pi / 2))
     assert w.sim.time_s == 0.0 and w.sim.params.seed == 3
     w.advance_to(5.0)
-    assert w.frames["forward"].number == n + 1
+    assert w.frame("forward").number == n + 1
     assert w.stamp() == pytest.approx(5.0)
