@@ -17,7 +17,7 @@ from functools import cache
 from pathlib import Path
 
 from lark import Lark, Token
-from lark.exceptions import UnexpectedCharacters, UnexpectedEOF, UnexpectedInput, UnexpectedToken
+from lark.exceptions import UnexpectedCharacters, UnexpectedInput, UnexpectedToken
 
 from o2ca2.compiler.build import TreeBuilder
 from o2ca2.compiler.comments import Comment, DocIndex, make_comment
@@ -30,6 +30,7 @@ _log = logging.getLogger("o2ca2.compiler")
 
 _DIRECTIVE = re.compile(r"^\s*#\s*(\w+)\s*(.*?)\s*$")
 _INCLUDE = re.compile(r'^(?:"([^"]+)"|<([^>]+)>)$')
+_COMMENT = re.compile(r"//[^\n]*|/\*.*?\*/", re.DOTALL)
 _GUARDS = {"ifndef", "ifdef", "define", "endif"}
 
 # Friendly names of terminals in syntax errors.
@@ -46,6 +47,7 @@ _TOKEN_NAMES = {
     "LESSTHAN": "'<'",
     "MORETHAN": "'>'",
     "EQUAL": "'='",
+    "AT": "an annotation",
     "IDENTIFIER": "an identifier",
     "INTEGER": "an integer",
     "FLOAT": "a number",
@@ -120,30 +122,70 @@ def parse_text(text: str, display_path: str, diagnostics: Diagnostics) -> IdlFil
     return idl
 
 
-def _syntax_error(exc: UnexpectedInput, path: str, lines: list[str]):  # type: ignore[no-untyped-def]
+def _syntax_error(exc: UnexpectedInput, path: str, lines: list[str]) -> Exception:
+    """A located :class:`IdlError` for a Lark parse error, with what was expected."""
     line = getattr(exc, "line", 0) or len(lines)
     column = getattr(exc, "column", 0) or 1
     if isinstance(exc, UnexpectedCharacters):
-        char = exc.char if hasattr(exc, "char") else "?"
-        message = f"syntax error: unexpected character {char!r}"
-    elif isinstance(exc, UnexpectedEOF):
-        message = "syntax error: unexpected end of file"
+        message = f"syntax error: unexpected character {exc.char!r}"
     elif isinstance(exc, UnexpectedToken):
-        token = exc.token
-        found = "end of file" if token.type == "$END" else repr(str(token))
-        expected = sorted(_TOKEN_NAMES.get(t, _keyword(t)) for t in exc.expected)
-        message = f"syntax error: unexpected {found}"
-        if 0 < len(expected) <= 6:
-            message += f", expected {' or '.join(expected)}"
-        before = lines[line - 1][: column - 1] if 0 < line <= len(lines) else ""
-        if "'>'" in expected and ">>" in before:
-            message += " (write '> >' to close two templates after a bound)"
-        if token.type == "$END":
-            line, column = len(lines), len(lines[-1]) + 1 if lines else 1
-    else:  # pragma: no cover - lark has no other kinds
-        message = "syntax error"
+        line, column, message = _unexpected_token(exc, lines, line, column)
+    else:  # UnexpectedEOF
+        message = "syntax error: unexpected end of file"
     source_line = lines[line - 1] if 0 < line <= len(lines) else ""
     return error_at(Position(path, line, column), message, source_line)
+
+
+def _unexpected_token(
+    exc: UnexpectedToken, lines: list[str], line: int, column: int
+) -> tuple[int, int, str]:
+    token = exc.token
+    expected = sorted({_TOKEN_NAMES.get(t, _keyword(t)) for t in exc.expected})
+    if token.type == "$END":
+        line, column = (len(lines), len(lines[-1]) + 1) if lines else (1, 1)
+    previous = _previous_character(_without_comments(lines), line, column)
+    if (
+        expected == ["';'"]
+        and previous is not None
+        and (previous[0] < line or token.type == "$END")
+    ):
+        # A missing ';' is best shown right after the token that needs it.
+        p_line, p_column = previous
+        return (
+            p_line,
+            p_column + 1,
+            f"syntax error: missing ';' after '{lines[p_line - 1][p_column - 1]}'",
+        )
+    found = "end of file" if token.type == "$END" else repr(str(token))
+    message = f"syntax error: unexpected {found}"
+    if 0 < len(expected) <= 6:
+        message += f", expected {' or '.join(expected)}"
+    elif "INTEGER" in exc.expected:
+        message += ", expected a constant expression"
+    before = lines[line - 1][: column - 1] if 0 < line <= len(lines) else ""
+    if "'>'" in expected and ">>" in before:
+        message += " (write '> >' to close two templates after a bound)"
+    return line, column, message
+
+
+def _without_comments(lines: list[str]) -> list[str]:
+    """``lines`` with every comment blanked (same line and column numbers)."""
+    text = "\n".join(lines)
+    blank = _COMMENT.sub(lambda found: re.sub(r"[^\n]", " ", found.group()), text)
+    return blank.split("\n")
+
+
+def _previous_character(lines: list[str], line: int, column: int) -> tuple[int, int] | None:
+    """Line and column of the last non-blank character before a position (None if none)."""
+    text = lines[line - 1][: column - 1] if 0 < line <= len(lines) else ""
+    while True:
+        stripped = text.rstrip()
+        if stripped:
+            return line, len(stripped)
+        line -= 1
+        if line < 1:
+            return None
+        text = lines[line - 1]
 
 
 def _keyword(terminal: str) -> str:
