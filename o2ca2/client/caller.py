@@ -46,6 +46,8 @@ class RemoteCaller:
         self.system, self.name, self.root, self.interface = system, name, root, interface
         keys = system.keys
         self._keys = {op: keys.call(root, op) for op in interface.operations}
+        # every call carries the caller's version hash: a replaced object answers a mismatch
+        self._params = f"v={interface.version_hash}" if interface.version_hash else ""
 
     def call(self, op: OperationSpec, args: BaseModel, timeout_s: float | None) -> BaseModel | None:
         timeout = timeout_s if timeout_s is not None else self.system.config.default_timeout_s
@@ -59,8 +61,11 @@ class RemoteCaller:
                 timeout,
             )
             return None
+        params = self._params
         reply = self._retry(
-            lambda remaining: tr.query(key, payload, attachment, remaining), op.name, timeout
+            lambda remaining: tr.query(key, payload, attachment, remaining, params),
+            op.name,
+            timeout,
         )
         if reply.ok:
             return decode_model(op.reply_model, reply.payload, reply.attachment)

@@ -102,6 +102,7 @@ class Servant:
         self.priority = priority if priority is not None else spec.priority
         self.clock = system.clock
         self.root = system.keys.object_root(name)
+        self._version_param = f"v={spec.version_hash}"
         self.log = logging.getLogger(f"o2ca2.object.{name}")
         self.lock = threading.RLock()
         self.state = "created"
@@ -321,6 +322,9 @@ class Servant:
                 raise errors.NotFound(self.name, rest, f"no such operation{hint}")
             if self.state != "running":
                 raise errors.Stopped(self.name, op.name, "object stopped")
+            params = q.parameters
+            if params and params != self._version_param and "v=" in params:
+                self._check_version(op, params)
             if len(q.payload) + len(q.attachment or b"") > MAX_REQUEST_BYTES:
                 raise errors.InvalidArgument(
                     self.name, op.name, f"request of {len(q.payload)} bytes exceeds the limit"
@@ -334,6 +338,17 @@ class Servant:
                 ) from None
         except Exception as exc:
             self._reply_error(q, exc, traceback.format_exc())
+
+    def _check_version(self, op: OperationSpec, params: str) -> None:
+        for item in params.split(";"):
+            key, _, value = item.partition("=")
+            if key == "v" and value and value != self.spec.version_hash:
+                raise errors.InterfaceMismatch(
+                    self.name,
+                    op.name,
+                    f"caller has {self.spec.name} version {value[:12]}, object has "
+                    f"{self.spec.version_hash[:12]} (regenerate the stub or restart the object)",
+                )
 
     def _reply_error(self, q: IncomingQuery, exc: BaseException, tb: str = "") -> None:
         operation = getattr(exc, "operation", "") or q.key.rsplit("/", 1)[-1]

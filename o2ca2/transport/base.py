@@ -47,6 +47,7 @@ class IncomingQuery(Protocol):
     key: str
     payload: bytes
     attachment: bytes | None
+    parameters: str  # selector parameters, e.g. "v=<version hash>" ("" when none)
 
     def reply(self, payload: bytes, attachment: bytes | None = None) -> None: ...
 
@@ -82,7 +83,14 @@ class Transport(Protocol):
         """``direct``: the handler only enqueues, so it may run on the transport's own thread."""
         ...
 
-    def query(self, key: str, payload: bytes, attachment: bytes | None, timeout_s: float) -> Reply:
+    def query(
+        self,
+        key: str,
+        payload: bytes,
+        attachment: bytes | None,
+        timeout_s: float,
+        parameters: str = "",
+    ) -> Reply:
         """First reply; raises :class:`NoRoute` or :class:`TransportTimeout`."""
         ...
 

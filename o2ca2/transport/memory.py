@@ -33,8 +33,11 @@ _ids = itertools.count(1)
 
 
 class _Query:
-    def __init__(self, key: str, payload: bytes, attachment: bytes | None) -> None:
+    def __init__(
+        self, key: str, payload: bytes, attachment: bytes | None, parameters: str = ""
+    ) -> None:
         self.key, self.payload, self.attachment = key, payload, attachment
+        self.parameters = parameters
         self._done = threading.Event()
         self.result: Reply | None = None
 
@@ -158,11 +161,18 @@ class MemoryTransport:
         ident = self._add(self.bus.queryables, (key, handler, self.id))
         return _Handle(lambda: self.bus.queryables.pop(ident, None))
 
-    def query(self, key: str, payload: bytes, attachment: bytes | None, timeout_s: float) -> Reply:
+    def query(
+        self,
+        key: str,
+        payload: bytes,
+        attachment: bytes | None,
+        timeout_s: float,
+        parameters: str = "",
+    ) -> Reply:
         handlers = self.bus.match_queryables(key)
         if not handlers:
             raise NoRoute(key)
-        q = _Query(key, payload, attachment)
+        q = _Query(key, payload, attachment, parameters)
         self._deliver(handlers[0], q)
         return q.wait(timeout_s)
 

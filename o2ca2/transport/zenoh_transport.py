@@ -42,11 +42,12 @@ _QUERIER_CACHE = 512
 class _ZQuery:
     """Adapter of a ``zenoh.Query`` to :class:`IncomingQuery`; replying also drops the query."""
 
-    __slots__ = ("_q", "attachment", "key", "payload")
+    __slots__ = ("_q", "attachment", "key", "parameters", "payload")
 
     def __init__(self, q: zenoh.Query) -> None:
         self._q: zenoh.Query | None = q
         self.key = str(q.key_expr)
+        self.parameters = str(q.parameters)
         payload = q.payload
         self.payload = payload.to_bytes() if payload is not None else b""
         attachment = q.attachment
@@ -152,12 +153,25 @@ class ZenohTransport:
                 old.undeclare()
             return querier
 
-    def query(self, key: str, payload: bytes, attachment: bytes | None, timeout_s: float) -> Reply:
+    def query(
+        self,
+        key: str,
+        payload: bytes,
+        attachment: bytes | None,
+        timeout_s: float,
+        parameters: str = "",
+    ) -> Reply:
         if timeout_s >= 0.05:  # stable timeouts (per-operation): cached queriers
-            handler = self._querier(key, timeout_s).get(payload=payload, attachment=attachment)
+            handler = self._querier(key, timeout_s).get(
+                payload=payload, attachment=attachment, parameters=parameters or None
+            )
         else:  # the tail of a retried call: one-off get
             handler = self.session.get(
-                key, payload=payload, attachment=attachment, timeout=timeout_s, consolidation=_NONE
+                f"{key}?{parameters}" if parameters else key,
+                payload=payload,
+                attachment=attachment,
+                timeout=timeout_s,
+                consolidation=_NONE,
             )
         for reply in handler:
             return self._convert(reply, key)

@@ -182,3 +182,21 @@ def test_facade_serve_and_connect():
             assert o2ca2.meta("c", "status")["requests"] == 1
         assert handle.stopped
     assert system.closed
+
+
+def test_replaced_object_with_another_version_answers_mismatch():
+    import dataclasses
+
+    from o2ca2.testing.demo import COUNTER
+
+    class NewerCounter(Counter):
+        interface = dataclasses.replace(COUNTER, version_hash="ffff0000ffff0000")
+
+    with memory_system() as h:
+        old = h.serve(Counter(), "c")
+        stub = h.connect("c", CounterStub)
+        assert stub.add(1) == 1
+        old.stop()
+        h.serve(NewerCounter(), "c")
+        with pytest.raises(o2ca2.InterfaceMismatch, match=r"c\.add: caller has demo::Counter"):
+            stub.add(1)
