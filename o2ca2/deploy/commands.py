@@ -25,6 +25,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     launch.add_argument("--headless", action="store_true", help="do not start interactive objects")
     launch.add_argument("--start-epoch", type=float, help="UNIX time [s] of the clock's zero")
     launch.add_argument("--no-name-server", action="store_true", help="start no name server")
+    launch.add_argument("--base-port", type=int, help="local mode: routers on BASE_PORT + index")
     launch.add_argument("--no-check", action="store_true", help="skip the parameter check")
     launch.add_argument("--dry-run", action="store_true", help="print the plan, start nothing")
     launch.set_defaults(func=run_launch)
@@ -32,6 +33,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     doctor = subparsers.add_parser("doctor", help="check a running deployment and say what to fix")
     doctor.add_argument("file", type=Path)
     doctor.add_argument("--host", help="check from this host (real addresses)")
+    doctor.add_argument("--base-port", type=int, help="as given to `o2ca2 launch` (local mode)")
     doctor.set_defaults(func=run_doctor)
 
     deploy = subparsers.add_parser("deploy", help="deployment files: certificates, configs, plan")
@@ -76,6 +78,7 @@ def run_launch(args: argparse.Namespace) -> int:
             headless=args.headless,
             start_epoch=args.start_epoch,
             name_server=not args.no_name_server,
+            base_port=args.base_port,
         )
         launcher = Launcher(loaded, options)
         if args.dry_run:
@@ -96,7 +99,7 @@ def run_doctor(args: argparse.Namespace) -> int:
         loaded = _load(args.file)
     except ConfigError as exc:
         return _fail(exc)
-    return doctor(loaded, args.host)
+    return doctor(loaded, args.host, base_port=args.base_port)
 
 
 def run_certs(args: argparse.Namespace) -> int:

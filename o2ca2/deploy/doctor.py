@@ -18,6 +18,7 @@ from collections.abc import Callable
 from typing import Any
 
 from o2ca2.deploy.certs import CertPaths
+from o2ca2.deploy.hostcheck import tcp_retries_problem
 from o2ca2.deploy.loader import LoadedDeployment
 from o2ca2.deploy.plan import network_plan
 from o2ca2.deploy.probe import Probe
@@ -152,14 +153,23 @@ def _check_wall_clock(probe: Probe, listed: set[str], scale: float, report: Repo
         report.ok(f"wall clocks agree within {_CLOCK_TOLERANCE_S} s")
 
 
-def doctor(loaded: LoadedDeployment, host: str | None = None, out=print) -> int:
+def doctor(
+    loaded: LoadedDeployment,
+    host: str | None = None,
+    out: Callable[[str], None] = print,
+    base_port: int | None = None,
+) -> int:
     """Run every check from this machine (``host``: as that host, real addresses); 0 when fine."""
     report = Report(out)
     spec = loaded.spec
     mode = "local" if host is None else "host"
-    network = network_plan(spec, mode)  # type: ignore[arg-type]
+    network = network_plan(spec, mode, base_port)  # type: ignore[arg-type]
     out(f"{loaded.label}: system {spec.system.name}, {len(spec.hosts)} host(s), {mode} mode")
     secure_ok = _check_security(loaded, report)
+    if host is not None and (problem := tcp_retries_problem()):
+        report.fail("this host: " + problem.split(";")[0], problem.split(";")[1].strip())
+    elif host is not None:
+        report.ok("this host: TCP gives up on a lost peer within seconds")
     reachable = []
     for name, net in network.items():
         endpoint = net.client if name == host or host is None else net.listen[0]

@@ -3,8 +3,9 @@
 Order: each host's router, then the name server(s), then the process groups in dependency order
 (a group starts once every group it depends on is up; independent groups start together). An
 object is *up* when the name server lists it (its liveliness token when no name server answers).
-A step that is not up within ``system.startup_timeout_s`` aborts the launch with an error naming
-what did not come up and its last log lines. SIGTERM or Ctrl-C stops everything in reverse order.
+A step that is not up within ``system.startup_timeout_s``, or whose process ends before it is up
+(restart policies apply only once everything is up), aborts the launch with an error naming what
+did not come up and its last log lines. SIGTERM or Ctrl-C stops everything in reverse order.
 
 Exit status: 0 when everything came up and stopped cleanly; 1 when a process failed (crash loop,
 failed start, not up in time) or had to be killed; 2 for a configuration error.
@@ -25,6 +26,8 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import TextIO
 
+from o2ca2.deploy.certs import CertPaths, make_certs
+from o2ca2.deploy.hostcheck import tcp_retries_problem
 from o2ca2.deploy.loader import LoadedDeployment
 from o2ca2.deploy.logs import LogSink
 from o2ca2.deploy.plan import HostNetwork, ProcessGroup, dependency_order, network_plan
@@ -58,6 +61,7 @@ class LaunchOptions:
     headless: bool = False  # do not start interactive objects (consoles)
     start_epoch: float | None = None  # UNIX time [s] of the clock's zero, shared by every host
     name_server: bool = True  # start the deployment's name servers
+    base_port: int | None = None  # local mode: routers on base_port + host index
     stream: TextIO | None = field(default_factory=lambda: sys.stdout)
 
 
@@ -75,7 +79,7 @@ class Launcher:
         self.options = options
         self.mode = "local" if options.host is None else "host"
         self.hosts = list(spec.hosts) if options.host is None else [options.host]
-        self.network = network_plan(spec, self.mode)  # type: ignore[arg-type]
+        self.network = network_plan(spec, self.mode, options.base_port)  # type: ignore[arg-type]
         self.groups = [g for g in dependency_order(spec, options.only) if self._wanted(g)]
         log_dir = options.log_dir or Path("logs") / spec.system.name
         self.sink = LogSink(log_dir, options.stream)
@@ -153,7 +157,7 @@ class Launcher:
                     f" {', '.join(self.hosts)}; Ctrl-C to stop"
                 )
                 self.supervise()
-            except LaunchError as exc:
+            except (LaunchError, ConfigError) as exc:
                 failed = True
                 self.sink.say(f"error: {exc}")
             finally:
@@ -178,8 +182,28 @@ class Launcher:
             for sig, handler in previous.items():
                 signal.signal(sig, handler)
 
+    def prepare(self) -> None:
+        """Before anything starts: security files (made here in local mode) and host settings."""
+        spec = self.loaded.spec
+        if spec.security.enabled:
+            paths = CertPaths(self.loaded.certs_dir())
+            hosts_ready = all(paths.cert(h).exists() and paths.key(h).exists() for h in spec.hosts)
+            if not (paths.ca.exists() and paths.users.exists() and hosts_ready):
+                if self.mode != "local":
+                    raise ConfigError(
+                        f"{self.loaded.label}: security is on but {paths.directory} lacks the"
+                        f" certificates; run `o2ca2 deploy certs {self.loaded.path}` once and copy"
+                        f" the directory to every host"
+                    )
+                addresses = {h: n.addresses for h, n in self.network.items()}
+                make_certs(paths.directory, spec.system.name, addresses)
+                self.sink.say(f"created certificates and passwords in {paths.directory}")
+        if self.mode == "host" and (problem := tcp_retries_problem()):
+            self.sink.say(f"warning: {problem}")
+
     def start(self) -> None:
         """Start routers, name servers and objects, waiting for each step to be up."""
+        self.prepare()
         timeout = self.loaded.spec.system.startup_timeout_s
         routers = [self.supervisor.start(self._router_child(h)) for h in self.hosts]
         self._wait(lambda: [r for r in routers if not _said(r, " up:")], timeout, "router")
@@ -190,47 +214,49 @@ class Launcher:
         self._start_groups(groups, timeout)
 
     def _start_groups(self, groups: list[ProcessGroup], timeout: float) -> None:
+        """Start ``groups`` as their dependencies come up; return when all are up."""
         begin = time.monotonic()  # last progress: waits for other hosts' objects count from it
         pending = list(groups)
-        started: dict[str, float] = {}  # group name -> monotonic start time
-        up: set[str] = set()
-        names = {g.name: [o.name for o in g.objects] for g in groups}
-        labels = {g.name: [o.name for o in g.objects] or ["name server"] for g in groups}
+        started: dict[str, float] = {}  # group label -> monotonic start time
+        up: set[str] = set()  # group labels
+        local = {g.name: g.label for g in groups if g.objects}  # object groups of this launch
+        names = {g.label: [o.name for o in g.objects] for g in groups}
+        shown = {g.label: [o.name for o in g.objects] or ["name server"] for g in groups}
         while pending or len(up) < len(started):
             if self.stop_event.is_set():
                 raise LaunchError("interrupted during start-up")
             self.supervisor.poll()
             present, _ = self._probe.up() if self._probe else (set(), "")
-            for name in started:
-                child = self._group_children[name]
-                if not _said(child, HOST_READY):
+            for label in started:
+                child = self._group_children[label]
+                if label in up or not _said(child, HOST_READY):
                     continue
-                if name not in up and all(o in present for o in names[name]):
-                    up.add(name)
+                if all(o in present for o in names[label]):
+                    up.add(label)
                     begin = time.monotonic()
-                    self._group_children[name].log.event("up")
+                    child.log.event("up")
             for group in list(pending):
-                if all(d in up or d not in names for d in group.depends_on):
-                    missing = [d for d in group.depends_on if d not in names]
-                    if missing and not self._remote_ready(missing, present):
-                        continue
-                    pending.remove(group)
-                    child = self.supervisor.start(self._host_child(group))
-                    self._group_children[group.name] = child
-                    started[group.name] = time.monotonic()
-            now = time.monotonic()
-            for name, t0 in started.items():
-                child = self._group_children[name]
-                if name in up:
+                if not all(local[d] in up for d in group.depends_on if d in local):
                     continue
-                if child.state in (State.FAILED, State.CRASH_LOOP, State.EXITED):
-                    raise LaunchError(self._not_up(child, labels[name], "its process ended"))
+                remote = [d for d in group.depends_on if d not in local]
+                if remote and not self._remote_ready(remote, present):
+                    continue
+                pending.remove(group)
+                self._group_children[group.label] = self.supervisor.start(self._host_child(group))
+                started[group.label] = time.monotonic()
+            now = time.monotonic()
+            for label, t0 in started.items():
+                child = self._group_children[label]
+                if label in up:
+                    continue
+                if child.state is not State.RUNNING:  # no restarts before the system is up
+                    raise LaunchError(self._not_up(child, shown[label], "its process ended"))
                 if now - t0 > timeout:
                     raise LaunchError(
-                        self._not_up(child, labels[name], f"not up within {timeout:g} s")
+                        self._not_up(child, shown[label], f"not up within {timeout:g} s")
                     )
             if pending and len(up) == len(started) and now - begin > timeout:
-                waiting = {g.label: self._remote_missing(g, names, present) for g in pending}
+                waiting = {g.label: self._remote_missing(g, local, present) for g in pending}
                 raise LaunchError(
                     "not started, waiting for objects of other hosts: "
                     + "; ".join(f"{label} needs {', '.join(m)}" for label, m in waiting.items())
@@ -248,9 +274,9 @@ class Launcher:
         return objects <= present
 
     def _remote_missing(
-        self, group: ProcessGroup, names: dict[str, list[str]], present: set[str]
+        self, group: ProcessGroup, local: dict[str, str], present: set[str]
     ) -> list[str]:
-        remote = [d for d in group.depends_on if d not in names]
+        remote = [d for d in group.depends_on if d not in local]
         objects = [
             o.name
             for g in dependency_order(self.loaded.spec)

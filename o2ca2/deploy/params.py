@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import importlib
 import inspect
+import typing
 from typing import Any
 
 from pydantic import BaseModel, ConfigDict, ValidationError, create_model
@@ -32,6 +33,10 @@ def parameter_model(cls: type) -> type[BaseModel]:
     declared = getattr(cls, "Parameters", None)
     if isinstance(declared, type) and issubclass(declared, BaseModel):
         return declared
+    try:
+        hints = typing.get_type_hints(cls.__init__, include_extras=True)
+    except Exception:  # an annotation that does not resolve here: check names and presence only
+        hints = {}
     fields: dict[str, Any] = {}
     extra = "forbid"
     for name, param in inspect.signature(cls.__init__).parameters.items():
@@ -40,11 +45,15 @@ def parameter_model(cls: type) -> type[BaseModel]:
         if param.kind is param.VAR_KEYWORD:
             extra = "allow"
             continue
-        annotation = Any if param.annotation is inspect.Parameter.empty else param.annotation
+        annotation = hints.get(name, Any)
         default = ... if param.default is inspect.Parameter.empty else param.default
         fields[name] = (annotation, default)
     config = ConfigDict(extra=extra, arbitrary_types_allowed=True)  # type: ignore[typeddict-item]
-    return create_model(f"{cls.__name__}Parameters", __config__=config, **fields)
+    try:
+        return create_model(f"{cls.__name__}Parameters", __config__=config, **fields)
+    except Exception:  # a type pydantic cannot build a schema for
+        loose = {k: (Any, d) for k, (_, d) in fields.items()}
+        return create_model(f"{cls.__name__}Parameters", __config__=config, **loose)
 
 
 def check_parameters(loaded: LoadedDeployment, hosts: list[str] | None = None) -> list[str]:

@@ -168,13 +168,23 @@ def _address_of(endpoint: str) -> str:
     return host.strip("[]")
 
 
-def network_plan(spec: Deployment, mode: Mode) -> dict[str, HostNetwork]:
-    """The endpoints of every host in ``mode`` (``local``: all on loopback; ``host``: real IPs)."""
+def network_plan(
+    spec: Deployment, mode: Mode, base_port: int | None = None
+) -> dict[str, HostNetwork]:
+    """The endpoints of every host in ``mode`` (``local``: all on loopback; ``host``: real IPs).
+
+    ``base_port`` (local mode) puts the routers on ``base_port + index`` whatever the file says.
+    """
     proto = "tls" if spec.security.enabled and spec.security.tls else "tcp"
     listens: dict[str, list[str]] = {}
     for index, (name, host) in enumerate(spec.hosts.items()):
         if mode == "local":
-            port = host.local_port if host.local_port is not None else host.port + index
+            if base_port is not None:
+                port = base_port + index
+            elif host.local_port is not None:
+                port = host.local_port
+            else:
+                port = host.port + index
             listens[name] = [f"{proto}/127.0.0.1:{port}"]
         else:
             listens[name] = list(host.listen or [f"{proto}/{host.address}:{host.port}"])

@@ -1,0 +1,87 @@
+# The URIS architecture of thesis Fig. 6.18 on its three computers.
+#
+#   o2ca2 launch deployments/uris.yaml                   # the three hosts simulated on this machine
+#   o2ca2 deploy certs deployments/uris.yaml             # once, then copy deployments/certs/ to each host
+#   o2ca2 launch deployments/uris.yaml --host onboard    # on the onboard computer (same for the others)
+#   o2ca2 doctor deployments/uris.yaml [--host NAME]     # what is up, what to fix
+#
+# Periods and priorities come from each interface's IDL (@period, @priority); an object's `period`
+# or `priority` here overrides them. The simulator stands where the hardware stood: its device
+# objects (motor drivers, cameras, water sensors) share one process with it (group `simulator`).
+# See docs/deployment.md for every field.
+
+system:
+  name: uris
+  time_scale: 1.0             # simulated seconds per wall second
+  name_servers: [onboard, supervision]   # the second one is a replica
+  lease_s: 2.0                # a lost host's objects leave the name server after ≈ lease + 1.5 s
+  startup_timeout_s: 90.0     # per start step; the first imports (numpy, torch) are slow
+  stop_timeout_s: 5.0
+  restart: {policy: on-failure, backoff_s: 0.5, backoff_max_s: 10.0, max_restarts: 5, stable_s: 30.0}
+
+security:                     # TLS + mTLS + user/password + deny-by-default ACL on every router
+  enabled: true
+  certs_dir: certs/uris       # relative to this file; made by `o2ca2 deploy certs` (0600 keys)
+
+hosts:
+  onboard:                    # the robot's computer: hardware (simulated) and control
+    address: 10.0.0.1
+    port: 7447
+    security: {allow: [command]}          # its controllers command the thrusters
+    objects:
+      - {name: simulator, class: "simulator.objects:SimulatorObject", group: simulator}
+      - {name: motor_x1, class: "simulator.objects:MotorDriverDevice", group: simulator,
+         parameters: {thruster: x1}}
+      - {name: motor_x2, class: "simulator.objects:MotorDriverDevice", group: simulator,
+         parameters: {thruster: x2}}
+      - {name: motor_z1, class: "simulator.objects:MotorDriverDevice", group: simulator,
+         parameters: {thruster: z1}}
+      - {name: motor_z2, class: "simulator.objects:MotorDriverDevice", group: simulator,
+         parameters: {thruster: z2}}
+      - {name: camera_forward, class: "simulator.objects:CameraDevice", group: simulator,
+         parameters: {camera: forward}}
+      - {name: camera_downward, class: "simulator.objects:CameraDevice", group: simulator,
+         parameters: {camera: downward}}
+      - {name: water_sensors, class: "simulator.objects:WaterSensorsDevice", group: simulator}
+      - {name: ground_truth, class: "simulator.objects:GroundTruthDevice", group: simulator}
+
+      - {name: thruster_x1, class: "objects.actuators.thruster:Thruster",
+         parameters: {motor: motor_x1}, depends_on: [motor_x1]}
+      - {name: thruster_x2, class: "objects.actuators.thruster:Thruster",
+         parameters: {motor: motor_x2}, depends_on: [motor_x2]}
+      - {name: thruster_z1, class: "objects.actuators.thruster:Thruster",
+         parameters: {motor: motor_z1}, depends_on: [motor_z1]}
+      - {name: thruster_z2, class: "objects.actuators.thruster:Thruster",
+         parameters: {motor: motor_z2}, depends_on: [motor_z2]}
+      - {name: water_leakage, class: "objects.sensors.water_leakage:WaterLeakage",
+         parameters: {sensors: water_sensors}, depends_on: [water_sensors]}
+
+      - name: low_level_controller
+        class: "objects.controllers.low_level_controller:LowLevelController"
+        parameters: {localization: localization, water_leakage: water_leakage}
+        depends_on: [thruster_x1, thruster_x2, thruster_z1, thruster_z2, water_leakage]
+      - {name: sonql_x, class: "objects.controllers.sonql_behaviour:SonqlBehaviour",
+         parameters: {dof: x}}
+      - {name: sonql_yaw, class: "objects.controllers.sonql_behaviour:SonqlBehaviour",
+         parameters: {dof: yaw}}
+      - name: high_level_controller
+        class: "objects.controllers.high_level_controller:HighLevelController"
+        parameters: {localization: localization, target_tracking: target_tracking,
+                     low_level: low_level_controller, sonql_x: sonql_x, sonql_yaw: sonql_yaw}
+        depends_on: [low_level_controller, sonql_x, sonql_yaw, target_tracking, localization]
+
+  vision:                     # image processing: publishes and answers, commands nothing
+    address: 10.0.0.2
+    port: 7447
+    security: {allow: []}
+    objects:
+      - {name: target_tracking, class: "objects.sensors.target_tracking.service:TargetTrackingObject",
+         parameters: {camera: camera_forward}, depends_on: [camera_forward]}
+      - {name: localization, class: "objects.sensors.localization.service:LocalizationObject",
+         parameters: {camera: camera_downward}, depends_on: [camera_downward]}
+
+  supervision:                # the operator's computer: architecture control and teleoperation
+    address: 10.0.0.3
+    port: 7447
+    security: {allow: [command, supervise]}
+    objects: []               # the supervision console joins here when it exists
