@@ -135,6 +135,16 @@ class WaterParams(BaseModel):
     current_m_s: tuple[float, float, float] = Field(
         (0.0, 0.0, 0.0), description="uniform water current in {T} [m/s]. [assumed] still tank"
     )
+    umbilical_force_sigma_n: float = Field(
+        0.0,
+        ge=0,
+        description="σ of the umbilical cable's horizontal pull [N], a Gauss-Markov force in {T}"
+        " (thesis §6.1.1: it perturbs the unactuated sway). [assumed] off by default; ~0.3 N"
+        " is a realistic light tether",
+    )
+    umbilical_time_constant_s: float = Field(
+        5.0, gt=0, description="correlation time of the umbilical pull [s]. [assumed]"
+    )
     attenuation_bgr_per_m: tuple[float, float, float] = Field(
         (0.08, 0.12, 0.45),
         description="attenuation c per channel B, G, R [1/m]. [assumed] clear water; red is"

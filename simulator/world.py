@@ -19,7 +19,7 @@ from numpy.typing import NDArray
 
 from simulator.camera_model import CameraModel, default_downward_camera, default_forward_camera
 from simulator.dynamics import HullDynamics
-from simulator.frames import CAMERA_TICKS, PHYSICS_TICKS, TICK_S
+from simulator.frames import CAMERA_TICKS, PHYSICS_TICKS, TICK_S, rotation_tank_from_robot
 from simulator.leaks import LeakSensors
 from simulator.params import SimulatorParams
 from simulator.render_floor import DownwardRenderer
@@ -30,7 +30,7 @@ from simulator.thrusters import MotorReading, PropellerFault, ThrusterBank
 
 __all__ = ["Frame", "GroundTruth", "Simulator"]
 
-_STREAMS = ("thrusters", "forward", "downward")
+_STREAMS = ("thrusters", "forward", "downward", "umbilical")
 
 
 @dataclass(frozen=True)
@@ -92,7 +92,10 @@ class Simulator:
         rngs = dict(
             zip(
                 _STREAMS,
-                (np.random.default_rng(s) for s in np.random.SeedSequence(p.seed).spawn(3)),
+                (
+                    np.random.default_rng(s)
+                    for s in np.random.SeedSequence(p.seed).spawn(len(_STREAMS))
+                ),
                 strict=True,
             )
         )
@@ -110,6 +113,8 @@ class Simulator:
             self.downward_camera, p.cameras, p.water, p.tank, rngs["downward"]
         )
         self._frame_numbers = {"forward": 0, "downward": 0}
+        self._umbilical_rng = rngs["umbilical"]
+        self.umbilical_force_n = np.zeros(2)  # horizontal pull in {T} [N]
 
     def check_pose(self, eta: NDArray | tuple[float, ...]) -> NDArray:
         """``η`` as a (6,) array; ValueError when not finite or the hull would leave the tank."""
@@ -140,13 +145,27 @@ class Simulator:
     def step(self, n: int = 1) -> None:
         """Advance ``n`` physics steps of 10 ms: thrusters, hull (RK4), contacts, target."""
         dt = self.dt_s
+        water = self.params.water
+        sigma, tc = water.umbilical_force_sigma_n, water.umbilical_time_constant_s
         for _ in range(n):
             self.thrusters.advance(dt)
             tau = self.thrusters.generalized_force()
+            if sigma > 0:
+                tau = tau + self._umbilical_tau(sigma, tc, dt)
             self.state = self.dynamics.step(self.state, tau, dt)
             self.state = self.tank.enforce(self.state, self.contacts)
             self.target.advance(dt)
             self.ticks += PHYSICS_TICKS
+
+    def _umbilical_tau(self, sigma: float, tc: float, dt: float) -> NDArray:
+        """Gauss-Markov horizontal pull in {T}, applied at the hull centre, as τ in {R}."""
+        a = math.exp(-dt / tc)
+        kick = self._umbilical_rng.standard_normal(2) * sigma * math.sqrt(1.0 - a * a)
+        self.umbilical_force_n = a * self.umbilical_force_n + kick
+        r_tr = rotation_tank_from_robot(*self.state[3:6])
+        tau = np.zeros(6)
+        tau[:3] = r_tr.T @ np.array([*self.umbilical_force_n, 0.0])
+        return tau
 
     def run_for(self, duration_s: float) -> None:
         """Advance by ``duration_s`` [s], rounded to whole physics steps."""

@@ -148,3 +148,15 @@ def test_compiled_step_matches_the_numpy_reference() -> None:
         x = np.concatenate([rng.normal(0, 0.5, 6), rng.normal(0, 0.4, 6)])
         tau = rng.normal(0, 8, 6)
         assert np.allclose(dyn.step(x, tau, 0.01), dyn.step_reference(x, tau, 0.01), atol=1e-12)
+
+
+def test_umbilical_pull_perturbs_sway_deterministically() -> None:
+    def run(seed: int) -> np.ndarray:
+        sim = Simulator(SimulatorParams(seed=seed, water={"umbilical_force_sigma_n": 0.5}))
+        sim.run_for(20.0)
+        return sim.state.copy()
+
+    a, b = run(1), run(1)
+    assert np.array_equal(a, b)
+    assert math.hypot(a[0], a[1]) > 0.05  # drifted
+    assert not np.array_equal(a, run(2))
