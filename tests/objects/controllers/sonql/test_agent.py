@@ -120,3 +120,32 @@ def test_short_mountain_car_run_beats_random_policy() -> None:
     steps = J.sonql_greedy_steps(agent.params, lay.sizes, lay.woff, lay.aoff, starts)
     rand = J.fixed_policy_steps(2, starts)
     assert steps.mean() < rand.mean() - 30
+
+
+def test_learning_thread_and_control_thread_share_a_learner() -> None:
+    """Phase 3 in a background thread, phases 1, 2 and 4 in the caller (§5.7)."""
+    import threading
+
+    agent = SONQL(mc_config(density=0.05))
+    stop = threading.Event()
+
+    def learner() -> None:
+        while not stop.is_set():
+            agent.learn_step(max_samples=7)
+
+    thread = threading.Thread(target=learner, daemon=True)
+    thread.start()
+    rng = np.random.default_rng(0)
+    p, v = -0.5, 0.0
+    agent.assemble_sample((p, v), -1.0)
+    for _ in range(300):
+        action = agent.select_action((p, v))
+        p, v, goal = step(p, v, float(action[0]))
+        agent.update_database(agent.assemble_sample((p, v), 1.0 if goal else -1.0, goal))
+        if goal:
+            p, v = random_starts(1, rng)[0]
+    stop.set()
+    thread.join(timeout=5)
+    assert not thread.is_alive()
+    assert agent.updates > 0 and 0 < len(agent.database) <= 300
+    assert np.all(np.isfinite(agent.params))
