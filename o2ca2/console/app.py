@@ -11,11 +11,13 @@ from typing import ClassVar
 
 from textual.app import App, ComposeResult
 from textual.binding import Binding, BindingType
-from textual.widgets import Footer, Header, Static, TabbedContent, TabPane
+from textual.css.query import NoMatches
+from textual.widgets import DataTable, Footer, Header, Static, TabbedContent, TabPane
 
 from o2ca2.console import control
 from o2ca2.console.backend import Backend
 from o2ca2.console.feeds import MonitorFeeds
+from o2ca2.console.panels.common import in_background
 from o2ca2.console.panels.control import ControlPanel
 from o2ca2.console.panels.monitor import MonitorPanel
 from o2ca2.console.panels.objects import ObjectsPanel
@@ -66,17 +68,27 @@ class ConsoleApp(App[None]):
         self.estop_results: list[control.ActionResult] = []
 
     def compose(self) -> ComposeResult:
+        # Widgets are kept by reference: while a dialog is open, app.query_one() would search
+        # the dialog's screen instead of the main one.
+        self._status = Static("", id="status-line")
+        self._panels = {
+            "objects": ObjectsPanel(self.backend),
+            "control": ControlPanel(self.backend, self.store),
+            "teleop": TeleopPanel(self.teleop_state, self.teleop_sender),
+            "monitor": MonitorPanel(self.store, self.tank_radius_m),
+        }
         yield Header(show_clock=True)
-        yield Static("", id="status-line")
-        with TabbedContent(initial="objects", id="tabs"):
-            with TabPane("1 Objects", id="objects"):
-                yield ObjectsPanel(self.backend)
-            with TabPane("2 Control", id="control"):
-                yield ControlPanel(self.backend, self.store)
-            with TabPane("3 Teleop", id="teleop"):
-                yield TeleopPanel(self.teleop_state, self.teleop_sender)
-            with TabPane("4 Monitor", id="monitor"):
-                yield MonitorPanel(self.store, self.tank_radius_m)
+        yield self._status
+        with TabbedContent(initial="objects", id="tabs") as tabs:
+            self._tabs = tabs
+            for ident, label in (
+                ("objects", "1 Objects"),
+                ("control", "2 Control"),
+                ("teleop", "3 Teleop"),
+                ("monitor", "4 Monitor"),
+            ):
+                with TabPane(label, id=ident):
+                    yield self._panels[ident]
         yield Footer()
 
     def on_mount(self) -> None:
@@ -109,54 +121,42 @@ class ConsoleApp(App[None]):
             line += "   E-STOP: " + (
                 f"FAILED {', '.join(failed)}" if failed else "thrusters disabled"
             )
-        self.query_one("#status-line", Static).update(line)
-        active = self.query_one("#tabs", TabbedContent).active
-        panel = {
-            "objects": ObjectsPanel,
-            "control": ControlPanel,
-            "teleop": TeleopPanel,
-            "monitor": MonitorPanel,
-        }.get(active)
-        if panel is None:
+        self._status.update(line)
+        widget = self._panels.get(self._tabs.active)
+        if widget is None or not widget.is_mounted:
             return
-        widget = self.query_one(panel)
-        if hasattr(widget, "update_view"):
-            widget.update_view()
-        else:
-            widget.refresh()
+        try:
+            if hasattr(widget, "update_view"):
+                widget.update_view()
+            else:
+                widget.refresh()
+        except NoMatches:  # the app is closing: its widgets are being removed
+            pass
 
     # ------------------------------------------------------------------------------ actions
 
     def action_show(self, tab: str) -> None:
-        """Switch to ``tab``; the teleoperation tab takes the keyboard focus."""
-        self.query_one("#tabs", TabbedContent).active = tab
-        if tab == "teleop":
-            self.query_one(TeleopPanel).focus()
-        elif tab == "objects":
-            self.query_one("#objects-table").focus()
-        elif tab == "control":
-            self.query_one("#control-table").focus()
+        """Switch to ``tab``; its main widget takes the keyboard focus."""
+        self._tabs.active = tab
+        self._focus_tab(tab)
         self.update_views()
 
+    def _focus_tab(self, tab: str) -> None:
+        panel = self._panels[tab]
+        if tab == "teleop":
+            panel.focus()
+        elif tab in ("objects", "control"):
+            panel.query_one(DataTable).focus()
+
     def on_tabbed_content_tab_activated(self, event: TabbedContent.TabActivated) -> None:
-        if event.pane.id == "teleop":
-            self.query_one(TeleopPanel).focus()
+        if event.pane.id in self._panels:
+            self._focus_tab(event.pane.id)
 
     def action_estop(self) -> None:
         """Emergency stop: stop teleoperation and disable every thruster, now."""
         self.teleop_state.press("space")
         self.notify("EMERGENCY STOP: disabling the thrusters", severity="error", timeout=5)
-        future = self.backend.submit(control.estop, self.backend)
-
-        def done(f: object) -> None:
-            try:
-                results = future.result()
-            except Exception as exc:  # pragma: no cover - estop never raises by design
-                self.call_from_thread(self.notify, f"E-STOP failed: {exc}", severity="error")
-                return
-            self.call_from_thread(self._estop_done, results)
-
-        future.add_done_callback(done)
+        in_background(self, self.backend, control.estop, self.backend, done=self._estop_done)
 
     def _estop_done(self, results: list[control.ActionResult]) -> None:
         self.estop_results = results

@@ -114,5 +114,5 @@ def tank_view(
     else:
         text.append("robot: no pose", style="dim")
     if target is not None:
-        text.append(f"   target x={target[0]:+.2f} y={target[1]:+.2f} m", style="red")
+        text.append(f"\ntarget x={target[0]:+.2f} y={target[1]:+.2f} m", style="red")
     return text

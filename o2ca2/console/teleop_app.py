@@ -10,6 +10,7 @@ from textual.widgets import Footer, Header
 
 from o2ca2.console import control
 from o2ca2.console.backend import Backend
+from o2ca2.console.panels.common import in_background
 from o2ca2.console.panels.teleop import TeleopPanel
 from o2ca2.console.teleop import TeleopSender, TeleopState
 
@@ -49,8 +50,7 @@ class TeleopApp(App[None]):
             self.backend.refresh_once()
             return control.estop(self.backend)
 
-        future = self.backend.submit(run)
-        future.add_done_callback(lambda f: self.call_from_thread(self._estop_done, f.result()))
+        in_background(self, self.backend, run, done=self._estop_done)
 
     def _estop_done(self, results: list[control.ActionResult]) -> None:
         failed = [r.name for r in results if not r.ok]

@@ -19,10 +19,13 @@ from o2ca2.testing import memory_system
 
 
 class Robot:
-    """The stand-in objects served on a memory harness, and a console backend on its client."""
+    """A name server and the stand-in objects on a memory harness, and a console backend."""
 
     def __init__(self, harness: Any) -> None:
+        from naming_server import serve_naming
+
         self.harness = harness
+        self.naming = serve_naming(harness.server)
         self.hlc = FakeHighLevel()
         self.thrusters = {n: FakeThruster() for n in ("thruster_x1", "thruster_x2")}
         self.sonql = FakeSonql()

@@ -2,12 +2,24 @@
 
 from __future__ import annotations
 
+import contextlib
 from collections.abc import Mapping, Sequence
 from typing import Any
 
 from textual.widgets import DataTable
 
-__all__ = ["sync_table"]
+__all__ = ["in_background", "sync_table"]
+
+
+def in_background(app: Any, backend: Any, fn: Any, *args: Any, done: Any) -> None:
+    """Run ``fn(*args)`` on the backend's worker pool, then ``done(result)`` on the UI thread."""
+
+    def work() -> None:
+        result = fn(*args)
+        with contextlib.suppress(RuntimeError):  # the app has stopped
+            app.call_from_thread(done, result)
+
+    backend.submit(work)
 
 
 def sync_table(table: DataTable[Any], rows: Mapping[str, Sequence[Any]]) -> None:

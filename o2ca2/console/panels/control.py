@@ -12,7 +12,7 @@ from textual.widgets import DataTable, Static
 
 from o2ca2.console import control
 from o2ca2.console.backend import Backend, ObjectRow
-from o2ca2.console.panels.common import sync_table
+from o2ca2.console.panels.common import in_background, sync_table
 from o2ca2.console.panels.confirm import ConfirmScreen
 from o2ca2.console.roles import MOVER_ROLES, behaviour_call
 from o2ca2.console.telemetry import MonitorStore
@@ -34,7 +34,7 @@ class ControlPanel(Vertical):
     DEFAULT_CSS = """
     ControlPanel #control-table { height: 1fr; }
     ControlPanel #control-help { height: auto; padding: 0 1; }
-    ControlPanel #control-last { height: auto; padding: 0 1; color: $text-muted; }
+    ControlPanel #control-last { dock: bottom; height: 2; padding: 0 1; color: $text-muted; }
     """
     BINDINGS: ClassVar[list[BindingType]] = [
         Binding("e", "switch(True)", "enable"),
@@ -126,16 +126,10 @@ class ControlPanel(Vertical):
                 return
             self._show(f"{verb} {what}…")
             if behaviour:
-                future = self.backend.submit(
-                    control.set_behaviour, self.backend, name, behaviour, enable
-                )
+                args = (control.set_behaviour, self.backend, name, behaviour, enable)
             else:
-                future = self.backend.submit(control.switch, self.backend, name, enable)
-            future.add_done_callback(
-                lambda f: (
-                    self.app.call_from_thread(self._done, f.result()) if not f.cancelled() else None
-                )
-            )
+                args = (control.switch, self.backend, name, enable)
+            in_background(self.app, self.backend, *args, done=self._done)
 
         if moves:
             self.app.push_screen(

@@ -76,7 +76,7 @@ class MonitorPanel(Grid):
         )
         w, h = self._plot_size("plot-tank")
         tank = tank_view(
-            self.tank_radius_m, snap["pose"], snap["trail"], snap["target"], w - 2, h - 1
+            self.tank_radius_m, snap["pose"], snap["trail"], snap["target"], w - 2, h - 3
         )
         if snap["pose_source"]:
             tank.append(f"\nsource: {snap['pose_source']}", style="dim")

@@ -8,7 +8,7 @@ from typing import Any
 
 from rich.text import Text
 from textual.app import ComposeResult
-from textual.containers import Horizontal, Vertical
+from textual.containers import Horizontal, Vertical, VerticalScroll
 from textual.widgets import DataTable, RichLog, Static
 
 from o2ca2.console.backend import Backend, FeedEntry, ObjectRow
@@ -69,14 +69,13 @@ def format_entry(entry: FeedEntry) -> Text:
 
 
 class ObjectsPanel(Vertical):
-    """Objects table (top left), detail (top right) and notifications feed (bottom)."""
+    """Objects table (top), the selected object's detail (bottom left), notifications feed."""
 
     DEFAULT_CSS = """
-    ObjectsPanel #objects-top { height: 2fr; }
-    ObjectsPanel #objects-table { width: 3fr; }
-    ObjectsPanel #objects-detail { width: 2fr; border: round $primary; padding: 0 1;
-                                   overflow-y: auto; }
-    ObjectsPanel #feed { height: 1fr; border: round $secondary; }
+    ObjectsPanel #objects-table { height: 1fr; }
+    ObjectsPanel #objects-bottom { height: 1fr; }
+    ObjectsPanel #objects-detail { width: 1fr; border: round $primary; padding: 0 1; }
+    ObjectsPanel #feed { width: 1fr; border: round $secondary; }
     """
 
     def __init__(self, backend: Backend) -> None:
@@ -86,17 +85,20 @@ class ObjectsPanel(Vertical):
         self._selected: str | None = None
         self._attr_values: dict[str, Any] = {}
         self._attr_handles: list[Any] = []
+        self._selected_described = False
 
     def compose(self) -> ComposeResult:
-        with Horizontal(id="objects-top"):
-            table: DataTable[Any] = DataTable(id="objects-table", cursor_type="row")
-            for key, label in COLUMNS:
-                table.add_column(label, key=key)
-            yield table
-            yield Static("select an object", id="objects-detail")
-        feed = RichLog(id="feed", max_lines=500, wrap=True, markup=False)
-        feed.border_title = "notifications"
-        yield feed
+        table: DataTable[Any] = DataTable(id="objects-table", cursor_type="row")
+        for key, label in COLUMNS:
+            table.add_column(label, key=key)
+        yield table
+        with Horizontal(id="objects-bottom"):
+            with VerticalScroll(id="objects-detail") as detail:
+                detail.border_title = "detail"
+                yield Static("select an object", id="objects-detail-text")
+            feed = RichLog(id="feed", max_lines=500, wrap=True, markup=False)
+            feed.border_title = "notifications"
+            yield feed
 
     @property
     def selected(self) -> str | None:
@@ -122,10 +124,12 @@ class ObjectsPanel(Vertical):
             feed.write(format_entry(entry))
             self._feed_seq = entry.seq
         name = self.selected
-        if name != self._selected:
-            self._select(name)
         row = next((r for r in rows if r.name == name), None)
-        self.query_one("#objects-detail", Static).update(self._detail(row))
+        described = row is not None and row.description is not None
+        if name != self._selected or (described and not self._selected_described):
+            self._select(name)
+            self._selected_described = described
+        self.query_one("#objects-detail-text", Static).update(self._detail(row))
 
     def _select(self, name: str | None) -> None:
         for handle in self._attr_handles:
@@ -152,25 +156,21 @@ class ObjectsPanel(Vertical):
         facts = {
             "interface": row.interface,
             "host / pid": f"{row.host} / {row.pid}",
-            "state": row.state,
-            "enabled": row.enabled,
-            "period [s]": s.get("period_s"),
-            "priority": f"{s.get('priority')} {s.get('priority_applied', '')}".strip(),
-            "steps": s.get("steps"),
-            "overruns": s.get("overruns"),
-            "missed periods": s.get("missed_periods"),
-            "step errors": s.get("step_errors"),
-            "execution p99 ms": _ms(s.get("execution")),
-            "lateness p99 ms": _ms(s.get("lateness")),
-            "requests / errors": f"{s.get('requests')} / {s.get('request_errors')}",
-            "request p99 ms": _ms(s.get("request_latency")),
-            "queue depth": s.get("queue_depth"),
+            "state": f"{row.state}, enabled: {row.enabled}",
+            "period [s]": f"{s.get('period_s')}  priority: {s.get('priority')}",
+            "steps": f"{s.get('steps')}  overruns: {s.get('overruns')}  "
+            f"missed: {s.get('missed_periods')}  errors: {s.get('step_errors')}",
+            "p99 ms": f"exec {_ms(s.get('execution'))}  late {_ms(s.get('lateness'))}  "
+            f"request {_ms(s.get('request_latency'))}",
+            "requests": f"{s.get('requests')}  errors: {s.get('request_errors')}  "
+            f"queue: {s.get('queue_depth')}",
             "uptime [s]": None if "uptime_s" not in s else f"{s['uptime_s']:.1f}",
             "version": str(d.get("version_hash", ""))[:12],
-            "operations": ", ".join(row.operations),
+            "operations": ", ".join(o for o in row.operations if not o.startswith("_")),
+            "published": ", ".join(row.published),
         }
         for key, value in facts.items():
-            text.append(f"{key:>18}: ", style="dim")
+            text.append(f"{key:>11}: ", style="dim")
             text.append(f"{'-' if value in (None, '') else value}\n")
         if row.status_error:
             text.append(f"last error: {row.status_error}\n", style="red")
