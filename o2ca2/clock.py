@@ -21,16 +21,26 @@ class Clock:
         self._lock = threading.Lock()
         self._scale = 1.0
         self._epoch = 0.0
+        self._configured = False
         self._offset = time.time() - time.monotonic()  # monotonic -> epoch seconds [s]
         self.configure(scale, start_epoch)
 
     def configure(self, scale: float = 1.0, start_epoch: float | None = None) -> None:
-        """Set the time scale (> 0) and the start epoch (UNIX time [s]; None = now)."""
+        """Set the time scale (> 0) and the start epoch (UNIX time [s]).
+
+        ``start_epoch=None`` keeps the current epoch when the scale does not change (so a second
+        system in the same process does not make the clock jump), and restarts the clock at 0 now
+        when it does.
+        """
         if not scale > 0:
             raise ValueError(f"clock: time scale must be > 0, got {scale!r}")
         with self._lock:
+            if start_epoch is not None:
+                self._epoch = float(start_epoch)
+            elif float(scale) != self._scale or not self._configured:
+                self._epoch = time.time()
             self._scale = float(scale)
-            self._epoch = time.time() if start_epoch is None else float(start_epoch)
+            self._configured = True
 
     @property
     def scale(self) -> float:

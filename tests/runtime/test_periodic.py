@@ -169,3 +169,10 @@ def test_priority_fallback_is_reported():
         applied = handle.status().priority_applied
     assert "periodic" in applied and "requests" in applied
     assert "nice 15" in applied or "unchanged" in applied
+
+
+def test_a_second_system_does_not_make_the_clock_jump():
+    with memory_system() as h:
+        t0 = clock.now()
+        h.system()  # another System in this process, same scale, no explicit epoch
+        assert clock.now() >= t0
