@@ -3,7 +3,6 @@ the abstract ``XxxSkeleton`` and the typed ``XxxStub`` (shapes fixed by ``o2ca2/
 
 from __future__ import annotations
 
-import re
 from dataclasses import dataclass
 
 from o2ca2.compiler import model as m
@@ -20,16 +19,11 @@ from o2ca2.compiler.codegen import (
     string_lines,
     tuple_text,
 )
+from o2ca2.compiler.naming import spec_name
 from o2ca2.compiler.normalize import full_text, normalized, version_hash
 from o2ca2.compiler.pytypes import TypeMapper
 
 __all__ = ["emit_interface", "spec_name"]
-
-
-def spec_name(home_name: str) -> str:
-    """``LowLevelController`` → ``LOW_LEVEL_CONTROLLER_INTERFACE``."""
-    snake = re.sub(r"(?<=[a-z0-9])(?=[A-Z])|(?<=[A-Z])(?=[A-Z][a-z])", "_", home_name)
-    return snake.upper() + "_INTERFACE"
 
 
 @dataclass(frozen=True)
@@ -187,19 +181,7 @@ class _InterfaceEmitter:
         return [b.target for b in self.interface.bases if isinstance(b.target, m.Interface)]
 
     def _base_spec(self, base: m.Interface) -> str:
-        if self.names.is_local(base):
-            return spec_name(self.names.home_name(base))
-        return self._import_spec(base)
-
-    def _import_spec(self, base: m.Interface) -> str:
-        module = self.names._files[base.source].module_name
-        name = spec_name(self.names.home_name(base))
-        key = (module, name)
-        if key not in self.names.imports:
-            alias = name if name not in self.names.taken else module.replace(".", "_") + "_" + name
-            self.names.imports[key] = alias
-            self.names.taken.add(alias)
-        return self.names.imports[key]
+        return self.names.derived(base, spec_name(self.names.home_name(base)))
 
     def _exceptions(self) -> list[tuple[str, str]]:
         found: dict[str, str] = {}

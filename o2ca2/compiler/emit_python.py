@@ -11,7 +11,7 @@ import re
 from o2ca2.compiler import model as m
 from o2ca2.compiler.codegen import docstring
 from o2ca2.compiler.diagnostics import error_at
-from o2ca2.compiler.emit_interfaces import emit_interface, spec_name
+from o2ca2.compiler.emit_interfaces import emit_interface
 from o2ca2.compiler.emit_types import (
     emit_const,
     emit_enum,
@@ -20,7 +20,7 @@ from o2ca2.compiler.emit_types import (
     emit_typedef,
     emit_union,
 )
-from o2ca2.compiler.naming import NameTable, exported_decls
+from o2ca2.compiler.naming import NameTable, exported_decls, python_names, spec_name
 from o2ca2.compiler.pytypes import TypeMapper
 
 __all__ = ["GENERATOR_VERSION", "emit_module", "source_label"]
@@ -37,14 +37,6 @@ _EMITTERS = {
     m.Const: emit_const,
     m.ExceptionDef: emit_exception,
 }
-
-
-def _python_names(decl: m.Decl, home: str) -> list[str]:
-    if isinstance(decl, m.Interface):
-        return [home, spec_name(home), f"{home}Skeleton", f"{home}Stub"]
-    if isinstance(decl, m.ExceptionDef):
-        return [home, f"{home}Fields"]
-    return [home]
 
 
 def _claim(owners: dict[str, m.Decl], decl: m.Decl, names: list[str]) -> None:
@@ -74,7 +66,7 @@ def emit_module(idl: m.IdlFile) -> str:
     owners: dict[str, m.Decl] = {}
     for decl in exported_decls(idl.definitions):
         home = names.home_name(decl)
-        _claim(owners, decl, _python_names(decl, home))
+        _claim(owners, decl, python_names(decl, home))
         if isinstance(decl, m.Interface):
             blocks += emit_interface(decl, types)
             exported += [spec_name(home), f"{home}Skeleton", f"{home}Stub"]
@@ -109,11 +101,19 @@ def _name_key(name: str) -> tuple[int, str]:
 
 
 def _from(module: str, imported: set[str]) -> str:
-    items = ", ".join(sorted(imported, key=_name_key))
-    line = f"from {module} import {items}"
+    """The ``from module import ...`` statements, as isort (ruff ``I``) writes them: aliased
+    names each in their own statement, statements ordered by their first name."""
+    plain = sorted((n for n in imported if " as " not in n), key=_name_key)
+    groups = [[n] for n in imported if " as " in n] + ([plain] if plain else [])
+    groups.sort(key=lambda group: _name_key(group[0]))
+    return "\n".join(_statement(module, group) for group in groups)
+
+
+def _statement(module: str, names: list[str]) -> str:
+    line = f"from {module} import {', '.join(names)}"
     if len(line) <= 100:
         return line
-    body = "".join(f"    {name},\n" for name in sorted(imported, key=_name_key))
+    body = "".join(f"    {name},\n" for name in names)
     return f"from {module} import (\n{body})"
 
 

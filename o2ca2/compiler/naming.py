@@ -12,13 +12,14 @@ taken in the importing module.
 
 from __future__ import annotations
 
+import re
 from collections import Counter
 from collections.abc import Iterator
 
 from o2ca2.compiler import model as m
 from o2ca2.compiler.codegen import py_name
 
-__all__ = ["RESERVED", "NameTable", "exported_decls"]
+__all__ = ["RESERVED", "NameTable", "exported_decls", "python_names", "spec_name"]
 
 # Declarations that become a Python name of their module.
 _NAMED = (m.Struct, m.Union_, m.Enum, m.Typedef, m.Const, m.ExceptionDef, m.Interface)
@@ -82,6 +83,21 @@ def _home_names(definitions: list[m.Decl]) -> dict[int, str]:
     return names
 
 
+def spec_name(home_name: str) -> str:
+    """``LowLevelController`` → ``LOW_LEVEL_CONTROLLER_INTERFACE`` (the InterfaceSpec constant)."""
+    snake = re.sub(r"(?<=[a-z0-9])(?=[A-Z])|(?<=[A-Z])(?=[A-Z][a-z])", "_", home_name)
+    return snake.upper() + "_INTERFACE"
+
+
+def python_names(decl: m.Decl, home: str) -> list[str]:
+    """Every public Python name a declaration generates, ``home`` first."""
+    if isinstance(decl, m.Interface):
+        return [home, spec_name(home), f"{home}Skeleton", f"{home}Stub"]
+    if isinstance(decl, m.ExceptionDef):
+        return [home, f"{home}Fields"]
+    return [home]
+
+
 class NameTable:
     """Python names used by one generated module, with the imports they require."""
 
@@ -91,7 +107,9 @@ class NameTable:
         self._home_cache: dict[str, dict[int, str]] = {}
         self._files: dict[object, m.IdlFile] = {}
         self._collect_files(idl)
-        self.taken: set[str] = set(self._local.values())
+        self.taken: set[str] = set(RESERVED)
+        for decl in exported_decls(idl.definitions):
+            self.taken.update(python_names(decl, self._local[id(decl)]))
         self.imports: dict[tuple[str, str], str] = {}  # (module, name) -> local alias
         self.runtime: set[str] = set()  # names from o2ca2.generated_runtime
         self.typing: set[str] = set()  # typing / pydantic names (Annotated, ClassVar, Field)
@@ -116,7 +134,10 @@ class NameTable:
 
     def ref(self, decl: m.Decl, suffix: str = "") -> str:
         """The name to use for ``decl`` (plus ``suffix``, e.g. ``Skeleton``) in this module."""
-        name = self.home_name(decl) + suffix
+        return self.derived(decl, self.home_name(decl) + suffix)
+
+    def derived(self, decl: m.Decl, name: str) -> str:
+        """The local name of ``name``, defined beside ``decl`` (imported when ``decl`` is)."""
         if self.is_local(decl):
             return name
         module = self._files[decl.source].module_name
