@@ -100,7 +100,7 @@ def collect_correspondences(
         np.fill_diagonal(pd, np.inf)
         gate_px = 0.3 * float(np.median(pd.min(axis=1)))
     rows = np.arange(len(dots))
-    ok = (d[rows, best] <= gate_px) & (back[best] == rows)
+    ok = (d[rows, best] <= gate_px) & (back[best] == rows) & ~dots.cut
     if np.count_nonzero(ok) < 3:
         return None
     return Correspondences(np.asarray(pose, float), dots.centres_px[ok], candidates[best[ok]])

@@ -165,11 +165,12 @@ class Localizer:
         if n_classified == 0 or np.count_nonzero(mismatch) > cfg.max_colour_mismatch * n_classified:
             out.reason = f"colours disagree with the pattern ({np.count_nonzero(mismatch)} dots)"
             return
-        keep = exists & ~mismatch
+        assert out.dots is not None
+        keep = exists & ~mismatch & ~out.dots.cut[net.dot_index]  # cut dots: identity only
         out.cells = cells[keep]
         out.used = net.dot_index[keep]
-        if len(out.used) < cfg.validity.min_dots:
-            out.reason = f"too few dots on the pattern ({len(out.used)})"
+        if len(out.used) < cfg.validity.min_pose_dots:
+            out.reason = f"too few whole dots for the pose ({len(out.used)})"
             return
         points = np.column_stack(
             [out.cells * DOT_SPACING_M, np.full(len(out.cells), pat.dot_xyz_m[0, 2])]

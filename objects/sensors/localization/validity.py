@@ -22,7 +22,8 @@ __all__ = ["JumpGate", "ValidityConfig"]
 class ValidityConfig:
     """Limits of the plausibility checks."""
 
-    min_dots: int = 6  # dots needed for a pose (thesis: main lines need 6)
+    min_dots: int = 6  # dots needed in the image (thesis: the main lines need 6)
+    min_pose_dots: int = 4  # whole (not cut) dots needed for the pose (thesis: at least 3)
     max_reprojection_px: float = 2.0  # RMS reprojection error of a valid pose [px]
     min_dot_coverage: float = 0.6  # dots used / dots expected in view at that altitude
     max_speed_m_s: float = 1.0  # faster apparent motion is a jump [m/s]

@@ -40,7 +40,7 @@ def detect(img: np.ndarray):
     return find_dots(corrected, binarize(corrected, cfg), DotConfig())
 
 
-def truth_matches(camera, dots, eta, gate_px=3.0):
+def truth_matches(camera, dots, eta, gate_px: float = 3.0):
     """For each detected dot: index of the true pattern dot within gate_px, else -1."""
     pat = pattern()
     proj, visible = camera.project_tank_points(pat.dot_xyz_m, eta)
@@ -51,21 +51,23 @@ def truth_matches(camera, dots, eta, gate_px=3.0):
 
 def test_dots_are_found_at_their_true_centres(floor_renderer, downward_camera) -> None:
     dots = detect(floor_renderer.render(POSE))
-    match, proj, visible = truth_matches(downward_camera, dots, POSE)
-    assert np.all(match >= 0)  # no false dot
-    err = np.linalg.norm(dots.centres_px - proj[match], axis=1)
+    match, proj, visible = truth_matches(downward_camera, dots, POSE, gate_px=15.0)
+    assert np.all(match >= 0)  # no false dot (cut dots at the border included)
+    whole = ~dots.cut
+    assert np.count_nonzero(dots.cut) > 0 and np.count_nonzero(whole) >= 10
+    err = np.linalg.norm(dots.centres_px[whole] - proj[match[whole]], axis=1)
     assert np.sqrt(np.mean(err**2)) < 0.3  # [px]
     margin = 20  # dots well inside the image (not cut by the border) are all found
     i = downward_camera.intrinsics
     inner = visible & (proj[:, 0] > margin) & (proj[:, 0] < i.width_px - margin)
     inner &= (proj[:, 1] > margin) & (proj[:, 1] < i.height_px - margin)
-    assert set(np.flatnonzero(inner)) <= set(match)
+    assert set(np.flatnonzero(inner)) <= set(match[whole])
 
 
 def test_dots_are_classified_grey_or_black(floor_renderer, downward_camera) -> None:
     dots = detect(floor_renderer.render(POSE))
     colours = classify(dots.levels, ClassifyConfig())
-    match, _, _ = truth_matches(downward_camera, dots, POSE)
+    match, _, _ = truth_matches(downward_camera, dots, POSE, gate_px=15.0)
     truth = pattern().dot_colours[match]
     known = colours != Colour.UNKNOWN
     assert np.count_nonzero(known) >= 0.9 * len(colours)
@@ -82,7 +84,7 @@ def test_main_lines_and_neighbourhood_match_the_pattern(floor_renderer, downward
     assert abs(cos) < 0.05
     net = build_network(rays, lines)
     assert len(net) >= 0.9 * len(dots)
-    match, _, _ = truth_matches(downward_camera, dots, POSE)
+    match, _, _ = truth_matches(downward_camera, dots, POSE, gate_px=15.0)
     cells = pattern().dot_cells[match[net.dot_index]]
     # the observed lattice is the pattern rotated by whole quarter turns, never mirrored
     fits = []
