@@ -177,10 +177,9 @@ def doctor(
             report.ok(f"router {name}: {endpoint} reachable")
             reachable.append(name)
         else:
-            report.fail(
-                f"router {name}: {endpoint} not reachable",
-                f"o2ca2 launch {loaded.path} --host {name}; check the address and firewall",
-            )
+            start = f"o2ca2 launch {loaded.path}" + (f" --host {name}" if host else "")
+            where = "; check the address and the firewall" if host else ""
+            report.fail(f"router {name}: {endpoint} not reachable", f"{start}{where}")
     identity = host or (reachable[0] if reachable else None)
     if identity is None or not secure_ok or identity not in reachable:
         out(f"{report.failures} problem(s)")

@@ -171,3 +171,45 @@ def test_killed_launcher_leaves_no_process_behind(tmp_path: Path, free_ports, la
     process.kill()
     process.wait()
     assert _gone(pids)
+
+
+@pytest.mark.slow
+@pytest.mark.timeout(170)
+def test_uris_deployment_launches_doctor_agrees_and_stops_cleanly(
+    tmp_path: Path, free_ports, launched
+) -> None:
+    source = Path(__file__).parents[2] / "deployments" / "uris.yaml"
+    path = tmp_path / "uris.yaml"  # certificates are made beside the copy, not in the repository
+    path.write_text(source.read_text())
+    base = str(free_ports(1)[0])
+    process = _launch(path, tmp_path, "--base-port", base)
+    launched.append(process)
+    text = _read_until(process, r"\d+ object process\(es\) up", timeout=140)
+    doctor = subprocess.run(
+        [sys.executable, "-m", "o2ca2.cli", "doctor", str(path), "--base-port", base],
+        capture_output=True,
+        text=True,
+        timeout=60,
+    )
+    assert doctor.returncode == 0, doctor.stdout + doctor.stderr
+    assert "everything looks right" in doctor.stdout
+    assert "vision/localization: up" in doctor.stdout
+    process.send_signal(signal.SIGINT)  # Ctrl-C
+    rest = _finish(process)
+    assert process.returncode == 0, rest[-3000:]
+    assert "stopped cleanly" in rest
+    assert _gone(_pids(text))
+
+
+@pytest.mark.timeout(30)
+def test_doctor_says_what_to_fix_when_nothing_runs(tmp_path: Path, free_ports) -> None:
+    path = _write(tmp_path, free_ports(3))
+    result = subprocess.run(
+        [sys.executable, "-m", "o2ca2.cli", "doctor", str(path)],
+        capture_output=True,
+        text=True,
+        timeout=25,
+    )
+    assert result.returncode == 1
+    assert "FAIL  router onboard: tcp/127.0.0.1:" in result.stdout
+    assert f"fix: o2ca2 launch {path}\n" in result.stdout
