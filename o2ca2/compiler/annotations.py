@@ -55,7 +55,7 @@ KNOWN: dict[str, tuple[type, ...]] = {
     # O²CA²
     "period": (m.Interface,),
     "priority": (m.Interface,),
-    "timeout": (m.Operation, m.Interface),
+    "timeout": (m.Operation, m.Attribute, m.Interface),
     "published": (m.Attribute,),
     "allowed_when_disabled": (m.Operation,),
 }

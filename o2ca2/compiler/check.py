@@ -225,6 +225,8 @@ class _Checker:
                 methods[name] = item
             if isinstance(item, m.Operation) and item in interface.body:
                 self._operation(item)
+            elif item in interface.body:
+                self._positive(item, "timeout")
 
     def _operation(self, op: m.Operation) -> None:
         self._positive(op, "timeout")

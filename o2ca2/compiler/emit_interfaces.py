@@ -93,7 +93,7 @@ class _InterfaceEmitter:
 
     # -- spec ----------------------------------------------------------------------------------
     def _timeout(self, item: m.Operation | m.Attribute) -> float | None:
-        own = annotation_value(item, "timeout") if isinstance(item, m.Operation) else None
+        own = annotation_value(item, "timeout")
         return own if own is not None else annotation_value(self.interface, "timeout")
 
     def _operation_spec(self, entry: _Entry) -> str:

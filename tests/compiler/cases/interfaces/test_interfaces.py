@@ -45,6 +45,7 @@ def test_operations_table(case):
     assert spec.operations["_get_reading"].allowed_when_disabled
     assert not spec.operations["_set_gain"].allowed_when_disabled
     assert spec.operations["_set_gain"].method == "set_gain"
+    assert spec.operations["_get_gain"].timeout_s == spec.operations["_set_gain"].timeout_s == 0.05
     measure = spec.operations["measure"]
     assert list(measure.args_model.model_fields) == ["samples", "label"]
     assert list(measure.reply_model.model_fields) == ["result", "mean", "label"]
