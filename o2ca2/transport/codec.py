@@ -83,12 +83,44 @@ def _paste(value: Any, attachment: bytes) -> Any:
     return value
 
 
+@lru_cache(maxsize=1024)
+def _top_level_binary(model: type[BaseModel]) -> frozenset[str] | None:
+    """The fields holding ``bytes`` directly, when no other field holds any (the fast path)."""
+    direct, nested = set(), False
+    for name, info in model.model_fields.items():
+        base = info.annotation
+        while typing.get_origin(base) is typing.Annotated:
+            base = typing.get_args(base)[0]
+        if typing.get_origin(base) in (typing.Union, types.UnionType):
+            args = [a for a in typing.get_args(base) if a is not type(None)]
+            base = args[0] if len(args) == 1 else base
+        if base in (bytes, bytearray):
+            direct.add(name)
+        elif _type_has_bytes(info.annotation, set()):
+            nested = True
+    return None if nested else frozenset(direct)
+
+
 def encode_model(model: BaseModel) -> tuple[bytes, bytes | None]:
     """``(payload, attachment)`` for ``model``; attachment is None when there is no binary."""
-    if not has_binary(type(model)):
+    cls = type(model)
+    if not has_binary(cls):
         return model.__pydantic_serializer__.to_json(model), None
     blobs: list[bytes] = []
-    data = _cut(model.model_dump(mode="python"), blobs, [0])
+    fields = _top_level_binary(cls)
+    if fields is not None:  # fast path: bytes only in top-level fields
+        data = model.__pydantic_serializer__.to_python(model, exclude=set(fields))
+        offset = 0
+        for name in fields:
+            value = getattr(model, name)
+            if value is None:
+                data[name] = None
+                continue
+            blobs.append(bytes(value))
+            data[name] = {_BIN: [offset, len(value)]}
+            offset += len(value)
+    else:
+        data = _cut(model.model_dump(mode="python"), blobs, [0])
     return pydantic_core.to_json(data), b"".join(blobs) if blobs else b""
 
 
@@ -100,6 +132,13 @@ def decode_model(
     if not has_binary(model):
         return model.model_validate_json(payload or b"{}")
     data = pydantic_core.from_json(payload or b"{}")
+    fields = _top_level_binary(model)
+    if fields is not None and isinstance(data, dict):
+        for name in fields:
+            ref = data.get(name)
+            if isinstance(ref, dict):
+                data[name] = _paste(ref, attachment or b"")
+        return model.model_validate(data)
     return model.model_validate(_paste(data, attachment or b""))
 
 
