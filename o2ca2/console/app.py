@@ -113,9 +113,12 @@ class ConsoleApp(App[None]):
             self.backend.naming_ok
         ]
         unreachable = sum(1 for r in rows if r.state == "unreachable")
-        line = f"objects: {len(rows)}   name server: {naming}"
+        gone = sum(1 for r in rows if r.state == "gone")
+        line = f"objects: {len(rows) - gone}   name server: {naming}"
         if unreachable:
             line += f"   unreachable: {unreachable}"
+        if gone:
+            line += f"   gone: {gone}"
         if self.estop_results:
             failed = [r.name for r in self.estop_results if not r.ok]
             line += "   E-STOP: " + (

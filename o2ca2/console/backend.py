@@ -76,6 +76,7 @@ class ObjectRow:
     status_error: str = ""
     status_age_s: float = float("inf")  # since the last successful status [s]
     description: dict[str, Any] | None = None
+    gone_s: float | None = None  # monotonic time it disappeared (kept a while, shown as gone)
     _status_at: float = 0.0
 
     @property
@@ -96,7 +97,10 @@ class ObjectRow:
 
     @property
     def state(self) -> str:
-        """``running``/``stopped`` from status; ``unreachable`` when it stopped answering."""
+        """``running``/``stopped`` from status; ``unreachable`` when it stopped answering;
+        ``gone`` once its liveliness token disappeared (crash, shutdown or network cut)."""
+        if self.gone_s is not None:
+            return "gone"
         if self.status_error and (self.status is None or self.status_age_s > 3.0):
             return "unreachable"
         if self.status is not None:
@@ -112,7 +116,8 @@ class Backend:
     """Directory, statuses, feed and calls of one system, kept up to date by background threads.
 
     ``poll_s`` [s] is the period of the directory and status refresh; ``status_timeout_s`` [s]
-    bounds each status call; ``call_timeout_s`` [s] is the default timeout of operator calls.
+    bounds each status call; ``call_timeout_s`` [s] is the default timeout of operator calls;
+    an object that disappears stays listed as ``gone`` for ``keep_gone_s`` [s].
     """
 
     def __init__(
@@ -123,11 +128,13 @@ class Backend:
         status_timeout_s: float = 0.5,
         call_timeout_s: float = 1.0,
         feed_size: int = 500,
+        keep_gone_s: float = 30.0,
     ) -> None:
         self.system = system
         self.poll_s = poll_s
         self.status_timeout_s = status_timeout_s
         self.call_timeout_s = call_timeout_s
+        self.keep_gone_s = keep_gone_s
         self._lock = threading.Lock()
         self._rows: dict[str, ObjectRow] = {}
         self._feed: deque[FeedEntry] = deque(maxlen=feed_size)
@@ -193,12 +200,14 @@ class Backend:
 
     # ------------------------------------------------------------------------------ reading
 
-    def rows(self) -> list[ObjectRow]:
+    def rows(self, include_gone: bool = True) -> list[ObjectRow]:
         """Copies of every known object's row, sorted by name."""
         now = time.monotonic()
         with self._lock:
             out = []
             for row in sorted(self._rows.values(), key=lambda r: r.name):
+                if row.gone_s is not None and not include_gone:
+                    continue
                 age = now - row._status_at if row._status_at else float("inf")
                 out.append(replace(row, status_age_s=age))
             return out
@@ -209,7 +218,7 @@ class Backend:
 
     def by_role(self, role: str) -> list[ObjectRow]:
         """Rows of one role (``thruster``, ``high_level``…)."""
-        return [r for r in self.rows() if r.role == role]
+        return [r for r in self.rows(include_gone=False) if r.role == role]
 
     def feed(self, after: int = 0) -> list[FeedEntry]:
         """Feed entries with ``seq > after``, oldest first."""
@@ -296,14 +305,22 @@ class Backend:
         if records is None and live is None:
             return  # network cut: keep the last picture; statuses will show unreachable
         changed = False
+        now = time.monotonic()
         with self._lock:
             for name in set(self._rows) - set(names):
-                del self._rows[name]
+                row = self._rows[name]
+                if row.gone_s is None:
+                    row.gone_s = now
+                elif now - row.gone_s > self.keep_gone_s:
+                    del self._rows[name]
                 changed = True
             for name, record in names.items():
                 row = self._rows.get(name)
                 if row is None:
                     row = self._rows[name] = ObjectRow(name)
+                    changed = True
+                elif row.gone_s is not None:
+                    row.gone_s, row.description = None, None  # back (maybe restarted)
                     changed = True
                 if record.get("interface_name"):
                     row.interface = record["interface_name"]
@@ -315,8 +332,8 @@ class Backend:
 
     def _refresh_statuses(self) -> None:
         with self._lock:
-            names = list(self._rows)
-            undescribed = {n for n, r in self._rows.items() if r.description is None}
+            names = [n for n, r in self._rows.items() if r.gone_s is None]
+            undescribed = {n for n in names if self._rows[n].description is None}
         futures = [(n, self._status_pool.submit(self._status_of, n)) for n in names]
         futures += [(n, self._status_pool.submit(self._describe, n)) for n in undescribed]
         for _, future in futures:
@@ -374,6 +391,8 @@ class Backend:
         else:
             self.add_feed(name, "gone", f"{name} disappeared", "warning")
             with self._lock:
-                if self._rows.pop(name, None) is not None:
+                row = self._rows.get(name)
+                if row is not None and row.gone_s is None:
+                    row.gone_s = time.monotonic()
                     self.generation += 1
         self._wake.set()

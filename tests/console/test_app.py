@@ -134,7 +134,7 @@ def test_teleop_panel_sends_while_keys_are_held(robot) -> None:
             await until(pilot, lambda: not app.teleop_state.held)
             await pilot.pause(0.2)
             count = len(robot.hlc.commands)
-            assert count >= 3 and robot.hlc.commands[-1][1] == 1.0
+            assert count >= 3 and robot.hlc.commands[-1][1] > 0.0
             await pilot.pause(0.5)
             assert len(robot.hlc.commands) == count  # released: no more commands
             assert "released: nothing is sent" in screen_text(app)

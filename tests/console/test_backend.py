@@ -55,7 +55,7 @@ def test_feed_shows_appearing_disappearing_and_notifications(robot) -> None:
         handle.disable()  # the servant notifies "disabled"
         wait_for(lambda: any(e.kind == "disabled" for e in backend.feed()))
         handle.stop()
-        wait_for(lambda: backend.row("thruster_z1") is None)
+        wait_for(lambda: backend.row("thruster_z1").state == "gone")
         kinds = [(e.object, e.kind, e.severity) for e in backend.feed()]
         assert ("thruster_z1", "appeared", "info") in kinds
         assert ("thruster_z1", "disabled", "warning") in kinds

@@ -41,7 +41,12 @@ def format_row(row: ObjectRow) -> list[Any]:
     """The table cells of one object."""
     s = row.status or {}
     state = row.state
-    style = {"running": "green", "unreachable": "bold red", "stopped": "red"}.get(state, "yellow")
+    style = {
+        "running": "green",
+        "unreachable": "bold red",
+        "stopped": "red",
+        "gone": "bold red",
+    }.get(state, "yellow")
     enabled = row.enabled
     period = s.get("period_s")
     overruns = int(s.get("overruns", 0) or 0)
