@@ -25,6 +25,7 @@ sys.path[:] = [p for p in sys.path if Path(p or ".").resolve() != _HERE]
 
 import argparse  # noqa: E402
 import math  # noqa: E402
+import tempfile  # noqa: E402
 import time  # noqa: E402
 
 import cv2  # noqa: E402
@@ -100,7 +101,7 @@ def calibrate(rend: DownwardRenderer, rng: np.random.Generator) -> CameraModel:
     return cam
 
 
-def static(rend: DownwardRenderer, cam: CameraModel, samples: int) -> None:
+def static(rend: DownwardRenderer, cam: CameraModel, samples: int, out_dir: Path) -> None:
     # five static locations, each with a global mark somewhere in view (a static robot never
     # sees a new mark, and tracking needs an initial global position)
     mount = cam.mount.translation
@@ -142,10 +143,10 @@ def static(rend: DownwardRenderer, cam: CameraModel, samples: int) -> None:
             f"{filt_all[:, k].std():.3f} | {np.abs(bias_a[:, k]).max():.3f} |"
         )
     print()
-    histogram(raw_all, filt_all)
+    histogram(raw_all, filt_all, out_dir)
 
 
-def histogram(raw: NDArray, filt: NDArray) -> None:
+def histogram(raw: NDArray, filt: NDArray, out_dir: Path) -> None:
     import matplotlib
 
     matplotlib.use("Agg")
@@ -159,9 +160,9 @@ def histogram(raw: NDArray, filt: NDArray) -> None:
     axes[0, 0].legend()
     fig.suptitle("Static localization error, 5 locations, means removed (cf. thesis Fig. 6.17)")
     fig.tight_layout()
-    out = RESULTS / "localization_static_histogram.png"
+    out = out_dir / "localization_static_histogram.png"
     fig.savefig(out, dpi=90)
-    print(f"histogram: {out.relative_to(ROOT)}\n")
+    print(f"histogram: {out}\n")
 
 
 def trajectory(t: NDArray, speedup: float = 1.0) -> tuple[NDArray, NDArray]:
@@ -269,7 +270,9 @@ def main() -> None:
     rng = np.random.default_rng(2003)
     rend = renderer(7)
     cam = calibrate(rend, rng)
-    static(rend, cam, 200 if args.quick else 2000)
+    # --quick keeps docs/results as the full run left it
+    out_dir = Path(tempfile.gettempdir()) if args.quick else RESULTS
+    static(rend, cam, 200 if args.quick else 2000, out_dir)
     frames = moving(rend, cam, 30.0 if args.quick else 180.0)
     moving(rend, cam, 20.0 if args.quick else 60.0, speedup=2.5)
     throughput(cam, frames)
