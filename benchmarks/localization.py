@@ -162,7 +162,8 @@ def histogram(raw: NDArray, filt: NDArray, out_dir: Path) -> None:
     fig.tight_layout()
     out = out_dir / "localization_static_histogram.png"
     fig.savefig(out, dpi=90)
-    print(f"histogram: {out}\n")
+    shown = out.relative_to(ROOT) if out.is_relative_to(ROOT) else out
+    print(f"histogram: {shown}\n")
 
 
 def trajectory(t: NDArray, speedup: float = 1.0) -> tuple[NDArray, NDArray]:
