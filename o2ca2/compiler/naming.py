@@ -132,6 +132,12 @@ class NameTable:
         names = self._home_cache.setdefault(source.module_name, _home_names(source.definitions))
         return names[id(decl)]
 
+    def module_of(self, decl: m.Decl) -> str:
+        """The dotted Python module that defines ``decl``."""
+        if self.is_local(decl):
+            return self.idl.module_name
+        return self._files[decl.source].module_name
+
     def ref(self, decl: m.Decl, suffix: str = "") -> str:
         """The name to use for ``decl`` (plus ``suffix``, e.g. ``Skeleton``) in this module."""
         return self.derived(decl, self.home_name(decl) + suffix)
@@ -140,7 +146,7 @@ class NameTable:
         """The local name of ``name``, defined beside ``decl`` (imported when ``decl`` is)."""
         if self.is_local(decl):
             return name
-        module = self._files[decl.source].module_name
+        module = self.module_of(decl)
         key = (module, name)
         if key not in self.imports:
             alias = name

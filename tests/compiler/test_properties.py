@@ -7,6 +7,7 @@ the generated constraints are checked against what the IDL says.
 
 from __future__ import annotations
 
+import importlib
 from functools import cache
 from pathlib import Path
 from typing import Any
@@ -24,7 +25,12 @@ from o2ca2.compiler.constants import underlying
 from o2ca2.compiler.naming import NameTable, exported_decls
 
 CASES = Path(__file__).parent / "cases"
+ROOT = Path(__file__).resolve().parents[2]
 CASE_NAMES = sorted(p.name for p in CASES.iterdir() if (p / f"{p.name}.idl").is_file())
+PROJECT = sorted(
+    "project:" + str(p.relative_to(ROOT / "idl").with_suffix(""))
+    for p in (ROOT / "idl").rglob("*.idl")
+)
 TEXT = st.characters(exclude_categories=("Cs",))
 MAX_DEPTH = 3
 
@@ -37,7 +43,11 @@ class Drawer:
         self.module = module
 
     def python(self, decl: m.Decl) -> Any:
-        return getattr(self.module, self.names.home_name(decl))
+        """The generated class of ``decl`` (from the module of the file that declares it)."""
+        module = self.module
+        if not self.names.is_local(decl):
+            module = importlib.import_module(self.names.module_of(decl))
+        return getattr(module, self.names.home_name(decl))
 
     def type_(self, type_: m.TypeNode | None, dims: list[int], depth: int) -> st.SearchStrategy:
         if dims:
@@ -126,9 +136,14 @@ class Drawer:
 
 @cache
 def compiled(name: str) -> tuple[m.IdlFile, Any]:
-    folder = CASES / name
-    path = folder / f"{name}.idl"
-    dirs = [folder, folder / "include"]
+    """A case folder by name, or a project file as ``project:<category>/<file>``."""
+    if name.startswith("project:"):
+        path = ROOT / "idl" / (name.removeprefix("project:") + ".idl")
+        dirs = [ROOT / "idl"]
+    else:
+        folder = CASES / name
+        path = folder / f"{name}.idl"
+        dirs = [folder, folder / "include"]
     return Compiler(dirs).parse(path), load(path, dirs)
 
 
@@ -142,12 +157,12 @@ def model_types(name: str) -> list[tuple[str, m.Decl]]:
     ]
 
 
-ALL_TYPES = [item for name in CASE_NAMES for item in model_types(name)]
+ALL_TYPES = [item for name in CASE_NAMES + PROJECT for item in model_types(name)]
 
 
 @pytest.mark.parametrize("label", [label for label, _ in ALL_TYPES])
 def test_json_round_trip(label: str) -> None:
-    case_name = label.split(".")[0]
+    case_name = label.rsplit(".", 1)[0]
     idl, module = compiled(case_name)
     drawer = Drawer(idl, module)
     decl = next(d for lbl, d in model_types(case_name) if lbl == label)
@@ -204,7 +219,7 @@ def breaking_value(member: m.Member) -> Any:
 
 @pytest.mark.parametrize(("label", "member", "bad"), out_of_range_cases())
 def test_out_of_range_rejected_naming_the_field(label: str, member: str, bad: Any) -> None:
-    case_name = label.split(".")[0]
+    case_name = label.rsplit(".", 1)[0]
     idl, module = compiled(case_name)
     decl = next(d for lbl, d in model_types(case_name) if lbl == label)
     model = Drawer(idl, module).python(decl)
