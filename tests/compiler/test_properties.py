@@ -131,7 +131,7 @@ class Drawer:
                         }
                     )
                 )
-        return st.one_of(options)
+        return st.one_of(options) if options else st.just({})
 
 
 @cache
