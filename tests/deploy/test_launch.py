@@ -13,6 +13,8 @@ from pathlib import Path
 
 import pytest
 
+from o2ca2.deploy.certs import read_passwords
+
 pytestmark = pytest.mark.zenoh
 
 DEMO = """
@@ -199,6 +201,11 @@ def test_uris_deployment_launches_doctor_agrees_and_stops_cleanly(
     assert process.returncode == 0, rest[-3000:]
     assert "stopped cleanly" in rest
     assert _gone(_pids(text))
+    # no secret in the terminal output, the log files or the doctor's report
+    passwords = read_passwords(tmp_path / "certs" / "uris" / "users.txt").values()
+    logs = "".join(p.read_text() for p in (tmp_path / "logs").rglob("*.log"))
+    for password in passwords:
+        assert password not in text + rest + logs + doctor.stdout
 
 
 @pytest.mark.timeout(30)
