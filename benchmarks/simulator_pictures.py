@@ -34,7 +34,7 @@ def camera_frames(out: Path) -> None:
     sim.set_pose((-0.6, 0.25, 0.55, 0.0, 0.02, -0.12))
     sim.set_scenario("static", x=0.75, y=0.05, z=0.6)
     cv2.imwrite(str(out / "forward.png"), sim.render_forward().image)
-    sim.set_pose((0.42, -0.63, 0.6, 0.02, -0.03, 0.35))
+    sim.set_pose((0.55, 0.62, 0.45, 0.02, -0.03, 0.35))  # a global mark in view
     cv2.imwrite(str(out / "downward.png"), sim.render_downward().image)
     sim.sunlight = True
     sim.run_for(0.4)
