@@ -2,9 +2,10 @@
 
 Preprocessing (OMG IDL 4.2 §7.3) is done here, line by line, before parsing: ``#include "f.idl"``
 (or ``<f.idl>``) is recorded and resolved relative to the including file, then to each include
-directory; ``#pragma`` lines are ignored with a warning; include guards (``#ifndef X`` /
-``#define X`` / ``#endif``) are accepted and ignored (each file is read once anyway). Any other
-directive is an error. Directive lines are blanked, so line numbers stay exact.
+directory, then to the outermost package folder of the including file (``idl/``); ``#pragma``
+lines are ignored with a warning; include guards (``#ifndef X`` / ``#define X`` / ``#endif``) are
+accepted and ignored (each file is read once anyway). Any other directive is an error. Directive
+lines are blanked, so line numbers stay exact.
 """
 
 from __future__ import annotations
@@ -235,6 +236,9 @@ class Loader:
     def _resolve(self, include: Include, including: Path) -> tuple[Path, Path]:
         """The file an include names, and the directory it was found relative to."""
         roots = [including.parent, *self.include_dirs]
+        top = package_root(including)
+        if top is not None and top not in roots:
+            roots.append(top)
         for root in roots:
             candidate = (root / include.name).resolve()
             if candidate.is_file():
@@ -253,6 +257,16 @@ def display_path(path: Path) -> str:
         return os.path.relpath(path) if Path.cwd() in path.parents else str(path)
     except ValueError:  # pragma: no cover - other drive on Windows
         return str(path)
+
+
+def package_root(path: Path) -> Path | None:
+    """The outermost package folder holding ``path`` (``idl/`` for ``idl/common/types.idl``)."""
+    top = None
+    folder = path.parent
+    while (folder / "__init__.py").is_file():
+        top = folder
+        folder = folder.parent
+    return top
 
 
 def python_module_name(path: Path, root: Path | None) -> str:

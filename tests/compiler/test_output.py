@@ -75,7 +75,8 @@ def test_compile_file_and_tree(tmp_path: Path) -> None:
     assert written == [tree / "common" / "base.py", tree / "user" / "user.py"]
     assert (tree / "user" / "__init__.py").is_file()
     assert "from pkg.common.base import Base" in written[1].read_text()
-    out = compile_file(tree / "user" / "user.idl", [tree], tmp_path / "out")
+    # no include directory needed: the package root (pkg/) is searched
+    out = compile_file(tree / "user" / "user.idl", (), tmp_path / "out")
     assert out == tmp_path / "out" / "user.py" and out.read_text() == written[1].read_text()
 
 
