@@ -15,7 +15,6 @@ import queue
 import threading
 import time
 import traceback
-from dataclasses import dataclass, field
 from typing import TYPE_CHECKING, Any
 
 from pydantic import BaseModel, ValidationError
@@ -23,11 +22,12 @@ from pydantic import BaseModel, ValidationError
 from o2ca2 import errors
 from o2ca2.interface import OperationSpec, Skeleton, Tick
 from o2ca2.runtime.dispatch import invalid_argument, invoke
-from o2ca2.runtime.meta import Description, Notification, Status
+from o2ca2.runtime.meta import Description, Status
 from o2ca2.runtime.periodic import OverrunPolicy, PeriodicThread
 from o2ca2.runtime.priority import apply_thread_priority
-from o2ca2.runtime.stats import DurationStats
-from o2ca2.transport.base import Handle, IncomingQuery, Publisher
+from o2ca2.runtime.requests import BoundedQueue, Request, Stats
+from o2ca2.runtime.telemetry import Telemetry
+from o2ca2.transport.base import Handle, IncomingQuery
 from o2ca2.transport.codec import decode_model, encode_error, encode_model
 
 if TYPE_CHECKING:
@@ -36,50 +36,6 @@ if TYPE_CHECKING:
 __all__ = ["MAX_REQUEST_BYTES", "Servant"]
 
 MAX_REQUEST_BYTES = 64 * 1024 * 1024  # larger requests are refused without decoding [bytes]
-
-
-@dataclass
-class _Stats:
-    steps: int = 0
-    overruns: int = 0
-    missed_periods: int = 0
-    step_errors: int = 0
-    requests: int = 0
-    request_errors: int = 0
-    busy: int = 0
-    lateness: DurationStats = field(default_factory=DurationStats)
-    execution: DurationStats = field(default_factory=DurationStats)
-    latency: DurationStats = field(default_factory=DurationStats)
-
-
-@dataclass
-class _Request:
-    op: OperationSpec
-    query: IncomingQuery | None  # None: an in-process oneway call
-    args: BaseModel | None  # already validated (in-process) or None (decode from query)
-    enqueued: float  # perf_counter [s]
-
-
-class _BoundedQueue:
-    """A bounded FIFO on ``queue.SimpleQueue`` (C, about twice as fast to wake as ``Queue``)."""
-
-    def __init__(self, maxsize: int) -> None:
-        self.maxsize = maxsize
-        self._q: queue.SimpleQueue[_Request | None] = queue.SimpleQueue()
-
-    def put_nowait(self, item: _Request | None) -> None:
-        if item is not None and self._q.qsize() >= self.maxsize:
-            raise queue.Full
-        self._q.put(item)
-
-    def get(self) -> _Request | None:
-        return self._q.get()
-
-    def get_nowait(self) -> _Request | None:
-        return self._q.get_nowait()
-
-    def qsize(self) -> int:
-        return self._q.qsize()
 
 
 class Servant:
@@ -107,10 +63,10 @@ class Servant:
         self.lock = threading.RLock()
         self.state = "created"
         self.enabled = True
-        self.stats = _Stats()
+        self.stats = Stats()
         self.priority_applied: dict[str, str] = {}
         self.start_time_s = self.clock.now()
-        self._queue = _BoundedQueue(queue_size or system.config.request_queue_size)
+        self._queue = BoundedQueue(queue_size or system.config.request_queue_size)
         self._requests = threading.Thread(
             target=self._serve_requests, name=f"{name}:requests", daemon=True
         )
@@ -118,12 +74,10 @@ class Servant:
             PeriodicThread(self, self.period_s, overrun) if self.period_s is not None else None
         )
         self._declared: list[Handle] = []
-        self._publishers: dict[str, Publisher] = {}
+        self.telemetry = Telemetry(self)
         self._stopped = threading.Event()
         self._state_lock = threading.Lock()
         self._joined = False
-        self._last_miss_log = -1e9  # time.monotonic() of the last deadline-miss log line
-        self._missed_unlogged = 0
         if self._periodic is not None and not callable(getattr(obj, "step", None)):
             raise TypeError(f"{name}: a periodic object needs a step(tick) method")
         object.__setattr__(obj, "_o2ca2_servant", self)
@@ -179,8 +133,7 @@ class Servant:
             except Exception:
                 self.log.exception("%s.on_stop raised", self.name)
         self.notify("stopped", f"{self.name} stopped")
-        for pub in self._publishers.values():
-            pub.undeclare()
+        self.telemetry.close()
         self._joined = joined
         self.system._forget(self)
         self._stopped.set()
@@ -330,7 +283,7 @@ class Servant:
                     self.name, op.name, f"request of {len(q.payload)} bytes exceeds the limit"
                 )
             try:
-                self._queue.put_nowait(_Request(op, q, None, time.perf_counter()))
+                self._queue.put_nowait(Request(op, q, None, time.perf_counter()))
             except queue.Full:
                 self.stats.busy += 1
                 raise errors.Busy(
@@ -364,7 +317,7 @@ class Servant:
         while (item := self._queue.get()) is not None:
             self._serve_one(item)
 
-    def _serve_one(self, req: _Request) -> None:
+    def _serve_one(self, req: Request) -> None:
         op, q = req.op, req.query
         self.stats.requests += 1
         try:
@@ -408,7 +361,7 @@ class Servant:
             raise errors.Stopped(self.name, op.name, "object stopped")
         if op.oneway:
             try:
-                self._queue.put_nowait(_Request(op, None, args, time.perf_counter()))
+                self._queue.put_nowait(Request(op, None, args, time.perf_counter()))
             except queue.Full:
                 self.stats.busy += 1
                 raise errors.Busy(self.name, op.name, "request queue full") from None
@@ -457,54 +410,14 @@ class Servant:
 
     # ----------------------------------------------------------------------------- publishing
 
-    def _publisher(self, key: str) -> Publisher:
-        pub = self._publishers.get(key)
-        if pub is None:
-            pub = self._publishers[key] = self.system.transport.declare_publisher(key)
-        return pub
-
     def publish(self, attribute: str) -> None:
-        """Publish an attribute's current value on ``attr/<attribute>`` (drop if congested)."""
-        op = self.spec.operations.get(f"_get_{attribute}")
-        if op is None:
-            raise KeyError(f"{self.name}: no attribute {attribute!r} in {self.spec.name}")
-        with self.lock:
-            reply = invoke(self.obj, op, op.args_model(), self.name)
-        assert reply is not None
-        payload, attachment = encode_model(reply)
-        self._publisher(self.system.keys.attribute(self.root, attribute)).put(payload, attachment)
+        """Publish an attribute's current value now (see :class:`Telemetry`)."""
+        self.telemetry.publish(attribute)
 
     def publish_all(self) -> None:
         """Publish every ``@published`` attribute (after each step)."""
-        for attribute in self.spec.published:
-            try:
-                self.publish(attribute)
-            except Exception:
-                self.log.exception("%s: publishing %s failed", self.name, attribute)
+        self.telemetry.publish_all()
 
     def notify(self, kind: str, message: str, **data: Any) -> None:
         """Publish a notification on ``notify/<kind>`` and log it."""
-        if kind == "deadline_missed":
-            now = time.monotonic()
-            if now - self._last_miss_log < 1.0:
-                self._missed_unlogged += 1
-                message_logged = None
-            else:
-                extra = f" (+{self._missed_unlogged} more)" if self._missed_unlogged else ""
-                message_logged = message + extra
-                self._last_miss_log, self._missed_unlogged = now, 0
-        else:
-            message_logged = message
-        note = Notification(
-            object=self.name, kind=kind, message=message, time_s=self.clock.now(), data=data
-        )
-        if message_logged is not None:  # deadline misses: at most one log line a second
-            level = logging.WARNING if kind in ("deadline_missed", "step_error") else logging.INFO
-            self.log.log(level, "%s", message_logged)
-        if self.state == "stopped" and kind != "stopped":
-            return
-        try:
-            payload, _ = encode_model(note)
-            self._publisher(self.system.keys.notification(self.root, kind)).put(payload)
-        except Exception:
-            self.log.debug("notification %s not published", kind, exc_info=True)
+        self.telemetry.notify(kind, message, **data)

@@ -1,0 +1,58 @@
+"""The requests side of a servant: its bounded queue, queued requests and counters."""
+
+from __future__ import annotations
+
+import queue
+from dataclasses import dataclass, field
+
+from pydantic import BaseModel
+
+from o2ca2.interface import OperationSpec
+from o2ca2.runtime.stats import DurationStats
+from o2ca2.transport.base import IncomingQuery
+
+__all__ = ["BoundedQueue", "Request", "Stats"]
+
+
+@dataclass
+class Stats:
+    steps: int = 0
+    overruns: int = 0
+    missed_periods: int = 0
+    step_errors: int = 0
+    requests: int = 0
+    request_errors: int = 0
+    busy: int = 0
+    lateness: DurationStats = field(default_factory=DurationStats)
+    execution: DurationStats = field(default_factory=DurationStats)
+    latency: DurationStats = field(default_factory=DurationStats)
+
+
+@dataclass
+class Request:
+    op: OperationSpec
+    query: IncomingQuery | None  # None: an in-process oneway call
+    args: BaseModel | None  # already validated (in-process) or None (decode from query)
+    enqueued: float  # perf_counter [s]
+
+
+class BoundedQueue:
+    """A bounded FIFO on ``queue.SimpleQueue`` (C, about twice as fast to wake as ``Queue``)."""
+
+    def __init__(self, maxsize: int) -> None:
+        self.maxsize = maxsize
+        self._q: queue.SimpleQueue[Request | None] = queue.SimpleQueue()
+
+    def put_nowait(self, item: Request | None) -> None:
+        if item is not None and self._q.qsize() >= self.maxsize:
+            raise queue.Full
+        self._q.put(item)
+
+    def get(self) -> Request | None:
+        return self._q.get()
+
+    def get_nowait(self) -> Request | None:
+        return self._q.get_nowait()
+
+    def qsize(self) -> int:
+        return self._q.qsize()
