@@ -4,7 +4,7 @@
     with memory_system() as h:                       # in-memory, through the real codec
         stub = h.serve_and_connect(MyObject(), "obj", MyStub)
 
-Pytest fixtures (enable with ``pytest_plugins = ["o2ca2.testing"]``): ``o2ca2_memory`` (a
+Pytest fixtures (import them into a ``conftest.py``): ``o2ca2_memory`` (a
 :class:`MemoryHarness`) and ``o2ca2_zenoh`` (a :class:`ZenohHarness`: a router and a name server on
 127.0.0.1, multicast off; every session and process closed at the end).
 """
