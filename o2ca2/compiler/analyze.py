@@ -95,7 +95,7 @@ class Analyzer:
         elif isinstance(decl, m.Typedef):
             self._register(decl, scope)
             self._type(decl.type, scope)
-            decl.dims = [self._eval.positive_integer(e, "array size") for e in decl.dim_exprs]
+            decl.dims = [self._positive(e, scope, "array size") for e in decl.dim_exprs]
         elif isinstance(decl, m.ExceptionDef):
             self._register(decl, scope)
             self._members(decl.members, (*scope, decl.name), scope)
@@ -118,7 +118,6 @@ class Analyzer:
             self._definition(decl, (*scope, module.name))
 
     def _const(self, const: m.Const, scope: tuple[str, ...]) -> None:
-        self._scope = scope
         self._type(const.type, scope)
         assert const.expr is not None
         value = self._evaluate(const.expr, scope)
@@ -147,7 +146,7 @@ class Analyzer:
             check_annotations(member, self.diag)
             member.scope = owner
             self._type(member.type, scope)
-            member.dims = [self._eval.positive_integer(e, "array size") for e in member.dim_exprs]
+            member.dims = [self._positive(e, scope, "array size") for e in member.dim_exprs]
             self._annotation_values(member, scope, member.type if not member.dims else None)
 
     def _union(self, union: m.Union_, scope: tuple[str, ...]) -> None:

@@ -28,3 +28,7 @@ def test_exact_length(case):
 def test_typedef_arrays(case):
     holder = case("arrays").module.Holder()
     assert holder.t == [0, 0, 0] and holder.many == [[0, 0, 0], [0, 0, 0]]
+
+
+def test_sizes_resolve_in_their_own_scope(case):
+    assert len(case("arrays").module.Wide().x) == 4
