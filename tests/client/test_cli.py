@@ -77,3 +77,48 @@ def test_watch(capsys, system):
     rc, out, _ = run(capsys, system, "watch", "cli_counter", "notifications", "--count", "1")
     thread.join()
     assert "disabled" in out
+
+
+def test_router_and_naming_server_commands():
+    import signal
+    import subprocess
+    import sys
+
+    from naming_server import naming_stub
+    from o2ca2.config import SystemConfig
+    from o2ca2.runtime.system import System
+    from o2ca2.testing import free_port
+
+    port = free_port()
+    endpoint = f"tcp/127.0.0.1:{port}"
+    cli = [sys.executable, "-m", "o2ca2.cli"]
+    procs = [
+        subprocess.Popen([*cli, "router", "--listen", endpoint], stdout=subprocess.PIPE, text=True)
+    ]
+    try:
+        assert "listening on" in procs[0].stdout.readline()
+        procs.append(
+            subprocess.Popen(
+                [*cli, "naming-server", "--connect", endpoint], stdout=subprocess.PIPE, text=True
+            )
+        )
+        assert "ready" in procs[1].stdout.readline()
+        config = SystemConfig.loopback(port, priorities="off")
+        with System(config) as a, System(config) as b:
+            a.serve(Counter(), "via_router")
+            from o2ca2.testing.demo import CounterStub
+
+            assert b.connect("via_router", CounterStub).add(5) == 5
+            deadline = time.monotonic() + 3
+            while "via_router" not in {r.name for r in naming_stub(b).list("*")}:
+                assert time.monotonic() < deadline
+                time.sleep(0.05)
+        for proc in reversed(procs):
+            proc.send_signal(signal.SIGTERM)
+            assert proc.wait(10) == 0
+    finally:
+        for proc in procs:
+            if proc.poll() is None:
+                proc.kill()
+                proc.wait()
+            proc.stdout.close()
