@@ -401,9 +401,11 @@ class Servant:
         try:
             with self.lock:
                 self.obj.step(tick)  # type: ignore[attr-defined]
-        except Exception as exc:
+        except Exception as exc:  # the periodic thread keeps going
             self.stats.step_errors += 1
-            self.log.exception("%s.step raised", self.name)
+            n = self.stats.step_errors
+            if n <= 3 or n % 100 == 0:  # the traceback of the first few, then every 100th
+                self.log.exception("%s.step raised (error %d)", self.name, n)
             self.notify(
                 "step_error", f"{self.name}.step: {type(exc).__name__}: {exc}", step=tick.index
             )
