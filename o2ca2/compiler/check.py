@@ -95,6 +95,8 @@ class _Checker:
                 self._recursion(decl)
             elif isinstance(decl, m.Enum):
                 self._enum(decl)
+            elif isinstance(decl, m.Typedef):
+                self._range(decl)
             elif isinstance(decl, m.Interface) and not decl.forward:
                 self._interface(decl)
                 self.declarations(
@@ -139,9 +141,17 @@ class _Checker:
                 isinstance(value, bool) or not isinstance(value, int | float)
             ):
                 raise self.diag.error(decl.pos, f"@range of '{decl.name}' needs numbers")
+        where = decl.annotation("range") or decl.annotation("min") or decl.annotation("max")
+        if where is None:
+            return
         if low is not None and high is not None and low > high:
-            where = decl.annotation("range") or decl
             raise self.diag.error(where.pos, f"@range of '{decl.name}': min {low} > max {high}")
+        type_ = underlying(getattr(decl, "type", None))
+        numeric = isinstance(type_, m.BasicType) and (
+            type_.kind in m.INTEGER_RANGES or type_.kind in m.FLOAT_KINDS
+        )
+        if not numeric or getattr(decl, "dims", None):
+            raise self.diag.error(where.pos, f"@range of '{decl.name}' applies to numbers only")
 
     def _labels(self, union: m.Union_) -> None:
         seen: dict[object, m.Case] = {}
