@@ -56,13 +56,13 @@ class LayerConfig:
     """Rescaling, depth hold and behaviour parameters (defaults: URIS in its Ø4.5 m tank)."""
 
     surge_max_mps: float = 0.3
-    yaw_max_radps: float = 0.4
+    yaw_max_radps: float = 0.3
     heave_max_mps: float = 0.1
     depth_m: float = 0.6
     depth_gain: float = 0.5  # [1/s]
     k: int = 2
     tank_radius_m: float = 2.25
-    wall_t_min_m: float = 0.4
+    wall_t_min_m: float = 0.5
     wall_t_max_m: float = 0.8
     teleoperation_max_age_s: float = 1.0
     recovery_yaw: float = 0.8

@@ -64,12 +64,15 @@ class WallAvoidance:
     Activation: 0 when d_w ≥ t_max_m, 1 when d_w ≤ t_min_m, linear in between. Action: the unit
     vector from the robot towards the tank centre, expressed in the body frame and split by the
     yaw angle into surge = cos β and yaw = sin β, β being the bearing of the centre relative to the
-    heading (so the robot backs off and turns towards the centre). Defaults: URIS tank Ø4.5 m; full
-    activation 0.4 m from the wall, i.e. 0.225 m between hull (radius 0.175 m) and wall.
+    heading (so the robot backs off and turns towards the centre). Defaults: URIS tank Ø4.5 m;
+    full activation 0.5 m from the wall (0.325 m between hull and wall), so that approaching a
+    0.2 m target placed against the wall the robot is stopped before touching it (thesis §7.1.2),
+    and inactive from 0.8 m, so that following that target at f_x = -0.25 (about 0.73 m) is not
+    disturbed.
     """
 
     tank_radius_m: float = 2.25
-    t_min_m: float = 0.4
+    t_min_m: float = 0.5
     t_max_m: float = 0.8
     centre_x_m: float = 0.0
     centre_y_m: float = 0.0

@@ -5,14 +5,18 @@ f_x for the X DOF (r_x), f_y for the yaw DOF (r_y). r = 1 in a band around the g
 a certain distance in front of the robot; f_y = 0, target straight ahead), r = 0 in a wider band
 around it, and r = -1 farther away or when the target is not detected.
 
-The thesis found its thresholds experimentally and does not print them; the defaults here are:
+The thesis found its thresholds experimentally and does not print them; so were these:
 
-* X DOF (goal f_x = -0.25): r = 1 for |f_x + 0.25| <= 0.10, r = 0 for 0.10 < |f_x + 0.25| <= 0.35,
+* X DOF (goal f_x = -0.25): r = 1 for |f_x + 0.25| <= 0.20, r = 0 for 0.20 < |f_x + 0.25| <= 0.50,
   r = -1 otherwise or when the target is lost;
-* yaw DOF (goal f_y = 0): r = 1 for |f_y| <= 0.10, r = 0 for 0.10 < |f_y| <= 0.35, r = -1 otherwise
+* yaw DOF (goal f_y = 0): r = 1 for |f_y| <= 0.20, r = 0 for 0.20 < |f_y| <= 0.50, r = -1 otherwise
   or when the target is lost.
 
-In the yaw DOF, 0.10 of the normalized image angle is about ±2.9° of the 57° field of view.
+With the target tracking's size map (f_x = -1 at 0.5 m, +1 at 3 m for the 0.2 m sphere) the r = 1
+band of X is 0.65-0.83 m from the target; in yaw 0.20 is about ±5.7° of the 57° field of view.
+Narrower bands (±0.10) were tried on the simulator: with ε = 0.3, one random action in 0.3 s moves
+the target out of them (yaw 0.3 rad/s · 0.3 s ≈ 5°), so the mean reward could not approach 1 even
+with a good greedy policy.
 """
 
 from __future__ import annotations
@@ -47,5 +51,5 @@ class RewardBands:
         return -1.0
 
 
-X_REWARD = RewardBands(goal=-0.25, inner=0.10, outer=0.35)
-YAW_REWARD = RewardBands(goal=0.0, inner=0.10, outer=0.35)
+X_REWARD = RewardBands(goal=-0.25, inner=0.20, outer=0.50)
+YAW_REWARD = RewardBands(goal=0.0, inner=0.20, outer=0.50)

@@ -64,6 +64,8 @@ class SonqlBehaviour(SonqlBehaviourSkeleton):
         action_count: int = 21,
         sweep_budget: int = 40,
         velocity_limit: float = 1.0,
+        reward_inner: float | None = None,
+        reward_outer: float | None = None,
         seed: int | None = None,
     ) -> None:
         if dof not in _REWARDS:
@@ -71,7 +73,12 @@ class SonqlBehaviour(SonqlBehaviourSkeleton):
         if not (velocity_limit > 0.0 and math.isfinite(velocity_limit)):
             raise ValueError(f"SonqlBehaviour.velocity_limit: must be > 0, got {velocity_limit}")
         self._dof = dof
-        self._reward = _REWARDS[dof]
+        base = _REWARDS[dof]
+        self._reward = RewardBands(
+            goal=base.goal,
+            inner=base.inner if reward_inner is None else reward_inner,
+            outer=base.outer if reward_outer is None else reward_outer,
+        )
         self._velocity_limit = float(velocity_limit)
         self._seed = seed
         self._parameters = SonqlParameters(

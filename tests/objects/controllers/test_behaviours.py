@@ -35,8 +35,8 @@ def test_wall_inactive_at_centre_and_without_pose() -> None:
 
 def test_wall_facing_the_wall_backs_off() -> None:
     wall = WallAvoidance()
-    response = wall.response(Pose2D(1.75, 0.0, 0.0))  # d_w = 0.5 m, heading +x towards the wall
-    assert response.activation == pytest.approx(0.75)
+    response = wall.response(Pose2D(1.6, 0.0, 0.0))  # d_w = 0.65 m, heading +x towards the wall
+    assert response.activation == pytest.approx(0.5)
     surge, heave, yaw = response.action
     assert surge == pytest.approx(-1.0)
     assert heave == 0.0 and yaw == pytest.approx(0.0, abs=1e-12)

@@ -122,15 +122,15 @@ def test_target_following_uses_the_sonql_actions(rig: Rig) -> None:
     assert state.coordinated.surge == pytest.approx(0.5)
     assert state.coordinated.yaw == pytest.approx(-0.25)
     assert state.setpoint.surge == pytest.approx(0.5 * 0.3)
-    assert state.setpoint.yaw == pytest.approx(-0.25 * 0.4)
+    assert state.setpoint.yaw == pytest.approx(-0.25 * 0.3)
     assert state.setpoint.heave == pytest.approx(0.0)  # at the hold depth
-    assert rig.low.setpoints[-1] == pytest.approx((0.15, 0.0, -0.1))
+    assert rig.low.setpoints[-1] == pytest.approx((0.15, 0.0, -0.075))
     # the learners are told the state of their DOF and the action executed at the previous step
     position, velocity, detected, executed = rig.sonql_x.calls[-1]
     assert (position, velocity, detected) == (0.5, 0.0, True)
     assert executed == pytest.approx(0.5)
     assert rig.sonql_yaw.calls[-1][0] == 0.2 and rig.sonql_yaw.calls[-1][3] == pytest.approx(-0.25)
-    assert state.reward_yaw == 0.0 and state.reward_x == -1.0  # Fig. 7.3 bands
+    assert state.reward_yaw == 1.0 and state.reward_x == -1.0  # Fig. 7.3 bands
 
 
 def test_lost_target_turns_towards_where_it_was_seen(rig: Rig) -> None:
@@ -141,7 +141,7 @@ def test_lost_target_turns_towards_where_it_was_seen(rig: Rig) -> None:
     assert state.target_recovery.activation == 1.0
     assert state.target_following.activation == 0.0
     assert state.coordinated.yaw == pytest.approx(-0.8)
-    assert state.setpoint.yaw == pytest.approx(-0.8 * 0.4)
+    assert state.setpoint.yaw == pytest.approx(-0.8 * 0.3)
     assert rig.sonql_x.calls[-1][2] is False  # learners know the target is not seen
 
 

@@ -11,14 +11,15 @@ from objects.controllers.rewards import X_REWARD, YAW_REWARD, RewardBands
 
 @pytest.mark.parametrize(
     ("f_x", "reward"),
-    [(-0.25, 1.0), (-0.16, 1.0), (-0.34, 1.0), (-0.5, 0.0), (0.05, 0.0), (0.5, -1.0), (-1.0, -1.0)],
+    [(-0.25, 1.0), (-0.06, 1.0), (-0.44, 1.0), (-0.7, 0.0), (0.2, 0.0), (0.5, -1.0), (-1.0, -1.0)],
 )
 def test_x_reward(f_x: float, reward: float) -> None:
     assert X_REWARD(f_x) == reward
 
 
 @pytest.mark.parametrize(
-    ("f_y", "reward"), [(0.0, 1.0), (0.09, 1.0), (-0.2, 0.0), (0.3, 0.0), (0.6, -1.0), (-1.0, -1.0)]
+    ("f_y", "reward"),
+    [(0.0, 1.0), (0.19, 1.0), (-0.3, 0.0), (0.45, 0.0), (0.6, -1.0), (-1.0, -1.0)],
 )
 def test_yaw_reward(f_y: float, reward: float) -> None:
     assert YAW_REWARD(f_y) == reward
