@@ -83,6 +83,10 @@ class Thruster(ThrusterSkeleton):
     def on_stop(self) -> None:
         self._try_stop_motor()
 
+    def on_disable(self) -> None:
+        """Meta-service ``disable`` (if the runtime calls this hook): hold the motor at 0 rpm."""
+        self._try_stop_motor()
+
     # ------------------------------------------------------------------ operations
 
     def set_velocity(self, rpm: float) -> None:

@@ -139,6 +139,10 @@ class HighLevelController(HighLevelControllerSkeleton):
             detail="; ".join(details),
         )
 
+    def on_disable(self) -> None:
+        """Meta-service ``disable`` (if the runtime calls this hook): zero set-points now."""
+        self._send(VelocitySetpoint(), [])
+
     # ------------------------------------------------------------------ requests thread
 
     def enable_controller(self) -> None:

@@ -111,6 +111,15 @@ class LowLevelController(LowLevelControllerSkeleton):
     def on_stop(self) -> None:
         self._send({name: 0.0 for name in THRUSTERS})
 
+    def on_disable(self) -> None:
+        """Meta-service ``disable`` (if the runtime calls this hook): stop the thrusters now,
+        since a disabled object's periodic thread no longer runs."""
+        self._send({name: 0.0 for name in THRUSTERS})
+        self._law.reset()
+
+    def on_enable(self) -> None:
+        self._law.reset()
+
     # ------------------------------------------------------------------ periodic thread
 
     def step(self, tick: o2ca2.Tick) -> None:
