@@ -40,7 +40,10 @@ def _zenoh_client_config(endpoint: str, mode: str = "client"):
 def _o2ca2_config(endpoint: str, mode: str, **overrides: object):
     import o2ca2
 
-    return o2ca2.SystemConfig.loopback(int(endpoint.rsplit(":", 1)[1]), mode=mode, **overrides)
+    inline = os.environ.get("O2CA2_BENCH_INLINE") == "1"
+    return o2ca2.SystemConfig.loopback(
+        int(endpoint.rsplit(":", 1)[1]), mode=mode, inline_requests=inline, **overrides
+    )
 
 
 def serve(endpoint: str, pyro_port: int, mode: str) -> None:
@@ -80,16 +83,23 @@ def serve(endpoint: str, pyro_port: int, mode: str) -> None:
     daemon.shutdown()
 
 
-def _measure(fn: Callable[[], object], n: int) -> tuple[float, float]:
-    for _ in range(max(20, n // 10)):
-        fn()
-    samples = []
+def _measure(cases: dict[str, Callable[[], object]], n: int) -> dict[str, tuple[float, float]]:
+    """Median and p99 [µs] of each case; the cases are interleaved call by call, so that they
+    all see the same background load (the machine may be shared)."""
+    for fn in cases.values():
+        for _ in range(max(20, n // 10)):
+            fn()
+    samples: dict[str, list[float]] = {name: [] for name in cases}
     for _ in range(n):
-        t0 = time.perf_counter()
-        fn()
-        samples.append(time.perf_counter() - t0)
-    samples.sort()
-    return statistics.median(samples) * 1e6, samples[int(0.99 * (len(samples) - 1))] * 1e6
+        for name, fn in cases.items():
+            t0 = time.perf_counter()
+            fn()
+            samples[name].append(time.perf_counter() - t0)
+    out = {}
+    for name, values in samples.items():
+        values.sort()
+        out[name] = (statistics.median(values) * 1e6, values[int(0.99 * (len(values) - 1))] * 1e6)
+    return out
 
 
 def main() -> int:
@@ -104,7 +114,12 @@ def main() -> int:
         default="client",
         help="Zenoh mode of the server and client sessions (client: via router)",
     )
+    parser.add_argument(
+        "--inline", action="store_true", help="serve with SystemConfig.inline_requests=True"
+    )
     args = parser.parse_args()
+    if args.inline:
+        os.environ["O2CA2_BENCH_INLINE"] = "1"  # inherited by the server process
     if args.role == "server":
         serve(args.endpoint, args.pyro_port, args.mode)
         return 0
@@ -174,8 +189,7 @@ def main() -> int:
                     "Pyro5 call (marshal, direct TCP)": lambda d=data: pyro.echo(d),
                 }
                 time.sleep(0.5)
-                for name, fn in cases.items():
-                    med, p99 = _measure(fn, n)
+                for name, (med, p99) in _measure(cases, n).items():
                     rows.append((name, size, med, p99, n))
             pyro._pyroRelease()
         print(f"\nRPC round trip, loopback, {os.cpu_count()} CPUs, load {os.getloadavg()[0]:.1f}")

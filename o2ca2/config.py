@@ -78,6 +78,10 @@ class SystemConfig(_Strict):
     # Thread priorities: "auto" = SCHED_FIFO where permitted, else nice; "nice" = never real-time;
     # "off" = leave the OS defaults (test harnesses use it on shared machines).
     priorities: Literal["auto", "nice", "off"] = "auto"
+    # True: a request that finds its object idle runs on the transport's callback thread instead
+    # of being handed to the requests thread (lower latency; but while it runs, further requests
+    # to that object wait in the transport instead of getting an immediate Busy). Default False.
+    inline_requests: bool = False
     naming: NamingConfig = NamingConfig()
 
     @classmethod

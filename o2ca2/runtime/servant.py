@@ -59,6 +59,8 @@ class Servant:
         self.clock = system.clock
         self.root = system.keys.object_root(name)
         self._version_param = f"v={spec.version_hash}"
+        # (in memory the "transport thread" is the caller's own: never inline there)
+        self._inline = system.config.inline_requests and system.transport.kind == "zenoh"
         self.log = logging.getLogger(f"o2ca2.object.{name}")
         self.lock = threading.RLock()
         self.state = "created"
@@ -282,6 +284,17 @@ class Servant:
                 raise errors.InvalidArgument(
                     self.name, op.name, f"request of {len(q.payload)} bytes exceeds the limit"
                 )
+            if (
+                self._inline
+                and not op.oneway
+                and not self._queue.qsize()
+                and self.lock.acquire(blocking=False)
+            ):
+                try:  # idle object: run it here, saving the hand-off to the requests thread
+                    self._serve_one(Request(op, q, None, time.perf_counter()))
+                finally:
+                    self.lock.release()
+                return
             try:
                 self._queue.put_nowait(Request(op, q, None, time.perf_counter()))
             except queue.Full:

@@ -92,3 +92,18 @@ def test_raw_zenoh_client_follows_the_protocol():
             # the name server, on the shared key
             r = _get(s, "o2ca2/ns/call/resolve", b'{"name": "c"}')
             assert json.loads(r.ok.payload.to_bytes())["result"]["key_prefix"] == root
+
+
+def test_inline_requests_mode():
+    import o2ca2
+    from o2ca2.testing.demo import CounterStub, TooBig
+
+    with zenoh_system(naming=False, inline_requests=True) as h:
+        stub = h.serve_and_connect(Counter(), "c", CounterStub)
+        assert stub.add(2) == 2 and stub.echo(b"\x00" * 1000) == b"\x00" * 1000
+        with pytest.raises(TooBig):
+            stub.add(900)
+        with pytest.raises(o2ca2.CallTimeout):
+            stub.sleep(0.5, timeout=0.2)
+        time.sleep(0.4)
+        assert stub.add(1) == 3
