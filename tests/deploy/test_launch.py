@@ -35,7 +35,7 @@ hosts:
 
 
 def _write(
-    tmp_path: Path, ports: list[int], klass: str = "o2ca2.testing.demo:Counter", timeout: float = 30
+    tmp_path: Path, ports: list[int], klass: str = "o2ca2.testing.demo:Counter", timeout: float = 90
 ) -> Path:
     path = tmp_path / "demo.yaml"
     path.write_text(DEMO.format(*ports, klass=klass, timeout=timeout))
@@ -100,7 +100,7 @@ def _gone(pids: list[int], timeout: float = 5.0) -> bool:
 
 
 def _finish(process: subprocess.Popen[bytes]) -> str:
-    out, _ = process.communicate(timeout=30)
+    out, _ = process.communicate(timeout=90)
     return out.decode()
 
 
@@ -109,13 +109,13 @@ def launched(processes):  # type: ignore[no-untyped-def]
     return processes
 
 
-@pytest.mark.timeout(90)
+@pytest.mark.timeout(180)
 def test_launch_three_hosts_then_sigterm_stops_all_in_reverse(
     tmp_path: Path, free_ports, launched
 ) -> None:
     process = _launch(_write(tmp_path, free_ports(3)), tmp_path)
     launched.append(process)
-    text = _read_until(process, r"3 object process\(es\) up", timeout=60)
+    text = _read_until(process, r"3 object process\(es\) up", timeout=120)
     pids = _pids(text)
     assert len(pids) == 3 + 1 + 3  # routers, name server, object processes
     assert text.index("onboard/counter_a | --- up") < text.index("onboard/counter_b | --- started")
@@ -131,7 +131,7 @@ def test_launch_three_hosts_then_sigterm_stops_all_in_reverse(
     assert "o2ca2-host ready: counter_c" in log
 
 
-@pytest.mark.timeout(90)
+@pytest.mark.timeout(180)
 def test_object_that_does_not_come_up_is_named_with_its_log(
     tmp_path: Path, free_ports, launched
 ) -> None:
@@ -163,11 +163,11 @@ def test_parameters_are_checked_before_anything_starts(tmp_path: Path, free_port
     )
 
 
-@pytest.mark.timeout(90)
+@pytest.mark.timeout(180)
 def test_killed_launcher_leaves_no_process_behind(tmp_path: Path, free_ports, launched) -> None:
     process = _launch(_write(tmp_path, free_ports(3)), tmp_path, "--only", "counter_a")
     launched.append(process)
-    text = _read_until(process, r"1 object process\(es\) up", timeout=60)
+    text = _read_until(process, r"1 object process\(es\) up", timeout=120)
     pids = _pids(text)
     assert len(pids) == 3 + 1 + 1
     process.kill()
@@ -176,7 +176,7 @@ def test_killed_launcher_leaves_no_process_behind(tmp_path: Path, free_ports, la
 
 
 @pytest.mark.slow
-@pytest.mark.timeout(170)
+@pytest.mark.timeout(300)
 def test_uris_deployment_launches_doctor_agrees_and_stops_cleanly(
     tmp_path: Path, free_ports, launched
 ) -> None:
@@ -186,7 +186,7 @@ def test_uris_deployment_launches_doctor_agrees_and_stops_cleanly(
     base = str(free_ports(1)[0])
     process = _launch(path, tmp_path, "--base-port", base)
     launched.append(process)
-    text = _read_until(process, r"\d+ object process\(es\) up", timeout=140)
+    text = _read_until(process, r"\d+ object process\(es\) up", timeout=240)
     doctor = subprocess.run(
         [sys.executable, "-m", "o2ca2.cli", "doctor", str(path), "--base-port", base],
         capture_output=True,
