@@ -17,7 +17,9 @@ __all__ = [
     "MOVER_ROLES",
     "Call",
     "behaviour_call",
+    "idl_enum",
     "idl_params",
+    "release_call",
     "role_of",
     "switch_calls",
     "teleop_call",
@@ -108,24 +110,70 @@ def switch_calls(role: str, operations: list[str], enable: bool) -> list[Call]:
     return [Call(own, {})] if own else [Call("meta/disable", {})]
 
 
+def idl_enum(idl_text: str, type_name: str) -> dict[str, int] | None:
+    """Members of enum ``type_name`` (scoped or not) in ``idl_text``: ``{NAME: value}``."""
+    short = type_name.rsplit("::", 1)[-1]
+    for match in re.finditer(r"\benum\s+([\w:]+)\s*\{([^}]*)\}", idl_text or ""):
+        if match.group(1).rsplit("::", 1)[-1] != short:
+            continue
+        members: dict[str, int] = {}
+        for index, part in enumerate(p.strip() for p in match.group(2).split(",")):
+            if not part:
+                continue
+            name, _, value = part.partition("=")
+            members[name.strip()] = int(value) if value.strip() else index
+        return members
+    return None
+
+
+def _behaviour_value(idl_text: str, typ: str, behaviour: str) -> Any:
+    """``behaviour`` as the operation expects it: a string, or an enum member's value."""
+    if typ in ("string", "str", "<class 'str'>"):
+        return behaviour
+    members = idl_enum(idl_text, typ)
+    if not members:
+        return behaviour
+    wanted = behaviour.upper()
+    for name, value in members.items():
+        if name == wanted or name.endswith("_" + wanted):
+            return value
+    return behaviour
+
+
 def behaviour_call(
     operations: list[str], idl_text: str, behaviour: str, enable: bool
 ) -> Call | None:
-    """The call that enables or disables one behaviour of a high-level controller, if any."""
-    for op in ("set_behaviour_enabled", "set_behavior_enabled", "enable_behaviour_flag"):
+    """The call that enables or disables one behaviour of a high-level controller, if any.
+
+    Knows ``set_behaviour_enabled(name, enabled)`` and ``enable_behaviour(b)`` /
+    ``disable_behaviour(b)``, where the behaviour is a string or an IDL enum whose member names
+    end with the behaviour's name (``BEHAVIOUR_WALL_AVOIDANCE`` for ``wall_avoidance``).
+    """
+    for op in ("set_behaviour_enabled", "set_behavior_enabled"):
         if op in operations:
             params = [p for p in idl_params(idl_text, op) or [] if p[0] != "out"]
             args: dict[str, Any] = {}
             for _, typ, pname in params:
-                args[pname] = enable if typ == "boolean" else behaviour
+                if typ in ("boolean", "bool", "<class 'bool'>"):
+                    args[pname] = enable
+                else:
+                    args[pname] = _behaviour_value(idl_text, typ, behaviour)
             return Call(op, args or {"name": behaviour, "enabled": enable})
     verb = "enable" if enable else "disable"
     for op in (f"{verb}_behaviour", f"{verb}_behavior"):
         if op in operations:
             params = [p for p in idl_params(idl_text, op) or [] if p[0] != "out"]
-            pname = params[0][2] if params else "name"
-            return Call(op, {pname: behaviour})
+            if not params:
+                return Call(op, {"name": behaviour})
+            _, typ, pname = params[0]
+            return Call(op, {pname: _behaviour_value(idl_text, typ, behaviour)})
     return None
+
+
+def release_call(operations: list[str]) -> Call | None:
+    """The controller's "joystick released" operation, if it has one."""
+    op = _first(operations, ("release_teleoperation", "release_teleop", "teleop_release"))
+    return Call(op, {}) if op else None
 
 
 _TELEOP_OPS = (

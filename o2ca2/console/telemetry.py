@@ -6,9 +6,11 @@ truth or localization (robot pose, target). Their exact shapes belong to those o
 extractors here look for the documented field names anywhere in a sample (see docs/console.md):
 
 * a *response* is a mapping with ``activation`` and an ``action`` (a list, or ``surge``/``yaw``);
-  behaviour responses sit under ``behaviours`` (a mapping by name, or a list with ``name``), the
-  coordinated one under ``coordinated`` / ``final`` / ``output``;
-* a *reward* is a number named ``reward`` or ``last_reward``;
+  behaviour responses sit under ``behaviours`` (a mapping by name, or a list with ``name``) or
+  directly at the top level by name (``controllers::HighLevelState``), the coordinated one under
+  ``coordinated`` / ``final`` / ``output``;
+* a *reward* is a number named ``reward`` or ``last_reward`` (with ``mean_reward_20`` when the
+  object publishes it, else the console computes the mean of the last 20);
 * a *pose* is a mapping with numbers ``x``, ``y`` (and ``yaw``), not under a ``target`` key; the
   *target* is a mapping with ``x``, ``y`` under a key containing ``target``.
 """
@@ -77,6 +79,10 @@ def find_responses(sample: Any) -> tuple[dict[str, Response], Response | None]:
         if (r := _response(sample.get(key))) is not None:
             final = r
             break
+    if not behaviours:  # one response per behaviour at the top level (controllers::HighLevelState)
+        for key, value in sample.items():
+            if key not in _FINAL_KEYS and (r := _response(value)) is not None:
+                behaviours[str(key)] = r
     if not behaviours and final is None:
         for value in sample.values():
             if isinstance(value, Mapping) and (
@@ -91,8 +97,10 @@ def find_behaviour_flags(sample: Any) -> dict[str, bool | None]:
     flags: dict[str, bool | None] = {}
     if not isinstance(sample, Mapping):
         return flags
-    for key in _BEHAVIOUR_KEYS:
-        group = sample.get(key)
+    groups = [sample.get(key) for key in _BEHAVIOUR_KEYS if sample.get(key) is not None]
+    if not groups:
+        groups = [{k: v for k, v in sample.items() if k not in _FINAL_KEYS}]
+    for group in groups:
         items = (
             list(group.items())
             if isinstance(group, Mapping)
@@ -101,7 +109,7 @@ def find_behaviour_flags(sample: Any) -> dict[str, bool | None]:
             else []
         )
         for name, value in items:
-            if isinstance(value, Mapping) and name is not None:
+            if isinstance(value, Mapping) and name is not None and "activation" in value:
                 enabled = value.get("enabled")
                 flags[str(name)] = enabled if isinstance(enabled, bool) else None
     return flags
@@ -209,12 +217,13 @@ class MonitorStore:
         reward = find_reward(sample)
         if reward is None:
             return
+        published = _num(sample.get("mean_reward_20")) if isinstance(sample, Mapping) else None
         with self._lock:
             window = self._reward_window.setdefault(source, deque(maxlen=20))
             window.append(reward)
             self.rewards.setdefault(source, deque(maxlen=self.history)).append(reward)
             means = self.reward_means.setdefault(source, deque(maxlen=self.history))
-            means.append(sum(window) / len(window))
+            means.append(published if published is not None else sum(window) / len(window))
             self.updates += 1
 
     def on_pose(self, source: str, sample: Any, truth: bool) -> None:

@@ -12,7 +12,7 @@ import pytest
 
 sys.path.insert(0, str(Path(__file__).parent))
 
-from console_fakes import FakeHighLevel, FakeSimulator, FakeSonql, FakeThruster
+from console_fakes import FakeGroundTruth, FakeHighLevel, FakeSonql, FakeThruster
 
 from o2ca2.console.backend import Backend
 from o2ca2.testing import memory_system
@@ -29,12 +29,12 @@ class Robot:
         self.hlc = FakeHighLevel()
         self.thrusters = {n: FakeThruster() for n in ("thruster_x1", "thruster_x2")}
         self.sonql = FakeSonql()
-        self.sim = FakeSimulator()
-        harness.serve(self.hlc, "high_level")
+        self.sim = FakeGroundTruth()
+        harness.serve(self.hlc, "high_level", period_s=0.1)
         for name, obj in self.thrusters.items():
             harness.serve(obj, name)
         harness.serve(self.sonql, "sonql_x")
-        harness.serve(self.sim, "simulator")
+        harness.serve(self.sim, "ground_truth")
         self.backend = Backend(harness.client, poll_s=0.1, status_timeout_s=0.3)
 
 

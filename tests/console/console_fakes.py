@@ -1,88 +1,63 @@
-"""Small stand-in objects for the console tests: a high-level controller, a SONQL object, a
-simulator with ground truth, and (from the real IDL) a thruster.
-
-They publish in the shapes docs/console.md documents, so the panels can be tested before (and
-independently of) the real URIS objects.
+"""Small stand-in objects for the console tests. The high-level controller, the ground truth and
+the thrusters implement the real IDL interfaces (without their peers); the SONQL stand-in is a
+hand-made interface publishing the generic shape docs/console.md documents.
 """
 
 from __future__ import annotations
 
 import abc
 import math
-import threading
 from typing import Any, ClassVar
 
 from idl.actuators.thruster import ThrusterFault, ThrusterReading, ThrusterSkeleton
+from idl.common.types import Pose
+from idl.controllers.high_level_controller import (
+    Behaviour,
+    HighLevelControllerSkeleton,
+    HighLevelState,
+    ResponseReport,
+)
+from idl.devices.ground_truth import GroundTruthSkeleton, Point, WorldState
 from o2ca2.interface import InterfaceSpec, Skeleton, Tick
 from o2ca2.testing.spec import attribute, interface, op
 
-__all__ = ["FakeHighLevel", "FakeSimulator", "FakeSonql", "FakeThruster"]
-
-HLC_IDL = """module controllers {
-  interface HighLevelController {
-    void teleoperate(in double surge, in double yaw);
-    void enable_control();
-    void disable_control();
-    void set_behaviour_enabled(in string name, in boolean enabled);
-    @published readonly attribute HighLevelState state;
-  };
-};"""
-
-HIGH_LEVEL = interface(
-    "controllers::HighLevelController",
-    [
-        op("teleoperate", (("surge", "in", float), ("yaw", "in", float))),
-        op("enable_control"),
-        op("disable_control"),
-        op("set_behaviour_enabled", (("name", "in", str), ("enabled", "in", bool))),
-        *attribute("state", dict[str, Any]),
-    ],
-    period_s=0.1,
-    published=("state",),
-    idl_text=HLC_IDL,
-)
+__all__ = ["FakeGroundTruth", "FakeHighLevel", "FakeSonql", "FakeThruster"]
 
 BEHAVIOURS = ("wall_avoidance", "teleoperation", "target_recovery", "target_following")
 
 
-class _HighLevelSkeleton(Skeleton):
-    interface: ClassVar[InterfaceSpec] = HIGH_LEVEL
-
-    @abc.abstractmethod
-    def teleoperate(self, surge: float, yaw: float) -> None: ...
-    @abc.abstractmethod
-    def enable_control(self) -> None: ...
-    @abc.abstractmethod
-    def disable_control(self) -> None: ...
-    @abc.abstractmethod
-    def set_behaviour_enabled(self, name: str, enabled: bool) -> None: ...
-    @abc.abstractmethod
-    def state(self) -> dict[str, Any]: ...
-
-
-class FakeHighLevel(_HighLevelSkeleton):
-    """Teleoperation behaviour active while commands are fresher than ``max_age_s``; it
-    integrates the coordinated action into a pose (so a test sees the 'robot' move)."""
+class FakeHighLevel(HighLevelControllerSkeleton):
+    """The real high-level controller interface without its peers: the teleoperation behaviour is
+    active while commands are fresher than ``max_age_s``, and the coordinated action is
+    integrated into a pose (so a test sees the 'robot' move and stop)."""
 
     def __init__(self, max_age_s: float = 0.5) -> None:
         self.max_age_s = max_age_s
         self.commands: list[tuple[float, float, float]] = []  # (time, surge, yaw)
-        self.enabled = {b: True for b in BEHAVIOURS}
+        self.enabled = dict.fromkeys(BEHAVIOURS, True)
         self.control = True
+        self.releases = 0
         self.x = self.y = self.yaw = 0.0
-        self._lock = threading.Lock()
+        self._step = 0
 
     def teleoperate(self, surge: float, yaw: float) -> None:
         self.commands.append((self.clock.now(), surge, yaw))
 
-    def enable_control(self) -> None:
+    def release_teleoperation(self) -> None:
+        self.releases += 1
+        self.commands.append((-1e9, 0.0, 0.0))
+
+    def enable_controller(self) -> None:
         self.control = True
 
-    def disable_control(self) -> None:
+    def disable_controller(self) -> None:
         self.control = False
 
-    def set_behaviour_enabled(self, name: str, enabled: bool) -> None:
-        self.enabled[name] = enabled
+    def enable_behaviour(self, behaviour: Behaviour) -> None:
+        self.enabled[BEHAVIOURS[int(behaviour)]] = True
+
+    def disable_behaviour(self, behaviour: Behaviour) -> None:
+        self.enabled[BEHAVIOURS[int(behaviour)]] = False
 
     def _teleop(self) -> tuple[float, float, float]:
         if not self.commands or not self.enabled["teleoperation"]:
@@ -90,25 +65,23 @@ class FakeHighLevel(_HighLevelSkeleton):
         stamp, surge, yaw = self.commands[-1]
         return (1.0, surge, yaw) if self.clock.now() - stamp <= self.max_age_s else (0.0, 0.0, 0.0)
 
-    def state(self) -> dict[str, Any]:
+    def state(self) -> HighLevelState:
         a, surge, yaw = self._teleop()
-        behaviours = {
-            b: {"activation": 0.0, "action": [0.0, 0.0, 0.0], "enabled": self.enabled[b]}
-            for b in BEHAVIOURS
-        }
-        behaviours["teleoperation"] = {
-            "activation": a,
-            "action": [surge, 0.0, yaw],
-            "enabled": self.enabled["teleoperation"],
-        }
-        return {
-            "behaviours": behaviours,
-            "coordinated": {"activation": a, "action": [surge, 0.0, yaw]},
-            "pose": {"x": self.x, "y": self.y, "yaw": self.yaw},
-            "teleop_active": a > 0,
-        }
+        reports = {b: ResponseReport(enabled=self.enabled[b]) for b in BEHAVIOURS}
+        reports["teleoperation"] = ResponseReport(
+            activation=a, surge=surge, yaw=yaw, enabled=self.enabled["teleoperation"]
+        )
+        return HighLevelState(
+            controller_enabled=self.control,
+            step=self._step,
+            coordinated=ResponseReport(activation=a, surge=surge, yaw=yaw, enabled=True),
+            pose_valid=True,
+            pose=Pose(x=self.x, y=self.y, yaw=self.yaw),
+            **reports,
+        )
 
     def step(self, tick: Tick) -> None:
+        self._step += 1
         a, surge, yaw = self._teleop()
         if a and self.control:
             self.yaw += yaw * 0.5 * tick.period_s
@@ -150,32 +123,22 @@ class FakeSonql(_SonqlSkeleton):
         self.iteration += 1
 
 
-SIMULATOR = interface(
-    "devices::Simulator",
-    [*attribute("ground_truth", dict[str, Any])],
-    period_s=0.1,
-    published=("ground_truth",),
-)
-
-
-class _SimulatorSkeleton(Skeleton):
-    interface: ClassVar[InterfaceSpec] = SIMULATOR
-
-    @abc.abstractmethod
-    def ground_truth(self) -> dict[str, Any]: ...
-
-
-class FakeSimulator(_SimulatorSkeleton):
-    """Ground truth: the robot on a small circle, the target fixed."""
+class FakeGroundTruth(GroundTruthSkeleton):
+    """The simulator's ground truth (real IDL): the robot on a small circle, the target fixed."""
 
     def __init__(self) -> None:
         self.t = 0.0
 
-    def ground_truth(self) -> dict[str, Any]:
-        return {
-            "robot": {"pose": {"x": math.cos(self.t), "y": math.sin(self.t), "yaw": self.t}},
-            "target": {"x": 1.5, "y": -0.5, "z": 0.5},
-        }
+    def state(self) -> WorldState:
+        return WorldState(
+            time_s=self.t,
+            pose=Pose(x=math.cos(self.t), y=math.sin(self.t), yaw=self.t),
+            target=Point(x=1.5, y=-0.5, z=0.5),
+            scenario="static",
+        )
+
+    def world(self) -> WorldState:
+        return self.state()
 
     def step(self, tick: Tick) -> None:
         self.t += 0.05

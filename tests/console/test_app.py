@@ -47,7 +47,7 @@ def test_objects_panel_table_detail_and_feed(robot) -> None:
             await until(pilot, lambda: "state" in panel._attr_values)  # published state
             await until(
                 pilot,
-                lambda: "teleop_active" in str(panel._detail(robot.backend.row("high_level"))),
+                lambda: "controller_enabled" in str(panel._detail(robot.backend.row("high_level"))),
             )
             text = screen_text(app)
             for expected in (
@@ -79,7 +79,7 @@ def test_control_panel_switches_with_confirmation(robot) -> None:
             table = app.query_one("#control-table", DataTable)
             keys = lambda: [str(k.value) for k in table.rows]  # noqa: E731
             await until(pilot, lambda: "high_level/teleoperation" in keys())
-            assert "simulator" not in keys()  # only actuators and controllers
+            assert "ground_truth" not in keys()  # only actuators and controllers
             _select(app, "#control-table", "thruster_x1")
             await pilot.press("d")  # disabling never asks
             await until(pilot, lambda: robot.thrusters["thruster_x1"].calls == ["disable"])
@@ -98,7 +98,7 @@ def test_control_panel_switches_with_confirmation(robot) -> None:
             assert "behaviour teleoperation of high_level" in screen_text(app)
             await pilot.press("y")
             await until(pilot, lambda: robot.hlc.enabled["teleoperation"] is False)
-            done = "high_level: set_behaviour_enabled(name='teleoperation', enabled=False)"
+            done = "high_level: disable_behaviour(behaviour=1)"
             await until(pilot, lambda: done in screen_text(app))
             assert any(
                 e.message == "behaviour teleoperation disabled" for e in robot.backend.feed()
@@ -162,7 +162,7 @@ def test_monitor_panel_plots_published_values(robot) -> None:
                 "yaw -0.20",
                 "SONQL rewards",
                 "target x=+1.50 y=-0.50 m",
-                "source: truth simulator",
+                "source: truth ground_truth",
                 "✕",
             ):
                 assert expected in text, expected

@@ -36,7 +36,7 @@ def test_rows_statuses_and_descriptions(robot) -> None:
             "thruster_x1",
             "thruster_x2",
             "sonql_x",
-            "simulator",
+            "ground_truth",
         }
         assert backend.naming_ok is True
         assert rows["thruster_x1"].role == "thruster"
@@ -74,7 +74,7 @@ def test_switch_uses_own_operations_and_meta(robot) -> None:
         result = control.switch(backend, "thruster_x1", True)
         assert result.ok and result.calls == ["meta/enable()", "enable()"]
         assert robot.hlc.control
-        assert control.switch(backend, "high_level", False).calls == ["disable_control()"]
+        assert control.switch(backend, "high_level", False).calls == ["disable_controller()"]
         assert not robot.hlc.control
         result = control.switch(backend, "sonql_x", False)  # no own operation: the servant
         assert result.calls == ["meta/disable()"]

@@ -86,7 +86,7 @@ def test_cli_commands_and_exit_codes() -> None:
             "teleop", "--surge", "0.5", "--yaw", "-0.25", "--duration", "1.0", "--connect", ep
         )
         assert drive.returncode == 0, drive.stderr
-        assert 5 <= len(hlc.commands) <= 14  # one per period (0.1 s) for 1 s
+        assert 3 <= len(hlc.commands) <= 6  # one per controller period (0.3 s) for 1 s
         assert {(s, y) for _, s, y in hlc.commands} == {(0.5, -0.25)}
         unreachable = o2ca2("estop", "--connect", f"tcp/127.0.0.1:{free_port()}")
         assert unreachable.returncode == 2 and "cannot join" in unreachable.stderr
