@@ -5,7 +5,9 @@ its presses keep coming (the last one less than ``hold_s`` ago, longer than the 
 auto-repeat delay). While held, :class:`TeleopSender` sends the current levels to the high-level
 controller's teleoperation operation once per controller period; when released it sends nothing
 (levels fall back to 0), so the teleoperation behaviour's commands go stale and it deactivates by
-itself. Levels are normalized to [-1, 1]: surge + forward, yaw + to starboard (turn right).
+itself. ``space`` stops at once: levels to 0 and, when the controller has one, its "joystick
+released" operation (``release_teleoperation``). Levels are normalized to [-1, 1]: surge +
+forward, yaw + to starboard (turn right).
 """
 
 from __future__ import annotations
@@ -18,7 +20,7 @@ from dataclasses import dataclass
 
 from o2ca2 import errors
 from o2ca2.console.backend import Backend
-from o2ca2.console.roles import teleop_call
+from o2ca2.console.roles import release_call, teleop_call
 
 __all__ = ["KEYS", "TeleopSender", "TeleopState", "TeleopTarget"]
 
@@ -51,6 +53,7 @@ class TeleopState:
         self.surge = 0.0
         self.yaw = 0.0
         self._last_press: float | None = None
+        self._release = False
         self._lock = threading.Lock()
 
     def press(self, key: str) -> bool:
@@ -59,6 +62,7 @@ class TeleopState:
             if key in ("space", "0"):
                 self.surge = self.yaw = 0.0
                 self._last_press = None
+                self._release = True
                 return True
             if key not in KEYS:
                 return False
@@ -67,6 +71,12 @@ class TeleopState:
             self.yaw = _clip(self.yaw + dy * self.step)
             self._last_press = self._clock()
             return True
+
+    def take_release(self) -> bool:
+        """True once after ``space``: the operator asked to release the joystick at once."""
+        with self._lock:
+            release, self._release = self._release, False
+            return release
 
     @property
     def held(self) -> bool:
@@ -139,11 +149,24 @@ class TeleopSender:
         while not self._stop.is_set():
             period = self.target.period_s if self.target else 0.3
             started = time.monotonic()
+            if self.state.take_release():
+                self._release()
             command = self.state.command()
             self.last_command = command
             if command is not None:
                 self._send(*command)
             self._stop.wait(max(0.02, period - (time.monotonic() - started)))
+
+    def _release(self) -> None:
+        target = self.target or self._target()
+        row = self.backend.row(target.name) if target else None
+        call = release_call(row.operations) if row else None
+        if target is None or call is None:
+            return
+        try:
+            self.backend.call_sync(target.name, call, timeout_s=max(0.1, target.period_s))
+        except errors.O2ca2Error as exc:
+            self.last_error = str(exc)
 
     def _send(self, surge: float, yaw: float) -> None:
         target = self.target = self._target()

@@ -121,5 +121,7 @@ def test_teleop_sends_at_the_controller_rate_only_while_held(robot) -> None:
             time.sleep(0.5)
             assert len(robot.hlc.commands) == count  # released: nothing more is sent
             assert sender.sent == count and sender.last_error == ""
+            state.press("space")  # stop now: the joystick is released at once
+            wait_for(lambda: robot.hlc.releases == 1)
         finally:
             sender.stop()
