@@ -59,24 +59,40 @@ def _launch(path: Path, tmp_path: Path, *extra: str) -> subprocess.Popen[bytes]:
     )
 
 
+class Reader:
+    """Collects a process's output on a thread (no blocking read in the test itself)."""
+
+    def __init__(self, process: subprocess.Popen[bytes]) -> None:
+        self.process = process
+        self.lines: list[str] = []
+        self.thread = threading.Thread(target=self._pump, daemon=True)
+        self.thread.start()
+
+    def _pump(self) -> None:
+        assert self.process.stdout is not None
+        for raw in iter(self.process.stdout.readline, b""):
+            self.lines.append(raw.decode())
+
+    def text(self) -> str:
+        return "".join(self.lines)
+
+    def wait(self, pattern: str, timeout: float, count: int = 1) -> str:
+        """The output once ``pattern`` has matched ``count`` lines."""
+        deadline = time.monotonic() + timeout
+        while time.monotonic() < deadline:
+            if sum(1 for line in list(self.lines) if re.search(pattern, line)) >= count:
+                return self.text()
+            time.sleep(0.05)
+        raise AssertionError(f"no {pattern!r} (x{count}) within {timeout} s:\n{self.text()}")
+
+    def finish(self, timeout: float = 90) -> str:
+        self.process.wait(timeout=timeout)
+        self.thread.join(timeout=10)
+        return self.text()
+
+
 def _read_until(process: subprocess.Popen[bytes], pattern: str, timeout: float) -> str:
-    """Read lines (on a thread: no blocking read here) until one matches ``pattern``."""
-    assert process.stdout is not None
-    found = threading.Event()
-    lines: list[str] = []
-
-    def pump() -> None:
-        assert process.stdout is not None
-        for raw in iter(process.stdout.readline, b""):
-            lines.append(raw.decode())
-            if re.search(pattern, lines[-1]):
-                found.set()
-                return
-
-    threading.Thread(target=pump, daemon=True).start()
-    if not found.wait(timeout):
-        raise AssertionError(f"no {pattern!r} within {timeout} s:\n{''.join(lines)}")
-    return "".join(lines)
+    return Reader(process).wait(pattern, timeout)
 
 
 def _pids(text: str) -> list[int]:
@@ -115,12 +131,21 @@ def test_launch_three_hosts_then_sigterm_stops_all_in_reverse(
 ) -> None:
     process = _launch(_write(tmp_path, free_ports(3)), tmp_path)
     launched.append(process)
-    text = _read_until(process, r"3 object process\(es\) up", timeout=120)
+    reader = Reader(process)
+    text = reader.wait(r"3 object process\(es\) up", timeout=120)
     pids = _pids(text)
     assert len(pids) == 3 + 1 + 3  # routers, name server, object processes
     assert text.index("onboard/counter_a | --- up") < text.index("onboard/counter_b | --- started")
+    # a crashed object process is restarted by its policy (on-failure) and registers again
+    victim = int(re.search(r"vision/counter_c \| --- started, pid (\d+)", text).group(1))
+    os.kill(victim, signal.SIGKILL)
+    text = reader.wait(r"vision/counter_c \| --- started, pid", timeout=60, count=2)
+    assert "vision/counter_c | --- exited (killed by SIGKILL)" in text
+    assert "vision/counter_c | --- restarting in 0.50 s" in text
+    reader.wait(r"counter_c registered", timeout=60, count=2)
+    pids = _pids(reader.text())
     process.send_signal(signal.SIGTERM)
-    rest = _finish(process)
+    rest = reader.finish().split("counter_c registered")[-1]
     assert process.returncode == 0, rest
     assert "stopped cleanly" in rest
     stops = [m.group(1) for m in re.finditer(r"(\S+) \| --- stopped \(exit 0\)", rest)]

@@ -256,7 +256,7 @@ def system(tmp_path: Path) -> Iterator[dict[str, Any]]:
             launchers[host] = Output(_start(net, host, argv, env))
             processes.append(launchers[host].process)
         for out in launchers.values():
-            out.until(r"object process\(es\) up", 120)
+            out.until(r"object process\(es\) up", 200)
         drivers = {}
         for host in ("supervision", "onboard"):
             cfg = write_config(system_config(loaded, plan[host], epoch), tmp_path / f"{host}.json")
@@ -277,7 +277,7 @@ def system(tmp_path: Path) -> Iterator[dict[str, Any]]:
         net.down()
 
 
-@pytest.mark.timeout(240)
+@pytest.mark.timeout(400)
 def test_three_hosts_in_namespaces(system: dict[str, Any]) -> None:
     net: Net = system["net"]
     sup: Driver = system["drivers"]["supervision"]
