@@ -185,11 +185,16 @@ def main() -> int:
                         querier.get(payload=d).recv().ok.payload.to_bytes()
                     ),
                     "o2ca2 stub call (cross-process)": lambda d=data: remote.echo(d),
-                    "o2ca2 stub call (in-process)": lambda d=data: local.echo(d),
                     "Pyro5 call (marshal, direct TCP)": lambda d=data: pyro.echo(d),
                 }
                 time.sleep(0.5)
-                for name, (med, p99) in _measure(cases, n).items():
+                results = _measure(cases, n)  # cross-process cases interleaved
+                # in-process alone: interleaved with network calls it would also measure the
+                # zenoh threads still finishing the previous reply
+                results.update(
+                    _measure({"o2ca2 stub call (in-process)": lambda d=data: local.echo(d)}, n)
+                )
+                for name, (med, p99) in results.items():
                     rows.append((name, size, med, p99, n))
             pyro._pyroRelease()
         print(f"\nRPC round trip, loopback, {os.cpu_count()} CPUs, load {os.getloadavg()[0]:.1f}")
