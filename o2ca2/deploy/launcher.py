@@ -86,7 +86,7 @@ class Launcher:
         self.supervisor = Supervisor(self.sink)
         self.supervisor.on_give_up = self._report_give_up
         self.stop_event = threading.Event()
-        self.start_epoch = options.start_epoch or time.time()
+        self.start_epoch = options.start_epoch or spec.system.start_epoch or time.time()
         self.run_dir = Path(tempfile.mkdtemp(prefix=f"o2ca2-{spec.system.name}-"))
         self._probe: Probe | None = None
         self._group_children: dict[str, Child] = {}
@@ -200,6 +200,12 @@ class Launcher:
                 self.sink.say(f"created certificates and passwords in {paths.directory}")
         if self.mode == "host" and (problem := tcp_retries_problem()):
             self.sink.say(f"warning: {problem}")
+        explicit = self.options.start_epoch or spec.system.start_epoch
+        if self.mode == "host" and spec.system.time_scale != 1.0 and not explicit:
+            self.sink.say(
+                "warning: time_scale != 1 and no start epoch: give every host the same"
+                f" --start-epoch (e.g. {self.start_epoch:.0f}) or set system.start_epoch"
+            )
 
     def start(self) -> None:
         """Start routers, name servers and objects, waiting for each step to be up."""

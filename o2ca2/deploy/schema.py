@@ -128,6 +128,7 @@ class SystemSpec(_Strict):
 
     name: str = Field(pattern=NAME_PATTERN)
     time_scale: float = Field(1.0, gt=0)  # simulated seconds per wall-clock second
+    start_epoch: float | None = Field(None, ge=0)  # UNIX time [s] of the clock's zero (all hosts)
     name_servers: list[str] = Field(default_factory=list)  # hosts running a name server
     lease_s: float = Field(3.0, gt=0)  # [s] Zenoh link lease: how fast a lost host disappears
     startup_timeout_s: float = Field(30.0, gt=0)  # [s] readiness timeout of each start step
