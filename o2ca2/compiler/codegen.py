@@ -13,11 +13,13 @@ from collections.abc import Sequence
 __all__ = [
     "LINE_LENGTH",
     "call",
+    "class_line",
     "docstring",
     "field_line",
     "py_name",
     "python_literal",
     "signature",
+    "split_subscript",
     "string_lines",
     "tuple_text",
 ]
@@ -50,8 +52,18 @@ def _reindent(text: str, indent: int) -> str:
 
 
 def signature(name: str, params: Sequence[str], returns: str, indent: int) -> str:
-    """A ``def`` line (or exploded ``def``) ending with a colon."""
-    return call(f"def {name}", params, indent, f" -> {returns}:")
+    """A ``def`` line (or exploded ``def``) ending with a colon; a return annotation too long
+    for the closing line is split like a subscript, one element per line."""
+    text = call(f"def {name}", params, indent, f" -> {returns}:")
+    last = text.rsplit("\n", 1)[-1]
+    opening = returns.find("[")
+    if len(last) <= LINE_LENGTH or opening <= 0 or not returns.endswith("]"):
+        return text
+    pad = INDENT * indent
+    items = _split_args(returns[opening + 1 : -1])
+    body = "".join(f"{pad}{INDENT}{item.strip()},\n" for item in items)
+    closing = f"{pad}) -> {returns[:opening]}[\n{body}{pad}]:"
+    return text.rsplit("\n", 1)[0] + "\n" + closing
 
 
 def docstring(text: str, indent: int) -> str:
@@ -84,7 +96,8 @@ def py_name(name: str) -> str:
 
 
 def field_line(name: str, annotation: str, default: str | None, alias: str | None) -> str:
-    """A model field ``name: annotation = default`` (with ``Field(alias=...)`` when renamed)."""
+    """A model field ``name: annotation = default`` (with ``Field(alias=...)`` when renamed),
+    laid out as ``ruff format`` does when it is longer than a line."""
     if alias is not None:
         if default is None:
             default = f'Field(alias="{alias}")'
@@ -92,14 +105,65 @@ def field_line(name: str, annotation: str, default: str | None, alias: str | Non
             default = f'{default[:-1]}, alias="{alias}")'
         else:
             default = f'Field({default}, alias="{alias}")'
-    text = f"{INDENT}{name}: {annotation}"
+    prefix = f"{INDENT}{name}: "
+    line = prefix + annotation + (f" = {default}" if default is not None else "")
+    if len(line) <= LINE_LENGTH:
+        return line
     if default is None:
-        return text
-    if default.startswith("Field(") and len(text) + len(default) > LINE_LENGTH - 3:
-        return call(
-            f"{name}: {annotation} = Field", [a.strip() for a in _split_args(default[6:-1])], 1
+        return split_subscript(prefix, annotation, "", 1) or line
+    if default.startswith("Field("):
+        args = [a.strip() for a in _split_args(default[6:-1])]
+        if len(f"{prefix}{annotation} = Field(") <= LINE_LENGTH:
+            return call(f"{name}: {annotation} = Field", args, 1)
+        head = split_subscript(prefix, annotation, " = Field(", 1) or _parenthesized(
+            prefix, annotation, " = Field("
         )
-    return f"{text} = {default}"
+        body = "".join(f"{INDENT * 2}{arg},\n" for arg in args)
+        if head is not None:
+            return f"{head}\n{body}{INDENT})"
+        return call(f"{name}: {annotation} = Field", args, 1)
+    split = split_subscript(prefix, annotation, f" = {default}", 1)
+    if split is None and len(f"{prefix}{annotation} = (") > LINE_LENGTH:
+        split = _parenthesized(prefix, annotation, f" = {default}")
+    if split is not None:
+        return split
+    if "[" not in annotation and len(INDENT * 2 + default) <= LINE_LENGTH:
+        head = f"{prefix}{annotation} = ("
+        if len(head) <= LINE_LENGTH:
+            return f"{head}\n{INDENT * 2}{default}\n{INDENT})"
+    return line
+
+
+def split_subscript(prefix: str, annotation: str, suffix: str, indent: int) -> str | None:
+    """``prefix X[`` / ``inner`` / ``]suffix`` on three lines (ruff's split of a long subscript),
+    or None when ``annotation`` is not ``X[...]`` or a part still does not fit."""
+    opening = annotation.find("[")
+    if opening <= 0 or not annotation.endswith("]") or "|" in annotation:
+        return None
+    outer, inner = annotation[:opening], annotation[opening + 1 : -1]
+    lines = [
+        f"{prefix}{outer}[",
+        f"{INDENT * (indent + 1)}{inner}",
+        f"{INDENT * indent}]{suffix}",
+    ]
+    if any(len(text) > LINE_LENGTH for text in lines):
+        return None
+    return "\n".join(lines)
+
+
+def _parenthesized(prefix: str, annotation: str, suffix: str) -> str | None:
+    """A long union annotation ``A | None`` inside parentheses, as ruff lays it out."""
+    if " | " not in annotation:
+        return None
+    lines = [f"{prefix}(", f"{INDENT * 2}{annotation}", f"{INDENT})" + suffix]
+    if any(len(text) > LINE_LENGTH for text in lines):
+        return None
+    return "\n".join(lines)
+
+
+def class_line(name: str, bases: Sequence[str]) -> str:
+    """``class name(bases):``, exploded (with a trailing comma) when it is too long."""
+    return call(f"class {name}", bases, 0, ":")
 
 
 def _split_args(text: str) -> list[str]:

@@ -10,7 +10,9 @@ from o2ca2.compiler.annotations import annotation_value
 from o2ca2.compiler.check import interface_items
 from o2ca2.compiler.codegen import (
     INDENT,
+    LINE_LENGTH,
     call,
+    class_line,
     docstring,
     field_line,
     py_name,
@@ -76,7 +78,7 @@ class _InterfaceEmitter:
             reply += [(n, t) for n, d, t in entry.parameters if d != "in"]
             for suffix, fields, what in (("Args", args, "Arguments"), ("Reply", reply, "Reply")):
                 lines = [
-                    f"class {self.model_name(entry, suffix)}({base}):",
+                    class_line(self.model_name(entry, suffix), [base]),
                     docstring(f"{what} of ``{self.interface.scoped_name}::{entry.wire}``.", 1),
                 ]
                 if fields:
@@ -96,21 +98,26 @@ class _InterfaceEmitter:
         own = annotation_value(item, "timeout")
         return own if own is not None else annotation_value(self.interface, "timeout")
 
+    def _parameters(self, entry: _Entry) -> str:
+        """The ``parameters=(...)`` argument, indented for its place in the table (3 levels)."""
+        pad = INDENT * 3
+        rows = [
+            [f'"{name}"', f'"{direction}"', self.types.expr(type_)]
+            for name, direction, type_ in entry.parameters
+        ]
+        one_line = tuple_text([f"ParameterSpec({', '.join(row)})" for row in rows])
+        if len(f"{pad}parameters={one_line},") <= LINE_LENGTH:
+            return f"{pad}parameters={one_line},"
+        body = "\n".join(call("ParameterSpec", row, 4, ",") for row in rows)
+        return f"{pad}parameters=(\n{body}\n{pad}),"
+
     def _operation_spec(self, entry: _Entry) -> str:
-        params = []
-        for name, direction, type_ in entry.parameters:
-            params.append(
-                call("ParameterSpec", [f'"{name}"', f'"{direction}"', self.types.expr(type_)], 0)
-            )
-        param_text = tuple_text(params)
-        if len(INDENT * 3 + "parameters=" + param_text + ",") > 100:
-            param_text = "(\n" + "".join(f"{INDENT}{p},\n" for p in params) + ")"
         item = entry.item
         args = [
             f'name="{entry.wire}"',
             f'method="{entry.method}"',
             f'kind="{entry.kind}"',
-            f"parameters={param_text}",
+            "PARAMETERS",
             f"args_model={self.model_name(entry, 'Args')}",
             f"reply_model={self.model_name(entry, 'Reply')}",
             f"has_result={entry.result is not None}",
@@ -127,7 +134,13 @@ class _InterfaceEmitter:
             args.append("allowed_when_disabled=True")
         if item.doc:
             args.append(f"doc={python_literal(item.doc)}")
-        return call(f'"{entry.wire}": OperationSpec', args, 2, ",")
+        rows = [
+            self._parameters(entry) if arg == "PARAMETERS" else f"{INDENT * 3}{arg},"
+            for arg in args
+        ]
+        return (
+            f'{INDENT * 2}"{entry.wire}": OperationSpec(\n' + "\n".join(rows) + f"\n{INDENT * 2}),"
+        )
 
     def _inherited(self, name: str) -> object:
         for current in [self.interface, *_ancestors(self.interface)]:
@@ -213,7 +226,7 @@ class _InterfaceEmitter:
         bases = [self.names.ref(b, suffix) for b in self._bases()] or [base]
         doc = self.interface.doc or f"IDL interface ``{self.interface.scoped_name}``."
         lines = [
-            f"class {self.home}{suffix}({', '.join(bases)}):",
+            class_line(f"{self.home}{suffix}", bases),
             docstring(doc + extra_doc, 1),
             "",
             f"{INDENT}interface = {spec_name(self.home)}",

@@ -4,7 +4,15 @@ exceptions (one function per kind, each returning a block of source text)."""
 from __future__ import annotations
 
 from o2ca2.compiler import model as m
-from o2ca2.compiler.codegen import INDENT, docstring, field_line, py_name
+from o2ca2.compiler.codegen import (
+    INDENT,
+    LINE_LENGTH,
+    class_line,
+    docstring,
+    field_line,
+    py_name,
+    split_subscript,
+)
 from o2ca2.compiler.constants import underlying
 from o2ca2.compiler.pytypes import TypeMapper
 
@@ -44,7 +52,7 @@ def emit_struct(struct: m.Struct, types: TypeMapper) -> str:
     name = types.names.home_name(struct)
     base = types.expr(struct.base) if struct.base is not None else types.names.rt("IdlStruct")
     lines = [
-        f"class {name}({base}):",
+        class_line(name, [base]),
         docstring(_doc(struct, f"IDL struct ``{struct.scoped_name}``."), 1),
     ]
     fields = _fields(struct.members, types)
@@ -58,7 +66,7 @@ def emit_exception(exc: m.ExceptionDef, types: TypeMapper) -> str:
     name = types.names.home_name(exc)
     model = f"{name}Fields"
     lines = [
-        f"class {model}({types.names.rt('IdlStruct')}):",
+        class_line(model, [types.names.rt("IdlStruct")]),
         docstring(f"Members of the IDL exception ``{exc.scoped_name}``.", 1),
     ]
     fields = _fields(exc.members, types)
@@ -67,7 +75,7 @@ def emit_exception(exc: m.ExceptionDef, types: TypeMapper) -> str:
     lines += [
         "",
         "",
-        f"class {name}(IdlException):",
+        class_line(name, ["IdlException"]),
         docstring(_doc(exc, f"IDL exception ``{exc.scoped_name}``."), 1),
         "",
         f'{INDENT}idl_name = "{exc.scoped_name}"',
@@ -83,7 +91,7 @@ def emit_enum(enum: m.Enum, types: TypeMapper) -> str:
     """An ``enum.IntEnum`` whose values are the IDL ordinals (or ``@value``)."""
     name = types.names.home_name(enum)
     lines = [
-        f"class {name}(enum.IntEnum):",
+        class_line(name, ["enum.IntEnum"]),
         docstring(_doc(enum, f"IDL enum ``{enum.scoped_name}``."), 1),
         "",
     ]
@@ -98,7 +106,9 @@ def emit_typedef(typedef: m.Typedef, types: TypeMapper) -> str:
     """A module-level type alias (``@range`` on a typedef constrains it)."""
     name = types.names.home_name(typedef)
     alias = types.member(typedef, typedef.type, typedef.dims).removesuffix(" | None")
-    lines = [f"{name} = {alias}"]
+    lines = [split_subscript(f"{name} = ", alias, "", 0) or f"{name} = {alias}"]
+    if len(f"{name} = {alias}") <= LINE_LENGTH:
+        lines = [f"{name} = {alias}"]
     doc = _doc(typedef, "")
     if doc:
         lines.append(docstring(doc, 0))
@@ -128,10 +138,10 @@ def emit_union(union: m.Union_, types: TypeMapper) -> str:
             default_branch = py_name(case.member.name)
     first_value, first_branch = _first_selection(union, types)
     lines = [
-        f"class {name}({types.names.rt('IdlUnion')}):",
+        class_line(name, [types.names.rt("IdlUnion")]),
         docstring(_doc(union, f"IDL union ``{union.scoped_name}``."), 1),
         "",
-        f"{INDENT}discriminator: {discriminator_type} = {first_value}",
+        field_line("discriminator", discriminator_type, first_value, None),
     ]
     for case in union.cases:
         member = case.member
