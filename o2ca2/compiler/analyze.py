@@ -294,6 +294,7 @@ class Analyzer:
             definition = getattr(named.target, "definition", None)
             if definition is not None and not getattr(definition, "forward", False):
                 named.target = definition
+                named.before_definition = True
         self._forwards = [n for n in self._forwards if getattr(n.target, "forward", False)]
 
     # -- values ------------------------------------------------------------------------------

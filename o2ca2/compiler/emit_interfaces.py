@@ -102,7 +102,7 @@ class _InterfaceEmitter:
         """The ``parameters=(...)`` argument, indented for its place in the table (3 levels)."""
         pad = INDENT * 3
         rows = [
-            [f'"{name}"', f'"{direction}"', self.types.expr(type_)]
+            [f'"{name}"', f'"{direction}"', self.types.expr(type_, evaluated=True)]
             for name, direction, type_ in entry.parameters
         ]
         one_line = tuple_text([f"ParameterSpec({', '.join(row)})" for row in rows])

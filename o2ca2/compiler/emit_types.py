@@ -105,7 +105,9 @@ def emit_enum(enum: m.Enum, types: TypeMapper) -> str:
 def emit_typedef(typedef: m.Typedef, types: TypeMapper) -> str:
     """A module-level type alias (``@range`` on a typedef constrains it)."""
     name = types.names.home_name(typedef)
-    alias = types.member(typedef, typedef.type, typedef.dims).removesuffix(" | None")
+    alias = types.member(typedef, typedef.type, typedef.dims, evaluated=True).removesuffix(
+        " | None"
+    )
     lines = [split_subscript(f"{name} = ", alias, "", 0) or f"{name} = {alias}"]
     if len(f"{name} = {alias}") <= LINE_LENGTH:
         lines = [f"{name} = {alias}"]

@@ -130,6 +130,7 @@ class NamedType:
     absolute: bool
     pos: Position
     target: Decl | None = None
+    before_definition: bool = False  # names a forward-declared type before its definition
 
     @property
     def text(self) -> str:

@@ -38,9 +38,15 @@ class TypeMapper:
         self.names = names
 
     # -- type expressions --------------------------------------------------------------------
-    def expr(self, type_: m.TypeNode | None, dims: list[int] | None = None) -> str:
-        """The Python type of ``type_`` (with array ``dims``, outermost first)."""
-        text = self._base(type_)
+    def expr(
+        self, type_: m.TypeNode | None, dims: list[int] | None = None, evaluated: bool = False
+    ) -> str:
+        """The Python type of ``type_`` (with array ``dims``, outermost first).
+
+        ``evaluated``: the text is evaluated at import time (a typedef alias, a ParameterSpec),
+        not a (lazy) annotation, so a type used before its definition is quoted.
+        """
+        text = self._base(type_, evaluated)
         for size in reversed(dims or []):
             text = self._annotated(f"list[{text}]", f"{self.names.rt('Len')}({size}, {size})")
         return text
@@ -49,7 +55,7 @@ class TypeMapper:
         self.names.typing.add("Annotated")
         return f"Annotated[{inner}, {', '.join(metadata)}]"
 
-    def _base(self, type_: m.TypeNode | None) -> str:
+    def _base(self, type_: m.TypeNode | None, evaluated: bool = False) -> str:
         if type_ is None:
             return "None"
         if isinstance(type_, m.BasicType):
@@ -69,16 +75,21 @@ class TypeMapper:
             if isinstance(element, m.BasicType) and element.kind == "octet":
                 inner = "bytes"
             else:
-                inner = f"list[{self._base(type_.element)}]"
+                inner = f"list[{self._base(type_.element, evaluated)}]"
             if type_.bound is None:
                 return inner
             return self._annotated(inner, f"{self.names.rt('MaxLen')}({type_.bound})")
         assert type_.target is not None
-        return self.names.ref(type_.target)
+        name = self.names.ref(type_.target)
+        # A type used before its definition is quoted: the alias is evaluated at import time.
+        forward = type_.before_definition and self.names.is_local(type_.target)
+        return f'"{name}"' if evaluated and forward else name
 
-    def member(self, member: m.Decl, type_: m.TypeNode | None, dims: list[int]) -> str:
+    def member(
+        self, member: m.Decl, type_: m.TypeNode | None, dims: list[int], evaluated: bool = False
+    ) -> str:
         """The annotation of a struct member: its type with ``@range`` and ``@optional``."""
-        text = self.expr(type_, dims)
+        text = self.expr(type_, dims, evaluated)
         low = annotation_value(member, "range", "min", annotation_value(member, "min"))
         high = annotation_value(member, "range", "max", annotation_value(member, "max"))
         if low is not None or high is not None:

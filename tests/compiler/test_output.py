@@ -14,7 +14,9 @@ from o2ca2.compiler.normalize import version_hash
 
 CASES = Path(__file__).parent / "cases"
 ROOT = Path(__file__).resolve().parents[2]
-SAMPLES = [CASES / n / f"{n}.idl" for n in ("interfaces", "unions", "arrays", "annotations")]
+SAMPLES = [
+    CASES / n / f"{n}.idl" for n in ("interfaces", "unions", "arrays", "annotations", "forward")
+]
 SAMPLES += sorted((Path(__file__).parent / "format").glob("*.idl"))
 
 
