@@ -35,7 +35,10 @@ class ConsoleApp(App[None]):
 
     TITLE = "o2ca2 supervision console"
     CSS = """
+    Screen { overflow: hidden; }
     #status-line { height: 1; padding: 0 1; background: $boost; }
+    #tabs { height: 1fr; }
+    #tabs TabPane { height: 1fr; padding: 0; }
     """
     BINDINGS: ClassVar[list[BindingType]] = [
         Binding("x", "estop", "EMERGENCY STOP", priority=True),

@@ -32,13 +32,21 @@ def add_connection_arguments(p: argparse.ArgumentParser, deployment: bool = Fals
         "--host", default=None, help="the deployment host to join as (default: supervision)"
     )
     p.add_argument(
+        "--base-port",
+        type=int,
+        default=None,
+        help="as given to `o2ca2 launch --base-port` (local mode: routers on N + host index)",
+    )
+    p.add_argument(
         "--real-hosts",
         action="store_true",
         help="use the deployment's real host addresses (default: all hosts on this machine)",
     )
 
 
-def config_from_deployment(path: str, host: str | None = None, real: bool = False) -> SystemConfig:
+def config_from_deployment(
+    path: str, host: str | None = None, real: bool = False, base_port: int | None = None
+) -> SystemConfig:
     """A client config of ``host``'s router (default: ``supervision``, else the last host)."""
     from o2ca2.deploy.loader import load_deployment
     from o2ca2.deploy.plan import network_plan
@@ -49,7 +57,7 @@ def config_from_deployment(path: str, host: str | None = None, real: bool = Fals
     name = host or ("supervision" if "supervision" in hosts else hosts[-1])
     if name not in hosts:
         raise ConfigError(f"{loaded.label}: no host {name!r} (hosts: {', '.join(hosts)})")
-    plan = network_plan(loaded.spec, "host" if real else "local")
+    plan = network_plan(loaded.spec, "host" if real else "local", None if real else base_port)
     data = system_config(loaded, plan[name], time.time())
     return SystemConfig.from_dict(data, loaded.label)
 
@@ -64,6 +72,8 @@ def config_from_args(args: argparse.Namespace) -> SystemConfig:
     if os.environ.get("O2CA2_CONFIG") and not getattr(args, "connect", None):
         return SystemConfig.from_env()
     if getattr(args, "deployment", None) and not getattr(args, "connect", None):
-        return config_from_deployment(args.deployment, args.host, args.real_hosts)
+        return config_from_deployment(
+            args.deployment, args.host, args.real_hosts, getattr(args, "base_port", None)
+        )
     endpoint = getattr(args, "connect", None) or DEFAULT_ENDPOINT
     return SystemConfig(transport="zenoh", zenoh=ZenohConfig(mode="client", connect=(endpoint,)))
