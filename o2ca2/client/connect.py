@@ -55,7 +55,14 @@ def check_interface(name: str, desc: Description | dict[str, Any], wanted: Inter
 
 
 def resolve_root(system: System, name: str) -> str:
-    """The key prefix of ``name``: from a name server when one answers, else the key scheme."""
+    """The key prefix of ``name``: from a name server when one answers, else the key scheme.
+
+    Cached per system: object keys depend on the name only, so a resolution stays valid across
+    restarts of the object and of the name server.
+    """
+    cached = system.resolved.get(name)
+    if cached is not None:
+        return cached
     root = system.keys.object_root(name)
     ns_key = system.keys.call(
         system.keys.naming_root(system.config.naming.service_prefix), "resolve"
@@ -73,9 +80,10 @@ def resolve_root(system: System, name: str) -> str:
         return root
     if reply.ok:
         try:
-            return str(json.loads(reply.payload)["result"]["key_prefix"]) or root
+            root = str(json.loads(reply.payload)["result"]["key_prefix"]) or root
         except (ValueError, KeyError, TypeError):
             return root
+        system.resolved[name] = root  # only a name server's answer is cached
     return root
 
 

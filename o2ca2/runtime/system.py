@@ -69,6 +69,7 @@ class System:
 
             self.transport = ZenohTransport(self.config.zenoh)
         self._servants: dict[str, Servant] = {}
+        self.resolved: dict[str, str] = {}  # name -> key prefix, from a name server
         self._lock = threading.Lock()
         self._closed = False
         _register_exit(self.close)
