@@ -132,6 +132,18 @@ class _Checker:
                 )
             seen[member.name] = member
             self._range(member)
+            named = member.type
+            if (
+                isinstance(named, m.NamedType)
+                and named.before_definition
+                and isinstance(named.target, m.Struct | m.Union_)
+                and member.annotation("optional") is None
+            ):
+                raise self.diag.error(
+                    named.pos,
+                    f"'{named.text}' is used by value before its definition"
+                    " (only a sequence or an @optional member may refer to it)",
+                )
 
     def _range(self, decl: m.Decl) -> None:
         low = annotation_value(decl, "range", "min", annotation_value(decl, "min"))
