@@ -81,6 +81,8 @@ def tank_view(
 ) -> Text:
     """Top view of the circular tank: +x up, +y right (z down), robot arrow, trail, target ✕."""
     width, height = max(width, 11), max(height, 7)
+    # A terminal cell is about twice as tall as it is wide: keep the tank round.
+    width, height = min(width, 2 * height + 1), min(height, width // 2 + 1)
     grid = [[(" ", "")] * width for _ in range(height)]
 
     def cell(x: float, y: float) -> tuple[int, int] | None:

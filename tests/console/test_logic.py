@@ -140,8 +140,10 @@ def test_plots_draw_series_gauges_and_the_tank() -> None:
     assert lines[4].startswith("  0.00│") and "• a +1.00" in chart
     assert "█" * 5 in gauge(0.5, 21).plain and "+0.50" in gauge(0.5, 21).plain
     assert "█" not in gauge(0.0, 21).plain
-    view = tank_view(2.0, (0.0, 1.0, math.pi / 2), [(0.0, 0.0), (0.0, 0.5)], (1.9, 0.0), 21, 11)
+    view = tank_view(2.0, (0.0, 1.0, math.pi / 2), [(0.0, 0.0), (0.0, 0.5)], (1.9, 0.0), 40, 11)
     rows = view.plain.splitlines()
-    assert rows[5][15] == "→"  # x = 0 (middle row), y = +1 m (right), yaw 90° → pointing right
-    assert rows[0][10] == "✕" or rows[1][10] == "✕"  # target near +x (top)
+    assert len(rows[0]) == 23  # kept round: 2 columns per row
+    assert rows[5].index("→") > rows[5].index("+")  # x = 0 (middle row), y = +1 m (right of
+    # the centre), yaw 90° → pointing right
+    assert "✕" in rows[0] + rows[1]  # target near +x (top)
     assert "robot x=+0.00 y=+1.00 m yaw=90°" in view.plain
