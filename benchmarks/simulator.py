@@ -7,7 +7,9 @@ Prints three tables:
    forward colour camera, the downward B/W camera and the pair, at 384×288 and 640×480,
    in normal lighting and in sunlight-shadow mode, over random poses;
 2. physics cost: one 10 ms RK4 step and the real-time factor of the headless loop;
-3. open-loop step responses: final surge speed, yaw rate and pitch, 63 % rise time.
+3. open-loop step responses: final surge speed, yaw rate and pitch, 63 % rise time;
+4. object mode (in-memory transport, real time): real-time factor, dropped steps, frames
+   published per second and the age of a grabbed frame.
 
 Run: ``python benchmarks/simulator.py [--quick]``.
 """
@@ -129,6 +131,44 @@ def main() -> None:
         final, rise = step_response(kind)
         extra = f" ({math.degrees(final):.1f} deg)" if unit == "rad" else ""
         print(f"{kind:>16} | {final:8.3f} {unit:>6} | {rise:13.2f}{extra}")
+    print()
+    object_mode(3.0 if args.quick else 10.0)
+
+
+def object_mode(duration_s: float) -> None:
+    """Serve the simulator objects in this process and watch them run in real time."""
+    from idl.devices.camera import CameraStub
+    from idl.devices.simulation import SimulationStub
+    from o2ca2.testing import memory_system
+    from simulator.objects import CameraDevice, SimulatorObject
+
+    with memory_system() as h:
+        sim = h.serve_and_connect(SimulatorObject(world_name="bench"), "simulator", SimulationStub)
+        cams = {
+            c: h.serve_and_connect(CameraDevice(c, "bench"), f"camera_{c}", CameraStub)
+            for c in ("forward", "downward")
+        }
+        published: list[float] = []
+        handle = h.system().watch(cams["downward"], "frame", lambda f: published.append(f.stamp_s))
+        time.sleep(1.0)  # settle
+        start, published[:] = sim.status(), []
+        ages = []
+        t_end = time.monotonic() + duration_s
+        while time.monotonic() < t_end:
+            frame = cams["forward"].grab()
+            ages.append(h.system().clock.now() - frame.stamp_s)
+            time.sleep(0.05)
+        end = sim.status()
+        handle.undeclare()
+    print(
+        f"4. Object mode, {duration_s:.0f} s real time (simulator + 2 cameras, in-memory transport)"
+    )
+    print(
+        f"   real-time factor {end.real_time_factor:.3f}, dropped physics steps "
+        f"{end.lagging_steps - start.lagging_steps}, downward frames published "
+        f"{len(published) / duration_s:.2f}/s, grabbed frame age median "
+        f"{np.median(ages) * 1e3:.0f} ms, max {np.max(ages) * 1e3:.0f} ms"
+    )
 
 
 if __name__ == "__main__":
