@@ -91,10 +91,6 @@ class Reader:
         return self.text()
 
 
-def _read_until(process: subprocess.Popen[bytes], pattern: str, timeout: float) -> str:
-    return Reader(process).wait(pattern, timeout)
-
-
 def _pids(text: str) -> list[int]:
     return [int(p) for p in re.findall(r"started, pid (\d+)", text)]
 
@@ -113,11 +109,6 @@ def _gone(pids: list[int], timeout: float = 5.0) -> bool:
             return True
         time.sleep(0.05)
     return False
-
-
-def _finish(process: subprocess.Popen[bytes]) -> str:
-    out, _ = process.communicate(timeout=90)
-    return out.decode()
 
 
 @pytest.fixture
@@ -163,7 +154,7 @@ def test_object_that_does_not_come_up_is_named_with_its_log(
     path = _write(tmp_path, free_ports(3), klass="o2ca2.testing.demo:NoSuchClass")
     process = _launch(path, tmp_path, "--no-check")
     launched.append(process)
-    text = _finish(process)
+    text = Reader(process).finish()
     assert process.returncode == 1
     assert re.search(r"error: onboard/counter_b \(counter_b\): (its process ended|not up)", text)
     assert "NoSuchClass" in text.split("error:")[1]  # its last log lines are quoted
@@ -192,7 +183,7 @@ def test_parameters_are_checked_before_anything_starts(tmp_path: Path, free_port
 def test_killed_launcher_leaves_no_process_behind(tmp_path: Path, free_ports, launched) -> None:
     process = _launch(_write(tmp_path, free_ports(3)), tmp_path, "--only", "counter_a")
     launched.append(process)
-    text = _read_until(process, r"1 object process\(es\) up", timeout=120)
+    text = Reader(process).wait(r"1 object process\(es\) up", timeout=120)
     pids = _pids(text)
     assert len(pids) == 3 + 1 + 1
     process.kill()
@@ -211,7 +202,8 @@ def test_uris_deployment_launches_doctor_agrees_and_stops_cleanly(
     base = str(free_ports(1)[0])
     process = _launch(path, tmp_path, "--base-port", base)
     launched.append(process)
-    text = _read_until(process, r"\d+ object process\(es\) up", timeout=240)
+    reader = Reader(process)
+    text = reader.wait(r"\d+ object process\(es\) up", timeout=240)
     doctor = subprocess.run(
         [sys.executable, "-m", "o2ca2.cli", "doctor", str(path), "--base-port", base],
         capture_output=True,
@@ -222,7 +214,7 @@ def test_uris_deployment_launches_doctor_agrees_and_stops_cleanly(
     assert "everything looks right" in doctor.stdout
     assert "vision/localization: up" in doctor.stdout
     process.send_signal(signal.SIGINT)  # Ctrl-C
-    rest = _finish(process)
+    rest = reader.finish()
     assert process.returncode == 0, rest[-3000:]
     assert "stopped cleanly" in rest
     assert _gone(_pids(text))
