@@ -143,7 +143,7 @@ def test_plots_draw_series_gauges_and_the_tank() -> None:
     view = tank_view(2.0, (0.0, 1.0, math.pi / 2), [(0.0, 0.0), (0.0, 0.5)], (1.9, 0.0), 40, 11)
     rows = view.plain.splitlines()
     assert len(rows[0]) == 23  # kept round: 2 columns per row
-    assert rows[5].index("→") > rows[5].index("+")  # x = 0 (middle row), y = +1 m (right of
+    assert rows[5].index("→") > 11  # x = 0 (middle row), y = +1 m (right of
     # the centre), yaw 90° → pointing right
     assert "✕" in rows[0] + rows[1]  # target near +x (top)
     assert "robot x=+0.00 y=+1.00 m yaw=90°" in view.plain
