@@ -1,22 +1,21 @@
 """The simulator as o2ca2 objects: simulation control plus the device objects the robot uses.
 
-All objects of one process share one :class:`~simulator.live.LiveWorld` (named by ``world``):
+All objects of one process share one :class:`~simulator.live.LiveWorld` (``world_name``):
 
-========================  =======================  ===========================================
-name (default)            class                    interface (``idl/devices/``)
-========================  =======================  ===========================================
-``simulator``             :class:`SimulatorObject`  ``Simulation``: periodic 10 ms physics,
-                                                   scenarios, faults, leaks, pause, status
-``motor_x1`` … ``_z2``    :class:`MotorDriverDevice`  ``MotorDriver``: set speed, enable, read
-``camera_forward``,       :class:`CameraDevice`    ``Camera``: latest frame (binary), published
-``camera_downward``                                once per new frame (12.5 Hz)
-``water_sensors``         :class:`WaterSensorsDevice`  ``WaterSensors``: the five inputs
-``ground_truth``          :class:`GroundTruthDevice`  ``GroundTruth``: evaluation/console only
-========================  =======================  ===========================================
+* ``simulator`` — :class:`SimulatorObject`, ``devices::Simulation``: 10 ms physics on the o2ca2
+  clock, a camera snapshot every 80 ms; scenarios, faults, leaks, sunlight, pause, status;
+* ``motor_x1`` … ``motor_z2`` — :class:`MotorDriverDevice`, ``devices::MotorDriver``: set
+  speed, enable, disable, read speed and current;
+* ``camera_forward``, ``camera_downward`` — :class:`CameraDevice`, ``devices::Camera``: renders
+  the newest snapshot in its own thread; ``grab`` and the ``frame`` attribute, published once
+  per new frame (binary, 12.5 Hz);
+* ``water_sensors`` — :class:`WaterSensorsDevice`, ``devices::WaterSensors``: the five inputs;
+* ``ground_truth`` — :class:`GroundTruthDevice`, ``devices::GroundTruth``: evaluation and the
+  console only, published at 10 Hz.
 
-They must run in one process (one deployment *group*); the device objects find the world
-lazily, so their start order does not matter. Bad arguments are rejected with the IDL
-exceptions and never change the simulation.
+They must run in one process (one deployment *group*); each object creates the shared world
+if it does not exist yet, so their start order does not matter. Bad arguments are rejected
+with the IDL exceptions and never change the simulation.
 """
 
 from __future__ import annotations
