@@ -140,8 +140,9 @@ def _check_wall_clock(probe: Probe, listed: set[str], scale: float, report: Repo
             t1 = time.time()
         except Exception:
             continue
-        start = float(desc.get("start_epoch", 0.0)) + float(desc.get("start_time_s", 0.0)) / scale
-        remote_now = start + float(status.get("uptime_s", 0.0))
+        # the remote o2ca2 clock read start_time_s + uptime_s [o2ca2 s] when it answered
+        remote_clock = float(desc.get("start_time_s", 0.0)) + float(status.get("uptime_s", 0.0))
+        remote_now = float(desc.get("start_epoch", 0.0)) + remote_clock / scale
         skew = remote_now - (t0 + t1) / 2
         if abs(skew) > _CLOCK_TOLERANCE_S:
             report.fail(
