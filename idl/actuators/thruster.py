@@ -61,13 +61,9 @@ class ThrusterFault(enum.IntEnum):
     """Propeller condition inferred from the motor current (thesis §6.1.3)."""
 
     FAULT_NONE = 0
-    """Propeller condition inferred from the motor current (thesis §6.1.3)."""
     FAULT_BLOCKED = 1
-    """Propeller condition inferred from the motor current (thesis §6.1.3)."""
     FAULT_LOST_PROPELLER = 2
-    """Propeller condition inferred from the motor current (thesis §6.1.3)."""
     FAULT_NO_DRIVER = 3
-    """Propeller condition inferred from the motor current (thesis §6.1.3)."""
 
 
 class ThrusterReading(IdlStruct):

@@ -108,17 +108,11 @@ class Dof(enum.IntEnum):
     """Degrees of freedom the controllers act on."""
 
     SURGE = 0
-    """Degrees of freedom the controllers act on."""
     SWAY = 1
-    """Degrees of freedom the controllers act on."""
     HEAVE = 2
-    """Degrees of freedom the controllers act on."""
     ROLL = 3
-    """Degrees of freedom the controllers act on."""
     PITCH = 4
-    """Degrees of freedom the controllers act on."""
     YAW = 5
-    """Degrees of freedom the controllers act on."""
 
 
 Vector = list[float]

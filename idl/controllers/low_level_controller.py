@@ -36,13 +36,9 @@ class ControlDof(enum.IntEnum):
     """The four controlled degrees of freedom."""
 
     DOF_SURGE = 0
-    """The four controlled degrees of freedom."""
     DOF_HEAVE = 1
-    """The four controlled degrees of freedom."""
     DOF_PITCH = 2
-    """The four controlled degrees of freedom."""
     DOF_YAW = 3
-    """The four controlled degrees of freedom."""
 
 
 class StopReason(enum.IntEnum):

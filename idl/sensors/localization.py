@@ -29,11 +29,8 @@ class PositionSource(enum.IntEnum):
     """How the global position of the dots was established."""
 
     SOURCE_NONE = 0
-    """How the global position of the dots was established."""
     SOURCE_MARK = 1
-    """How the global position of the dots was established."""
     SOURCE_TRACKING = 2
-    """How the global position of the dots was established."""
 
 
 class LocalizationState(IdlStruct):

@@ -82,7 +82,7 @@ class TreeBuilder(Transformer):
     def _document(self, decl: m.Decl, meta: Any, name_token: Token | None = None) -> None:
         if not decl.doc:
             last = name_token.line if name_token is not None else meta.line
-            decl.doc = self._docs.doc_for(meta.line, last)
+            decl.doc = self._docs.doc_for(meta.line, meta.column, last)
 
     # -- top level ---------------------------------------------------------------------------
     def start(self, meta: Any, children: list[Any]) -> list[m.Decl]:
@@ -94,7 +94,7 @@ class TreeBuilder(Transformer):
         for decl in decls:
             decl.annotations = annotations + decl.annotations
             if not decl.doc:
-                decl.doc = self._docs.doc_for(meta.line, decl.pos.line)
+                decl.doc = self._docs.doc_for(meta.line, meta.column, decl.pos.line)
         return decls
 
     export = definition

@@ -46,9 +46,15 @@ class DocIndex:
         self._by_end = {c.end_line: c for c in comments if _starts_line(c, lines)}
         self._trailing = {c.line: c for c in comments if not _starts_line(c, lines)}
         self._ends = sorted(self._by_end)
+        self._lines = lines
 
-    def doc_for(self, first_line: int, last_line: int | None = None) -> str:
-        """The documentation of a declaration spanning ``first_line``..``last_line``."""
+    def doc_for(self, first_line: int, column: int, last_line: int | None = None) -> str:
+        """The documentation of a declaration starting at ``first_line``:``column`` (its name
+        on ``last_line``). Only a declaration that starts its line has one, so the members of a
+        one-line ``enum E { A, B };`` do not take the enum's comment."""
+        text = self._lines[first_line - 1] if 0 < first_line <= len(self._lines) else ""
+        if text[: column - 1].strip():
+            return ""
         block: list[str] = []
         line = first_line - 1
         while line in self._by_end:
