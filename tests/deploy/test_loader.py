@@ -98,3 +98,38 @@ def test_uris_deployment_is_valid() -> None:
         pytest.skip("deployments/uris.yaml not written yet")
     loaded = load_deployment(path)
     assert set(loaded.spec.hosts) == {"onboard", "vision", "supervision"}
+
+
+def test_connect_parameters_are_dependencies(tmp_path: Path) -> None:
+    text = GOOD.replace(
+        '"objects.sensors.tracking:Tracking", depends_on: [sim]}',
+        '"objects.sensors.tracking:Tracking",\n'
+        '         parameters: {cam: {"$connect": thruster_x1, stub: "m:Stub"}}}',
+    )
+    spec = _load(tmp_path, text).spec
+    groups = {g.name: g for g in process_groups(spec)}
+    assert groups["tracking"].depends_on == ("thruster_x1",)
+    with pytest.raises(
+        ConfigError, match=r"parameters\.cam\.\$connect: unknown object 'thruster_y1'"
+    ):
+        _load(tmp_path, text.replace('"$connect": thruster_x1', '"$connect": thruster_y1'))
+
+
+def test_acl_roles(tmp_path: Path) -> None:
+    from o2ca2.deploy.acl import acl_section, actuator_objects
+
+    spec = _load(
+        tmp_path,
+        GOOD.replace("address: 10.9.0.2", "address: 10.9.0.2\n    security: {allow: [supervise]}"),
+    ).spec
+    assert actuator_objects(spec) == ["thruster_x1"]
+    acl = acl_section(spec)
+    rules = {r["id"]: r for r in acl["rules"]}
+    onboard_denied = rules["deny_supervise_onboard"]["key_exprs"]
+    assert "o2ca2/obj/tracking/meta/disable" in onboard_denied  # another host's object
+    assert not any("/obj/sim/" in k for k in onboard_denied)  # its own objects stay its own
+    assert "o2ca2/obj/naming$*/meta/shutdown" in onboard_denied
+    assert "deny_supervise_vision" not in rules  # vision has the supervise role here
+    assert {"rules": ["deny_command"], "subjects": ["host_onboard", "host_vision"]} in acl[
+        "policies"
+    ]
