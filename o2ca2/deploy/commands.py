@@ -86,7 +86,11 @@ def run_launch(args: argparse.Namespace) -> int:
             launcher.stop()
             return 0
         if not args.no_check:
-            require_valid_parameters(loaded, launcher.hosts)
+            try:
+                require_valid_parameters(loaded, launcher.hosts)
+            except ConfigError:
+                launcher.stop()
+                raise
     except ConfigError as exc:
         return _fail(exc)
     return launcher.run()

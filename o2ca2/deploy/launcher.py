@@ -160,6 +160,9 @@ class Launcher:
             except (LaunchError, ConfigError) as exc:
                 failed = True
                 self.sink.say(f"error: {exc}")
+            except Exception as exc:  # e.g. the launcher's own Zenoh session cannot open
+                failed = True
+                self.sink.say(f"error: {type(exc).__name__}: {exc}")
             finally:
                 clean = self.stop()
         if self.supervisor.failed() or self.problems:
