@@ -11,3 +11,9 @@ def test_docstrings(case):
     assert module.DoerSkeleton.__doc__ == "A documented interface."
     assert module.DoerSkeleton.act.__doc__ == "Do it now."
     assert module.DOER_INTERFACE.operations["act"].doc == "Do it now."
+
+
+def test_one_line_declarations(case):
+    module = case("comments").module
+    assert module.OneLine.__doc__ == "A one-line enum: its enumerators do not repeat this."
+    assert "repeat" not in case("comments").source.split("class OneLine")[1].split("FIRST")[1]
