@@ -13,6 +13,7 @@ from __future__ import annotations
 import logging
 import os
 import re
+import threading
 from collections.abc import Sequence
 from functools import cache
 from pathlib import Path
@@ -70,7 +71,8 @@ def _lark() -> Lark:
     )
 
 
-_comments: list[Token] = []  # filled by the lexer callback during one parse (parses are serial)
+_comments: list[Token] = []  # filled by the lexer callback during one parse
+_parse_lock = threading.Lock()
 
 
 def _collect_comment(token: Token) -> Token:
@@ -108,13 +110,14 @@ def parse_text(text: str, display_path: str, diagnostics: Diagnostics) -> IdlFil
     """Parse one IDL source text (includes are recorded, not followed)."""
     source, includes = preprocess(text, display_path, diagnostics)
     lines = text.splitlines()
-    _comments.clear()
-    try:
-        tree = _lark().parse(source)
-    except UnexpectedInput as exc:
-        raise _syntax_error(exc, display_path, lines) from None
-    comments: list[Comment] = [make_comment(t) for t in _comments]
-    _comments.clear()
+    with _parse_lock:  # the comment collector is shared by every parse
+        _comments.clear()
+        try:
+            tree = _lark().parse(source)
+        except UnexpectedInput as exc:
+            raise _syntax_error(exc, display_path, lines) from None
+        comments: list[Comment] = [make_comment(t) for t in _comments]
+        _comments.clear()
     docs = DocIndex(comments, lines)
     definitions = TreeBuilder(display_path, docs).transform(tree)
     idl = IdlFile(Path(display_path), display_path, definitions, includes, lines)
