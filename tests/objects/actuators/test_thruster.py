@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import math
+import time
 from dataclasses import dataclass, field
 from typing import Any
 
@@ -16,9 +17,11 @@ from idl.actuators.thruster import (
     ThrusterStub,
 )
 from idl.devices.motor_driver import MotorDriverSkeleton, MotorState, SpeedOutOfRange
+from idl.devices.simulation import PropellerFault, SimulationStub
 from o2ca2.testing import check_object, memory_system
 from objects.actuators.fault import CurrentModel, FaultMonitor, PropellerCondition
 from objects.actuators.thruster import Thruster
+from simulator.objects import MotorDriverDevice, SimulatorObject
 
 
 @dataclass
@@ -157,8 +160,6 @@ def test_fault_monitor_debounces_and_ignores_transients() -> None:
 
 
 def _wait_kinds(notes: list[o2ca2.Notification], wanted: set[str]) -> set[str]:
-    import time
-
     deadline = time.monotonic() + 2.0
     while time.monotonic() < deadline:
         kinds = {n.kind for n in notes}
@@ -210,3 +211,28 @@ def test_thruster_reaches_its_motor_driver_by_name() -> None:
         assert not motor.enabled and motor.rpm == 0.0
         stub.enable()
         assert motor.enabled
+
+
+@pytest.mark.parametrize(
+    ("fault", "expected"),
+    [
+        (PropellerFault.PROPELLER_OK, ThrusterFault.FAULT_NONE),
+        (PropellerFault.PROPELLER_BLOCKED, ThrusterFault.FAULT_BLOCKED),
+        (PropellerFault.PROPELLER_LOST, ThrusterFault.FAULT_LOST_PROPELLER),
+    ],
+)
+def test_faults_of_the_simulated_thruster_are_detected(
+    fault: PropellerFault, expected: ThrusterFault
+) -> None:
+    """On the simulator's own motor model (servo lag, current model, noise)."""
+    with memory_system() as h:
+        h.serve(SimulatorObject(seed=5, world_name=f"faults-{fault.name}"), "simulator")
+        h.serve(MotorDriverDevice("x1", world_name=f"faults-{fault.name}"), "motor_x1")
+        stub = h.serve_and_connect(Thruster("motor_x1"), "thruster_x1", ThrusterStub)
+        h.connect("simulator", SimulationStub).inject_fault("x1", fault)
+        reading = None
+        for _ in range(10):  # 1 s at the low-level controller rate
+            stub.set_velocity(1200.0)
+            reading = stub.read()
+            time.sleep(0.1)
+        assert reading is not None and reading.fault == expected, reading
