@@ -22,11 +22,13 @@ from idl.controllers.low_level_controller import (
     StopReason,
 )
 from idl.devices.motor_driver import MotorDriverSkeleton, MotorState
+from idl.devices.simulation import SimulationStub
 from idl.sensors.localization import LocalizationSkeleton, LocalizationState
 from o2ca2.testing import check_object, memory_system
 from objects.actuators.thruster import Thruster
 from objects.controllers.low_level_controller import LowLevelController
 from objects.sensors.water_leakage import WaterLeakage
+from simulator.objects import SimulatorObject, WaterSensorsDevice
 
 PERIOD_S = 0.02
 
@@ -297,3 +299,20 @@ def test_onboard_chain_by_name() -> None:
         assert motors["x2"].rpm > 0.0 > motors["x1"].rpm
         state = stub.state()
         assert state.stop_reason == StopReason.STOP_NONE and state.detail == ""
+
+
+def test_simulated_leak_stops_the_thrusters() -> None:
+    """Simulator leak input → water_sensors device → water_leakage → low-level stop."""
+    thrusters = _fakes()
+    with memory_system() as h:
+        h.serve(SimulatorObject(seed=2, world_name="leak"), "simulator")
+        h.serve(WaterSensorsDevice(world_name="leak"), "water_sensors")
+        h.serve(WaterLeakage("water_sensors"), "water_leakage")
+        llc = LowLevelController(FakeLocalization(), "water_leakage", thrusters)
+        stub = h.serve_and_connect(llc, "low_level", LowLevelControllerStub, period_s=PERIOD_S)
+        stub.set_setpoint(0.3, 0.0, 0.0)
+        rig = Rig(stub, FakeLocalization(), FakeLeak(), thrusters, [])
+        rig.wait(lambda s: s.rpm_x1 > 0)
+        h.connect("simulator", SimulationStub).set_leak("thruster_z2", True)
+        state = rig.wait(lambda s: s.stop_reason == StopReason.STOP_WATER_LEAK)
+        assert state.rpm_x1 == 0.0 and thrusters["x1"].commands[-1] == 0.0
