@@ -264,6 +264,42 @@ def throughput(cam: CameraModel, frames: list[NDArray]) -> None:
     print(f"| wall time (shared machine) | {1000 * best_wall:.2f} | {1 / best_wall:.0f} | |\n")
 
 
+def shadow(rend: DownwardRenderer, cam: CameraModel, phase_s: float) -> None:
+    """Shadow mode (§6.3.4): direct sunlight for ``phase_s`` between two normal phases.
+
+    The robot holds station (as the low-level controller stops it on an invalid estimate), away
+    from any global mark, so recovery relies on tracking from the last estimate.
+    """
+    eta = np.array([0.31, -0.22, 0.5, 0.01, -0.01, 0.4])
+    n = round(phase_s / PERIOD_S)
+    loc = Localizer(cam)
+    start = eta.copy()
+    start[:2] = [-0.08 * math.cos(0.4), -0.08 * math.sin(0.4)]  # camera over the centre mark
+    phases: list[list[tuple[bool, float]]] = [[], [], []]
+    k = 0
+    for step in range(40):  # glide from the centre mark to the station (0.1 m/s)
+        a = min(1.0, step / 39)
+        loc.process(rend.render(start + a * (eta - start)), k * PERIOD_S)
+        k += 1
+    for phase in range(3):
+        for _ in range(n):
+            img = rend.render(eta, k * PERIOD_S, sunlight=phase == 1)
+            est = loc.process(img, k * PERIOD_S)
+            err = float(np.max(np.abs(angle_diff(est.raw_pose, eta)[:3]))) if est.valid else 0.0
+            phases[phase].append((est.valid, err))
+            k += 1
+    print(f"## Shadow mode: station keeping, {phase_s:.0f} s normal / sunlight / normal\n")
+    print("| phase | valid frames | largest position error of a valid frame [mm] |")
+    print("|---|---|---|")
+    for name, rows in zip(("before", "sunlight", "after"), phases, strict=True):
+        valid = sum(v for v, _ in rows)
+        worst = max((e for v, e in rows if v), default=float("nan"))
+        print(f"| {name} | {valid}/{len(rows)} | {1000 * worst:.2f} |")
+    after = [v for v, _ in phases[2]]
+    first = after.index(True) if True in after else None
+    print(f"\nrecovered {'after ' + str(first) + ' frame(s)' if first is not None else 'never'}\n")
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description="localization benchmark (thesis §6.3.4)")
     ap.add_argument("--quick", action="store_true", help="200 static samples, 30 s moving run")
@@ -276,6 +312,7 @@ def main() -> None:
     static(rend, cam, 200 if args.quick else 2000, out_dir)
     frames = moving(rend, cam, 30.0 if args.quick else 180.0)
     moving(rend, cam, 20.0 if args.quick else 60.0, speedup=2.5)
+    shadow(rend, cam, 4.0 if args.quick else 10.0)
     throughput(cam, frames)
 
 

@@ -24,7 +24,12 @@ from objects.sensors.localization.filtering import PoseFilter
 from objects.sensors.localization.global_marks import LatticeMap, find_mark
 from objects.sensors.localization.main_lines import find_main_lines
 from objects.sensors.localization.neighbourhood import Network, build_network
-from objects.sensors.localization.pose import CameraPose, estimate_pose, reprojection_rms
+from objects.sensors.localization.pose import (
+    CameraPose,
+    estimate_pose,
+    phase1_depth_roll_pitch,
+    reprojection_rms,
+)
 from objects.sensors.localization.preprocessing import (
     BadFrame,
     PreprocessConfig,
@@ -53,7 +58,7 @@ class LocalizerConfig:
     validity: ValidityConfig = field(default_factory=ValidityConfig)
     lattice_tolerance: float = 0.3  # accepted lattice prediction error [grid steps]
     max_colour_mismatch: float = 0.2  # share of classified dots whose colour may disagree
-    track_max_age_s: float = 3.0  # a tracking prior older than this is not used [s]
+    track_max_age_s: float = 30.0  # a tracking prior older than this is not used [s]
     extrapolate_max_s: float = 0.25  # older priors are held, not moved on [s]
     static_speed_m_s: float = 0.03  # a held prior needs the vehicle slower than this [m/s]
     sg_window: int = 5  # samples of the SG pose/velocity filter
@@ -140,6 +145,8 @@ class Localizer:
         prior_xy = (float(prior[0]), float(prior[1])) if prior is not None else None
         mapping = find_mark(net, out.colours, prior_xy)
         if mapping is None and prior is not None:
+            if self._history and timestamp_s - self._history[-1][0] > cfg.extrapolate_max_s:
+                prior = self._fresh_attitude(out, prior)  # after an outage
             r_tc = rotation_tank_from_robot(*prior[3:6])
             mapping = track(net, out.rays, out.colours, r_tc, prior[:3])
         if mapping is None:
@@ -148,6 +155,33 @@ class Localizer:
         out.mapping = mapping
         self._solve(out, prior)
         return out
+
+    def _fresh_attitude(self, out: FrameAnalysis, prior: NDArray) -> NDArray:
+        """``prior`` with depth, roll and pitch measured in this frame (phase 1 of §6.3.3).
+
+        Phase 1 needs only the distances between dots, which the neighbourhood network gives
+        without knowing which dots they are; so after an outage the altitude and tilt used to
+        put the dots on the floor are this frame's, and only x, y and yaw come from the past.
+        """
+        assert out.network is not None and out.rays is not None and out.dots is not None
+        net = out.network
+        whole = ~out.dots.cut[net.dot_index]
+        if np.count_nonzero(whole) < self.config.validity.min_pose_dots:
+            return prior
+        floor_z = float(pattern().dot_xyz_m[0, 2])
+        lattice = net.lattice[whole].astype(np.float64) * DOT_SPACING_M
+        points = np.column_stack([lattice, np.full(len(lattice), floor_z)])
+        try:
+            z, roll, pitch, _, _ = phase1_depth_roll_pitch(
+                out.rays[net.dot_index[whole]], points, (prior[2], prior[3], prior[4])
+            )
+        except (ValueError, np.linalg.LinAlgError):
+            return prior
+        if not (np.isfinite(z) and z < floor_z):
+            return prior
+        fresh = prior.copy()
+        fresh[2:5] = z, roll, pitch
+        return fresh
 
     def _solve(self, out: FrameAnalysis, prior: NDArray | None) -> None:
         cfg = self.config

@@ -300,3 +300,26 @@ def test_committed_camera_file_matches_the_simulated_camera(downward_camera) -> 
     assert (cam.intrinsics.width_px, cam.intrinsics.height_px) == (true.width_px, true.height_px)
     assert cam.mount == downward_camera.mount
     assert cam.intrinsics.f_mm == pytest.approx(true.f_mm, rel=0.01)  # calibrated, not copied
+
+
+def test_recovery_by_tracking_after_an_outage_at_a_new_altitude(
+    floor_renderer, downward_camera
+) -> None:
+    """The vehicle stopped during an outage but rose 25 cm: phase 1 re-measures the altitude."""
+    loc = Localizer(downward_camera)
+    start = np.array([-0.08, 0.0, 0.5, 0.0, 0.0, 0.0])  # over the centre mark
+    station = np.array([0.3, 0.22, 0.5, 0.0, 0.0, 0.3])  # no mark in view
+    k = 0
+    for a in np.linspace(0.0, 1.0, 25):
+        assert loc.process(floor_renderer.render(start + a * (station - start)), 0.08 * k).valid
+        k += 1
+    for _ in range(2):
+        assert loc.process(floor_renderer.render(station), 0.08 * k).valid
+        k += 1
+    for _ in range(25):  # 2 s without usable frames
+        assert not loc.process(np.zeros((288, 384), np.uint8), 0.08 * k).valid
+        k += 1
+    risen = station + np.array([0.01, -0.01, -0.25, 0.0, 0.0, 0.02])
+    est = loc.process(floor_renderer.render(risen), 0.08 * k)
+    assert est.valid and est.source == "tracking", est.reason
+    assert np.max(np.abs(pose_error(est.raw_pose, risen)[:3])) < 0.003
