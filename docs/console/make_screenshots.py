@@ -27,6 +27,10 @@ async def shoot(app: ConsoleApp) -> None:
         await pilot.press("2")
         await pilot.pause(1.5)
         app.save_screenshot("control.svg", str(OUT))
+        await pilot.press("down", "down", "e")  # enable a controller: the confirmation
+        await pilot.pause(1.0)
+        app.save_screenshot("confirm.svg", str(OUT))
+        await pilot.press("n")
         await pilot.press("3")
         for _ in range(40):
             await pilot.press("w")
