@@ -152,7 +152,7 @@ def test_object_that_does_not_come_up_is_named_with_its_log(
     tmp_path: Path, free_ports, launched
 ) -> None:
     path = _write(tmp_path, free_ports(3), klass="o2ca2.testing.demo:NoSuchClass")
-    process = _launch(path, tmp_path, "--no-check")
+    process = _launch(path, tmp_path, "--no-check", "--no-name-server", "--only", "counter_b")
     launched.append(process)
     text = Reader(process).finish()
     assert process.returncode == 1
@@ -181,11 +181,13 @@ def test_parameters_are_checked_before_anything_starts(tmp_path: Path, free_port
 
 @pytest.mark.timeout(180)
 def test_killed_launcher_leaves_no_process_behind(tmp_path: Path, free_ports, launched) -> None:
-    process = _launch(_write(tmp_path, free_ports(3)), tmp_path, "--only", "counter_a")
+    process = _launch(
+        _write(tmp_path, free_ports(3)), tmp_path, "--only", "counter_a", "--no-name-server"
+    )
     launched.append(process)
     text = Reader(process).wait(r"1 object process\(es\) up", timeout=120)
     pids = _pids(text)
-    assert len(pids) == 3 + 1 + 1
+    assert len(pids) == 3 + 1  # routers, counter_a (readiness from its token)
     process.kill()
     process.wait()
     assert _gone(pids)
