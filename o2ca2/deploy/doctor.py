@@ -10,19 +10,23 @@ clock agrees with this one). Exit status 0 when every check passed, 1 otherwise.
 from __future__ import annotations
 
 import datetime as dt
+import json
 import os
 import socket
 import stat
 import time
 from collections.abc import Callable
+from dataclasses import replace
 from typing import Any
 
+from o2ca2.deploy.acl import router_zid
 from o2ca2.deploy.certs import CertPaths
 from o2ca2.deploy.hostcheck import tcp_retries_problem
 from o2ca2.deploy.loader import LoadedDeployment
-from o2ca2.deploy.plan import network_plan
+from o2ca2.deploy.plan import HostNetwork, network_plan
 from o2ca2.deploy.probe import Probe
 from o2ca2.deploy.runconfig import system_config
+from o2ca2.deploy.zenoh_config import client_config
 
 __all__ = ["doctor"]
 
@@ -81,6 +85,35 @@ def _check_security(loaded: LoadedDeployment, report: Report) -> bool:
                 report.fail(f"{paths.cert(host)} expired", f"{fix} --force")
     report.ok(f"security files in {paths.directory}")
     return True
+
+
+def _check_router(
+    loaded: LoadedDeployment, via: HostNetwork, expected: str, report: Report
+) -> None:
+    """Open a Zenoh session to ``via.client`` as ``via.host`` and check who answers."""
+    import zenoh
+
+    config = zenoh.Config.from_json5(json.dumps(client_config(loaded, via)))
+    try:
+        session = zenoh.open(config)
+    except zenoh.ZError as exc:
+        report.fail(
+            f"router {expected}: {via.client} refuses {via.host}'s identity: {exc}",
+            "check that every host has the same certs_dir (o2ca2 deploy certs)",
+        )
+        return
+    try:
+        zids = {str(z) for z in session.info.routers_zid()}
+    finally:
+        session.close()
+    wanted = router_zid(loaded.spec.system.name, expected)
+    if wanted in zids:
+        report.ok(f"router {expected}: answers as {expected} (zid {wanted})")
+    else:
+        report.fail(
+            f"router {expected}: {via.client} is another router (zid {', '.join(sorted(zids))})",
+            "check the addresses and ports in the file",
+        )
 
 
 def _check_objects(
@@ -185,6 +218,9 @@ def doctor(
     if identity is None or not secure_ok or identity not in reachable:
         out(f"{report.failures} problem(s)")
         return 1
+    for name in reachable:
+        endpoint = network[name].client if name == identity else network[name].listen[0]
+        _check_router(loaded, replace(network[identity], client=endpoint), name, report)
     try:
         probe = Probe(system_config(loaded, network[identity], time.time()))
     except Exception as exc:
