@@ -277,24 +277,39 @@ def _cmd_stub_tests(args: argparse.Namespace) -> int:
     return 0
 
 
+def _guarded(fn: Any) -> Any:
+    """Print o2ca2 errors as one line (``error: ...``) and exit 1, instead of a traceback."""
+
+    def run(args: argparse.Namespace) -> int:
+        from o2ca2.errors import O2ca2Error
+
+        try:
+            return fn(args)
+        except O2ca2Error as exc:
+            print(f"error: {exc}", file=sys.stderr)
+            return 1
+
+    return run
+
+
 def register(subparsers: argparse._SubParsersAction) -> None:
     """Add the runtime/client sub-commands to the ``o2ca2`` parser."""
     p = subparsers.add_parser("ls", help="list live objects")
     p.add_argument("pattern", nargs="?", default="*", help="glob on names")
     _common(p)
-    p.set_defaults(func=_cmd_ls)
+    p.set_defaults(func=_guarded(_cmd_ls))
 
     p = subparsers.add_parser("info", help="describe an object and show its status")
     p.add_argument("name")
     _common(p)
-    p.set_defaults(func=_cmd_info)
+    p.set_defaults(func=_guarded(_cmd_info))
 
     p = subparsers.add_parser("call", help="call an operation with JSON arguments")
     p.add_argument("name")
     p.add_argument("operation", help='e.g. set_velocity, _get_reading, or "meta/status"')
     p.add_argument("args", nargs="?", default="", help="JSON object, e.g. '{\"rpm\": 100}'")
     _common(p)
-    p.set_defaults(func=_cmd_call)
+    p.set_defaults(func=_guarded(_cmd_call))
 
     p = subparsers.add_parser("watch", help="print an attribute's or the notifications' samples")
     p.add_argument("name")
@@ -306,12 +321,12 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     )
     p.add_argument("--count", type=int, default=0, help="exit after N samples")
     _common(p)
-    p.set_defaults(func=_cmd_watch)
+    p.set_defaults(func=_guarded(_cmd_watch))
 
     p = subparsers.add_parser("stats", help="periods, overruns, lateness and latency per object")
     p.add_argument("pattern", nargs="?", default="*")
     _common(p)
-    p.set_defaults(func=_cmd_stats)
+    p.set_defaults(func=_guarded(_cmd_stats))
 
     p = subparsers.add_parser("naming-server", help="run a name server")
     p.add_argument("--name", default=None, help="object name (default naming, else a replica)")
@@ -323,19 +338,19 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     )
     p.add_argument("--peer", action="append", default=[], help="other routers to connect to")
     _common(p, json_flag=False)
-    p.set_defaults(func=_cmd_naming)
+    p.set_defaults(func=_guarded(_cmd_naming))
 
     p = subparsers.add_parser("router", help="run a Zenoh router (Python, router mode)")
     p.add_argument("--listen", action="append", default=[], help="endpoint (repeatable)")
     p.add_argument("--peer", action="append", default=[], help="other routers to connect to")
     p.add_argument("--lease-ms", type=int, default=0, help="link lease [ms] (default zenoh's)")
-    p.set_defaults(func=_cmd_router)
+    p.set_defaults(func=_guarded(_cmd_router))
 
     p = subparsers.add_parser("stub-tests", help="write pytest modules testing generated stubs")
     p.add_argument("modules", nargs="+", help="generated modules (idl.actuators.thruster) or .idl")
     p.add_argument("--out", required=True, help="folder for the test modules")
-    p.set_defaults(func=_cmd_stub_tests)
+    p.set_defaults(func=_guarded(_cmd_stub_tests))
 
     p = subparsers.add_parser("host", help="serve objects from a host config (launcher)")
     p.add_argument("--config", dest="host_config", required=True, help="JSON file or inline")
-    p.set_defaults(func=_cmd_host)
+    p.set_defaults(func=_guarded(_cmd_host))

@@ -22,6 +22,7 @@ from typing import Any
 
 import zenoh
 
+from o2ca2 import errors
 from o2ca2.config import ZenohConfig
 from o2ca2.transport.base import (
     IncomingQuery,
@@ -105,7 +106,13 @@ class ZenohTransport:
 
     def __init__(self, config: ZenohConfig) -> None:
         self.config = config
-        self.session = zenoh.open(config.to_zenoh())
+        try:
+            self.session = zenoh.open(config.to_zenoh())
+        except zenoh.ZError as exc:
+            where = ", ".join(config.connect or config.listen) or "no endpoint"
+            raise errors.Unavailable(
+                "zenoh", "open", f"cannot open a {config.mode} session ({where}): {exc}"
+            ) from None
         self._entities: set[_Entity] = set()
         self._queriers: OrderedDict[tuple[str, float], zenoh.Querier] = OrderedDict()
         self._lock = threading.Lock()
