@@ -248,32 +248,10 @@ def _cmd_host(args: argparse.Namespace) -> int:
 
 
 def _cmd_stub_tests(args: argparse.Namespace) -> int:
-    import importlib
-    import inspect
-    from pathlib import Path
+    from o2ca2.testing.stubtests import write_stub_tests
 
-    from o2ca2.interface import Stub
-    from o2ca2.testing.stubtests import emit_stub_tests, fixture_name
-
-    out = Path(args.out)
-    out.mkdir(parents=True, exist_ok=True)
-    for target in args.modules:
-        module_name = target
-        if target.endswith(".idl"):  # idl/actuators/thruster.idl -> idl.actuators.thruster
-            module_name = ".".join(Path(target).with_suffix("").parts)
-        module = importlib.import_module(module_name)
-        stubs = [
-            c
-            for _, c in inspect.getmembers(module, inspect.isclass)
-            if issubclass(c, Stub) and c is not Stub and c.__module__ == module.__name__
-        ]
-        if not stubs:
-            print(f"{target}: no generated stub", file=sys.stderr)
-            return 1
-        path = out / f"test_{module_name.rsplit('.', 1)[-1]}_stubs.py"
-        path.write_text(emit_stub_tests(module_name, stubs))
-        fixtures = ", ".join(fixture_name(s) for s in stubs)
-        print(f"wrote {path} (needs fixture(s): {fixtures})")
+    for path, fixtures in write_stub_tests(args.modules, args.out):
+        print(f"wrote {path} (needs fixture(s): {', '.join(fixtures)})")
     return 0
 
 

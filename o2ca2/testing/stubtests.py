@@ -27,13 +27,14 @@ import re
 import time
 from collections.abc import Callable
 from dataclasses import dataclass
+from pathlib import Path
 from typing import Any
 
 from o2ca2 import errors
 from o2ca2.interface import OperationSpec, Stub
 from o2ca2.testing.examples import NoExample, constraint_violations, example
 
-__all__ = ["StubCase", "emit_stub_tests", "fixture_name", "stub_cases"]
+__all__ = ["StubCase", "emit_stub_tests", "fixture_name", "stub_cases", "write_stub_tests"]
 
 
 def fixture_name(stub_cls: type[Stub]) -> str:
@@ -222,3 +223,31 @@ def emit_stub_tests(module: str, stubs: list[type[Stub]]) -> str:
         import_lines="\n".join(lines),
         blocks=blocks,
     )
+
+
+def write_stub_tests(modules: list[str], out_dir: str | Path) -> list[tuple[Path, list[str]]]:
+    """Write ``test_<module>_stubs.py`` into ``out_dir`` for each generated module (a dotted
+    name such as ``idl.actuators.thruster``, or the path of its ``.idl``); returns each file
+    with the fixtures it needs. For ``o2ca2 idl compile --emit-tests DIR`` too."""
+    import importlib
+    import inspect
+
+    out = Path(out_dir)
+    out.mkdir(parents=True, exist_ok=True)
+    written = []
+    for target in modules:
+        name = str(target)
+        if name.endswith(".idl"):  # idl/actuators/thruster.idl -> idl.actuators.thruster
+            name = ".".join(Path(name).with_suffix("").parts)
+        module = importlib.import_module(name)
+        stubs = [
+            c
+            for _, c in inspect.getmembers(module, inspect.isclass)
+            if issubclass(c, Stub) and c is not Stub and c.__module__ == module.__name__
+        ]
+        if not stubs:
+            raise errors.ConfigError(f"{target}: no generated stub in {name}")
+        path = out / f"test_{name.rsplit('.', 1)[-1]}_stubs.py"
+        path.write_text(emit_stub_tests(name, stubs))
+        written.append((path, [fixture_name(s) for s in stubs]))
+    return written
