@@ -73,7 +73,8 @@ class _ZQuery:
     def drop(self) -> None:
         q, self._q = self._q, None
         if q is not None:
-            q.drop()
+            with contextlib.suppress(zenoh.ZError):  # the session may be closing
+                q.drop()
 
 
 class _Entity:
