@@ -88,8 +88,8 @@ class RemoteCaller:
         wall_timeout = clock.wall_duration(timeout_s)
         deadline = time.monotonic() + wall_timeout
         backoff = 0.002
+        remaining = wall_timeout  # the first attempt gets exactly the call's timeout
         while True:
-            remaining = deadline - time.monotonic()
             try:
                 return attempt(max(remaining, 0.001))
             except NoRoute:
@@ -99,6 +99,7 @@ class RemoteCaller:
                     ) from None
                 time.sleep(backoff)
                 backoff = min(backoff * 2, 0.05)
+                remaining = deadline - time.monotonic()
             except TransportTimeout:
                 raise errors.CallTimeout(
                     self.name, operation, f"no reply within {timeout_s:g} s"

@@ -15,6 +15,7 @@ from __future__ import annotations
 
 import contextlib
 import logging
+import math
 import threading
 from collections import OrderedDict
 from collections.abc import Callable
@@ -148,7 +149,9 @@ class ZenohTransport:
         return self._keep(self.session.declare_queryable(key, callback))
 
     def _querier(self, key: str, timeout_s: float) -> zenoh.Querier:
-        cache_key = (key, round(timeout_s, 3))
+        # timeouts rounded up to 10 ms, so that a few queriers per key serve every call
+        timeout_s = math.ceil(timeout_s * 100) / 100
+        cache_key = (key, timeout_s)
         with self._lock:
             querier = self._queriers.get(cache_key)
             if querier is not None:
