@@ -81,3 +81,34 @@ def test_errors_round_trip():
     assert back.remote_traceback == "TB"
     assert isinstance(decode_error(b"Timeout", "o", "op"), errors.CallTimeout)
     assert isinstance(decode_error(b"\xff garbage", "o", "op"), errors.RemoteError)
+
+
+from hypothesis import given, settings  # noqa: E402
+from hypothesis import strategies as st  # noqa: E402
+
+
+@settings(max_examples=60, deadline=None)
+@given(
+    frames=st.lists(
+        st.builds(
+            Frame,
+            width=st.integers(0, 9999),
+            height=st.integers(0, 9999),
+            data=st.binary(max_size=300),
+        ),
+        max_size=4,
+    ),
+    label=st.text(max_size=20),
+    meta=st.dictionaries(st.text(max_size=5), st.binary(max_size=20), max_size=3),
+)
+def test_binary_round_trip_property(frames, label, meta):
+    msg = Batch(frames=frames, label=label, meta=meta)
+    payload, attachment = encode_model(msg)
+    assert decode_model(Batch, payload, attachment) == msg
+
+
+@settings(max_examples=60, deadline=None)
+@given(data=st.binary(max_size=2000))
+def test_top_level_bytes_round_trip_property(data):
+    payload, attachment = encode_model(Frame(width=1, height=2, data=data))
+    assert decode_model(Frame, payload, attachment).data == data
