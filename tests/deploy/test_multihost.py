@@ -74,6 +74,11 @@ def _why_not() -> str | None:
         return "needs root to create network namespaces (CI runs as root)"
     if shutil.which("ip") is None:
         return "needs iproute2 (`ip`): apt-get install iproute2"
+    probe = f"o2p{os.getpid() % 100000}"
+    made = subprocess.run(["ip", "netns", "add", probe], capture_output=True, text=True)
+    if made.returncode != 0:
+        return f"cannot create network namespaces here: {made.stderr.strip()}"
+    subprocess.run(["ip", "netns", "del", probe], capture_output=True)
     return None
 
 
