@@ -113,12 +113,14 @@ class BehaviourLayer:
         the learners did not answer (following inactive)."""
         detected = target is not None and target.usable
         if target is not None and detected:
-            self.recovery.observe(True, target.f_y)
+            self.recovery.observe(True, target.f_y, target.f_x, pose)
         inactive = Response.inactive(3)
         responses = {
             "wall_avoidance": self.wall.response(pose),
             "teleoperation": self.teleoperation.response(now_s),
-            "target_recovery": self.recovery.response(detected) if target is not None else inactive,
+            "target_recovery": self.recovery.response(detected, pose)
+            if target is not None
+            else inactive,
             "target_following": self.following.response(
                 detected,
                 *(sonql_actions if sonql_actions is not None else (None, None)),

@@ -149,26 +149,76 @@ class TargetRecovery:
     """Turns towards where the target was last seen when it is lost (thesis §7.1).
 
     Active (a_r = 1) only while the target is not detected; the action is a constant yaw of
-    ±``yaw_action`` (0.8), with the sign of the last detected f_y (starboard if never seen).
+    ±``yaw_action`` (0.8) towards where the target was last detected.
+
+    "Where" is remembered in the tank frame when a pose is available: at each detection the
+    target's position is estimated from the robot pose, the bearing θ = atan(f_y · tan(½ FOV))
+    and the range d = ``size_constant_px_m`` / size, the size being f_x mapped back through the
+    tracker's linear size map (``size_min_px`` at f_x = +1, ``size_max_px`` at −1). While the
+    target is lost, the spin goes to the side on which that point lies *now*, relative to the
+    current pose. Without a pose (or before any pose) it uses the sign of the last detected f_y
+    (starboard if never seen), as the thesis states it. Turning to where the target is, rather than
+    to the side it left the image by, matters once another behaviour (wall avoidance) has turned the
+    robot meanwhile: the two then cooperate instead of cancelling each other (the limit cycle of
+    docs/controllers.md).
     """
 
     yaw_action: float = 0.8
+    half_fov_rad: float = math.radians(28.5)  # forward camera, 57° horizontal field of view
+    size_min_px: float = 23.6  # tracker size map: f_x = +1
+    size_max_px: float = 144.4  # tracker size map: f_x = -1
+    size_constant_px_m: float = 71.0  # target size [px] × distance [m] (0.2 m sphere, 384 px)
     _last_side: float = 1.0
+    _last_seen_xy: tuple[float, float] | None = None
 
-    def observe(self, detected: bool, f_y: float | None) -> None:
-        """Remember on which side the target is while it is detected."""
-        if detected and f_y is not None and math.isfinite(f_y) and f_y != 0.0:
+    def observe(
+        self,
+        detected: bool,
+        f_y: float | None,
+        f_x: float | None = None,
+        pose: Pose2D | None = None,
+    ) -> None:
+        """Remember where the target is while detected (side; tank-frame point with a pose)."""
+        if not (detected and f_y is not None and math.isfinite(f_y)):
+            return
+        if f_y != 0.0:
             self._last_side = 1.0 if f_y > 0.0 else -1.0
+        if pose is None or not pose.usable or f_x is None or not math.isfinite(f_x):
+            self._last_seen_xy = None
+            return
+        fx = max(-1.0, min(1.0, f_x))
+        size = self.size_min_px + (1.0 - fx) / 2.0 * (self.size_max_px - self.size_min_px)
+        distance = self.size_constant_px_m / size
+        heading = pose.yaw_rad + math.atan(f_y * math.tan(self.half_fov_rad))
+        self._last_seen_xy = (
+            pose.x_m + distance * math.cos(heading),
+            pose.y_m + distance * math.sin(heading),
+        )
 
     @property
     def last_side(self) -> float:
         """+1 if the target was last seen to starboard, -1 to port."""
         return self._last_side
 
-    def response(self, detected: bool) -> Response:
+    @property
+    def last_seen_xy(self) -> tuple[float, float] | None:
+        """Estimated tank-frame position [m] of the target at its last detection, if known."""
+        return self._last_seen_xy
+
+    def side(self, pose: Pose2D | None = None) -> float:
+        """+1 (starboard) or -1 (port): the turn that faces the last-seen target soonest."""
+        if pose is not None and pose.usable and self._last_seen_xy is not None:
+            dx, dy = self._last_seen_xy[0] - pose.x_m, self._last_seen_xy[1] - pose.y_m
+            if math.hypot(dx, dy) > 1e-6:
+                bearing = _wrap(math.atan2(dy, dx) - pose.yaw_rad)
+                if bearing != 0.0:
+                    return 1.0 if bearing > 0.0 else -1.0
+        return self._last_side
+
+    def response(self, detected: bool, pose: Pose2D | None = None) -> Response:
         if detected:
             return _INACTIVE
-        return Response.saturated(1.0, (0.0, 0.0, self._last_side * self.yaw_action))
+        return Response.saturated(1.0, (0.0, 0.0, self.side(pose) * self.yaw_action))
 
 
 @dataclass

@@ -1,0 +1,1 @@
+"""Experiment and scenario code of the target-following task (supervision side)."""

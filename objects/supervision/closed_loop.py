@@ -1,0 +1,223 @@
+"""The target-following task in one process, on the simulator library (fast, deterministic).
+
+The same control code as the deployed objects, stepped by hand on simulated time:
+
+* every 10 ms: simulator physics (:class:`simulator.world.Simulator`);
+* every 80 ms: a forward camera frame is rendered and the real target tracker
+  (:class:`~objects.sensors.target_tracking.tracker.TargetTracker`) measures f and fv; the pose
+  estimate is the true pose plus the thesis localization noise (σ 6 mm XY, 0.2° yaw) through the
+  causal Savitzky–Golay filter (the stand-in of :mod:`benchmarks.low_level_control`'s ``fast``
+  feedback: the downward renderer and localizer would cost 5× more and give the same σ);
+* every 0.1 s: the low-level law (:class:`~objects.controllers.low_level_law.LowLevelLaw`);
+* every 0.3 s: the high-level step, as :class:`~objects.controllers.high_level_controller.
+  HighLevelController` does it: both :class:`~objects.controllers.sonql_behaviour.SonqlBehaviour`
+  learners get their new state and the executed action, then the behaviour layer coordinates;
+* every 50 ms: one learning step of each learner (their periodic thread).
+
+Ground truth is read only to log the run (:class:`StepRecord`), never by the control code.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from objects.controllers.allocation import THRUSTERS
+from objects.controllers.behaviour_layer import BehaviourLayer, LayerConfig, TargetObservation
+from objects.controllers.behaviours import TASK_PRIORITIES, Pose2D
+from objects.controllers.low_level_law import BodyVelocity, LowLevelLaw
+from objects.controllers.sonql_behaviour import SonqlBehaviour
+from objects.sensors.target_tracking.filter import VelocityFilter
+from objects.sensors.target_tracking.tracker import TargetTracker, TrackerConfig
+from simulator.world import Simulator
+
+__all__ = ["ClosedLoop", "LoopConfig", "StepRecord"]
+
+_SIGMA = np.array([0.006, 0.006, 0.003, math.radians(0.2), math.radians(0.5), math.radians(0.2)])
+_SG = np.array([-2.5, -1.25, 0.0, 1.25, 2.5])  # causal SG derivative, N = 5, dt = 0.08 s [1/s]
+_SG_SMOOTH = np.array([-3.0, 12.0, 17.0, 12.0, -3.0]) / 35.0  # quadratic smoothing, N = 5
+
+
+@dataclass(frozen=True)
+class LoopConfig:
+    """One run: seed, robot start pose η (x, y, z [m], roll, pitch, yaw [rad]), learners."""
+
+    seed: int = 0
+    start: tuple[float, float, float, float, float, float] = (0.0, 0.0, 0.6, 0.0, 0.0, 0.0)
+    learn_x: bool = True
+    learn_yaw: bool = True
+    sonql: dict[str, float] = field(default_factory=dict)  # SonqlBehaviour keyword overrides
+    layer: dict[str, float] = field(default_factory=dict)  # LayerConfig overrides
+    vision: bool = True  # render frames for the real tracker; False: projected target (fast)
+
+
+@dataclass(frozen=True)
+class StepRecord:
+    """One high-level step (0.3 s): observations, rewards, responses; truth for evaluation."""
+
+    t_s: float
+    detected: bool
+    f_x: float
+    f_y: float
+    fv_x: float
+    fv_y: float
+    reward_x: float
+    reward_yaw: float
+    responses: dict[str, tuple[float, float, float]]  # name → (activation, surge, yaw)
+    final: tuple[float, float, float]
+    robot: tuple[float, float, float]  # true x, y [m], yaw [rad]
+    target: tuple[float, float]  # true x, y [m]
+    contacts: int  # wall contacts so far
+
+
+class ClosedLoop:
+    """Simulator + vision + low-level law + behaviour layer + both SONQL learners."""
+
+    CONTROL_TICKS = 30  # physics steps (10 ms) per high-level period (0.3 s)
+
+    def __init__(self, config: LoopConfig | None = None) -> None:
+        self.config = c = config or LoopConfig()
+        self.sim = Simulator()
+        self.sim.reset(seed=c.seed, eta=np.array(c.start))
+        cam = self.sim.params.cameras
+        self.tracker = TargetTracker(cam.width_px, cam.height_px)
+        self._width_px, self._height_px = cam.width_px, cam.height_px
+        self._velocity_filter = VelocityFilter()
+        self.law = LowLevelLaw()
+        self.layer = BehaviourLayer(LayerConfig(**c.layer))
+        self.learners = {
+            "x": SonqlBehaviour("x", seed=1000 + c.seed, **c.sonql),  # type: ignore[arg-type]
+            "yaw": SonqlBehaviour("yaw", seed=2000 + c.seed, **c.sonql),  # type: ignore[arg-type]
+        }
+        self._rng = np.random.default_rng(c.seed)
+        self._poses: list[np.ndarray] = []
+        self._pose: Pose2D | None = None
+        self._depth: float | None = None
+        self._velocity: BodyVelocity | None = None
+        self._target: TargetObservation | None = None
+        self._ticks = 0
+        self.records: list[StepRecord] = []
+
+    # ------------------------------------------------------------------ sensing
+    def _camera(self) -> None:
+        sim = self.sim
+        if self.config.vision:
+            m = self.tracker.process(sim.render_forward().image, sim.time_s)
+            f, df, detected = m.f, m.df, m.detected
+        else:
+            f, detected = self._projected()
+            if detected:
+                df = self._velocity_filter.update(sim.time_s, f)
+            else:
+                self._velocity_filter.reset()
+                f, df = np.zeros(3), np.zeros(3)
+        self._target = TargetObservation(
+            bool(detected), float(f[0]), float(f[1]), float(df[0]), float(df[1])
+        )
+        eta = np.array(sim.ground_truth().eta) + self._rng.normal(0.0, _SIGMA)
+        self._poses = [*self._poses[-4:], eta]
+        if len(self._poses) < 5:
+            return
+        h = np.array(self._poses)
+        h[:, 3:] = np.unwrap(h[:, 3:], axis=0)
+        s, d = _SG_SMOOTH @ h, _SG @ h
+        cy, sy = math.cos(h[-1, 5]), math.sin(h[-1, 5])
+        self._pose = Pose2D(float(h[-1, 0]), float(h[-1, 1]), float(math.remainder(s[5], math.tau)))
+        self._depth = float(s[2])
+        self._velocity = BodyVelocity(cy * d[0] + sy * d[1], float(d[2]), float(d[4]), float(d[5]))
+
+    def _projected(self) -> tuple[np.ndarray, bool]:
+        """f of the target projected through the true forward camera, with 0.5 px noise on its
+        centre and size (the tracker's σ on rendered frames); not detected when less than the
+        whole sphere is in the image or it is out of the tracked size range."""
+        sim = self.sim
+        truth = sim.ground_truth()
+        eta = np.array(truth.eta)
+        centre = np.array([truth.target_m])
+        cam = sim.forward_camera
+        points_c = cam.tank_to_camera(centre, eta)
+        distance = float(np.linalg.norm(points_c[0]))
+        px, visible = cam.project(points_c)
+        cfg = TrackerConfig()
+        size = 2.0 * sim.params.target.diameter_m / 2 * cam.intrinsics.f_mm
+        size *= cam.intrinsics.ku_px_per_mm / max(distance, 1e-6)
+        size += self._rng.normal(0.0, 0.5)
+        u, v = px[0] + self._rng.normal(0.0, 0.5, 2)
+        half = size / 2.0
+        inside = half <= u <= self._width_px - 1 - half and half <= v <= self._height_px - 1 - half
+        if not (bool(visible[0]) and inside and cfg.size_min_px * 0.8 <= size):
+            return np.zeros(3), False
+        span = cfg.size_max_px - cfg.size_min_px
+        f_x = float(np.clip(1.0 - 2.0 * (size - cfg.size_min_px) / span, -1.0, 1.0))
+        f_y = (u - (self._width_px - 1) / 2.0) / (self._width_px / 2.0)
+        f_z = (v - (self._height_px - 1) / 2.0) / (self._height_px / 2.0)
+        return np.array([f_x, f_y, f_z]), True
+
+    # ------------------------------------------------------------------ control
+    def teleoperate(self, surge: float, yaw: float) -> None:
+        """An operator command in [-1, 1] (fresh for the teleoperation behaviour's max age)."""
+        self.layer.teleoperation.command(surge, yaw, self.sim.time_s)
+
+    def _high_level(self) -> StepRecord:
+        t = self.sim.time_s
+        target = self._target
+        detected = target is not None and target.usable
+        executed_x, _, executed_yaw = self.layer.last_action
+        actions: dict[str, float] = {}
+        enabled = self.layer.enabled["target_following"]
+        if target is not None and enabled:
+            for dof, pos, vel, ex in (
+                ("x", target.f_x, target.fv_x, executed_x),
+                ("yaw", target.f_y, target.fv_y, executed_yaw),
+            ):
+                if not detected:
+                    pos, vel = 0.0, 0.0
+                actions[dof] = self.learners[dof].new_sample(pos, vel, detected, ex)
+        sonql = (actions["x"], actions["yaw"]) if detected and len(actions) == 2 else None
+        step = self.layer.step(t, self._pose, self._depth, target, sonql)
+        self.law.set_setpoints(step.surge_mps, step.heave_mps, step.yaw_radps, t)
+        truth = self.sim.ground_truth()
+        return StepRecord(
+            t_s=t,
+            detected=detected,
+            f_x=target.f_x if target else 0.0,
+            f_y=target.f_y if target else 0.0,
+            fv_x=target.fv_x if target else 0.0,
+            fv_y=target.fv_y if target else 0.0,
+            reward_x=self.learners["x"]._last_reward,
+            reward_yaw=self.learners["yaw"]._last_reward,
+            responses={
+                n: (r.activation, r.action[0], r.action[2]) for n, r in step.responses.items()
+            },
+            final=(step.final.activation, step.final.action[0], step.final.action[2]),
+            robot=(truth.eta[0], truth.eta[1], truth.eta[5]),
+            target=(truth.target_m[0], truth.target_m[1]),
+            contacts=int(truth.contacts.get("wall", 0)),
+        )
+
+    def run_steps(self, n: int) -> list[StepRecord]:
+        """Advance ``n`` high-level periods (0.3 s each); the new records."""
+        new: list[StepRecord] = []
+        for _ in range(n * self.CONTROL_TICKS):
+            k = self._ticks
+            if k % 8 == 0:
+                self._camera()
+            if k % self.CONTROL_TICKS == 0:
+                new.append(self._high_level())
+            if k % 5 == 0:
+                for dof, learner in self.learners.items():
+                    if getattr(self.config, f"learn_{dof}"):
+                        learner.step(None)  # type: ignore[arg-type]
+            if k % 10 == 0:
+                out = self.law.step(self.sim.time_s, self._velocity, leak=False)
+                for name in THRUSTERS:
+                    self.sim.set_thruster(name, out.rpm[name])
+            self.sim.step()
+            self._ticks += 1
+        self.records.extend(new)
+        return new
+
+
+BEHAVIOURS = TASK_PRIORITIES
