@@ -318,7 +318,7 @@ class Launcher:
 
     def supervise(self) -> None:
         """Poll the processes until told to stop or until no object process is left running."""
-        objects = list(self._group_children.values())
+        objects = [c for c in self._group_children.values() if c.spec.name != NAME_SERVER_GROUP]
         while not self.stop_event.wait(0.1):
             self.supervisor.poll()
             if objects and all(c.state not in (State.RUNNING, State.BACKOFF) for c in objects):
