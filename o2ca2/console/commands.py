@@ -36,9 +36,7 @@ def _open_or_fail(args: argparse.Namespace, command: str) -> Any | None:
 
     try:
         return _system(args)
-    except O2ca2Error as exc:
-        print(f"o2ca2 {command}: {exc}", file=sys.stderr)
-    except Exception as exc:  # zenoh.ZError: the router is not reachable
+    except (O2ca2Error, Exception) as exc:  # bad config, or the router is not reachable
         print(f"o2ca2 {command}: cannot join the system: {exc}", file=sys.stderr)
     return None
 
