@@ -32,11 +32,9 @@ def _backend(system: Any, args: argparse.Namespace) -> Any:
 
 
 def _open_or_fail(args: argparse.Namespace, command: str) -> Any | None:
-    from o2ca2.errors import O2ca2Error
-
     try:
         return _system(args)
-    except (O2ca2Error, Exception) as exc:  # bad config, or the router is not reachable
+    except Exception as exc:  # a bad configuration, or the router is not reachable
         print(f"o2ca2 {command}: cannot join the system: {exc}", file=sys.stderr)
     return None
 
