@@ -9,6 +9,7 @@ joins the transport's threads (so an unclosed session cannot hang the process).
 from __future__ import annotations
 
 import logging
+import signal
 import threading
 from collections.abc import Callable
 from typing import Any, TypeVar
@@ -42,6 +43,22 @@ def _register_exit(fn: Callable[[], None]) -> None:
     import atexit
 
     atexit.register(fn)
+
+
+def _sigterm_exits() -> None:
+    """Make SIGTERM raise ``SystemExit`` in the main thread (so ``with``/exit hooks stop every
+    object and close the session), unless the program installed its own handler."""
+    if threading.current_thread() is not threading.main_thread():
+        return
+    try:
+        if signal.getsignal(signal.SIGTERM) is signal.SIG_DFL:
+            signal.signal(signal.SIGTERM, _raise_exit)
+    except (ValueError, OSError):  # not the main interpreter / unsupported
+        pass
+
+
+def _raise_exit(signum: int, _frame: Any) -> None:
+    raise SystemExit(128 + signum)
 
 
 class System:
@@ -213,6 +230,7 @@ def init(config: SystemConfig | dict[str, Any] | None = None, **kwargs: Any) -> 
     system = System(config, **({"bus": MemoryBus()} if config.transport == "memory" else {}))
     with _current_lock:
         _current = system
+    _sigterm_exits()
     return system
 
 
@@ -222,6 +240,7 @@ def current() -> System:
     with _current_lock:
         if _current is None or _current.closed:
             _current = System(SystemConfig.from_env())
+            _sigterm_exits()
         return _current
 
 

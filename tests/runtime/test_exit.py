@@ -53,3 +53,34 @@ def test_host_connects_stub_parameters():
         relay = h.connect("relay", CounterStub)
         assert relay.add(2) == 2
         assert h.connect("base", CounterStub).count == 2
+
+
+def test_sigterm_stops_a_plain_script_cleanly():
+    import signal
+
+    script = textwrap.dedent(
+        """
+        import o2ca2
+        from o2ca2.testing.demo import Counter
+        system = o2ca2.init(o2ca2.SystemConfig.loopback({port}, mode="peer", priorities="off"))
+        handle = o2ca2.serve(Counter(), name="t", period_s=0.01)
+        try:
+            print("served", flush=True)
+            handle.wait()
+        finally:
+            print("stopped", handle.stopped or "closing", flush=True)
+        """
+    )
+    proc = subprocess.Popen(
+        [sys.executable, "-c", script.format(port=free_port())], stdout=subprocess.PIPE, text=True
+    )
+    try:
+        assert proc.stdout.readline().strip() == "served"
+        proc.send_signal(signal.SIGTERM)
+        assert proc.wait(20) == 128 + signal.SIGTERM
+        assert "stopped" in proc.stdout.read()
+    finally:
+        if proc.poll() is None:
+            proc.kill()
+            proc.wait()
+        proc.stdout.close()
