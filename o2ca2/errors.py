@@ -116,7 +116,8 @@ class NameTaken(CallError):
 class RemoteError(CallError):
     """The operation raised an exception its IDL does not declare.
 
-    ``remote_type`` is the remote exception's class name, ``remote_traceback`` its formatted traceback.
+    ``remote_type`` is the remote exception's class name, ``remote_traceback`` its formatted
+    traceback.
     """
 
     code = "remote_error"
@@ -144,9 +145,9 @@ class IdlException(O2ca2Error):
     """Base of every exception declared in IDL.
 
     A generated subclass sets ``idl_name`` (fully scoped, e.g. ``actuators::OutOfRange``) and
-    ``fields_model`` (the pydantic model of its members). Construct it with the members as keywords:
-    ``OutOfRange(value=2000.0, limit=1500.0)``; ``exc.fields`` is the validated model and each member
-    is also an attribute.
+    ``fields_model`` (the pydantic model of its members). Construct it with the members as
+    keywords: ``OutOfRange(value=2000.0, limit=1500.0)``; ``exc.fields`` is the validated model
+    and each member is also an attribute.
     """
 
     idl_name: ClassVar[str] = ""
