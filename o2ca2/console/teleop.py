@@ -44,12 +44,23 @@ def _clip(value: float) -> float:
 
 
 class TeleopState:
-    """Surge and yaw levels in [-1, 1], stepped by key presses; zero once the keys are released."""
+    """Surge and yaw levels in [-1, 1], stepped by key presses; zero once the keys are released.
+
+    Each axis steps at most once per ``step_interval_s`` [s]: a tap steps once, a held key
+    (auto-repeat, ~30 presses/s) ramps by ``step`` every ``step_interval_s`` instead of jumping
+    to full scale at once.
+    """
 
     def __init__(
-        self, step: float = 0.1, hold_s: float = 0.6, clock: Callable[[], float] = time.monotonic
+        self,
+        step: float = 0.1,
+        hold_s: float = 0.6,
+        clock: Callable[[], float] = time.monotonic,
+        step_interval_s: float = 0.15,
     ) -> None:
         self.step, self.hold_s, self._clock = step, hold_s, clock
+        self.step_interval_s = step_interval_s
+        self._last_step: dict[str, float] = {}  # axis → time of its last step
         self.surge = 0.0
         self.yaw = 0.0
         self._last_press: float | None = None
@@ -67,9 +78,14 @@ class TeleopState:
             if key not in KEYS:
                 return False
             ds, dy = KEYS[key]
-            self.surge = _clip(self.surge + ds * self.step)
-            self.yaw = _clip(self.yaw + dy * self.step)
-            self._last_press = self._clock()
+            now = self._clock()
+            axis = "surge" if ds else "yaw"
+            last = self._last_step.get(axis)
+            if last is None or now - last >= self.step_interval_s or not self._held_locked():
+                self.surge = _clip(self.surge + ds * self.step)
+                self.yaw = _clip(self.yaw + dy * self.step)
+                self._last_step[axis] = now
+            self._last_press = now
             return True
 
     def take_release(self) -> bool:

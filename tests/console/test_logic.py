@@ -66,23 +66,30 @@ def test_idl_params_and_teleop_call_follow_the_idl() -> None:
 
 def test_teleop_state_steps_clips_and_releases() -> None:
     now = [0.0]
-    state = TeleopState(step=0.25, hold_s=0.5, clock=lambda: now[0])
+    state = TeleopState(step=0.25, hold_s=0.5, clock=lambda: now[0], step_interval_s=0.1)
     assert state.command() is None
     for _ in range(6):
         state.press("w")
+        now[0] += 0.15
+    assert state.surge == 1.0  # clipped
     state.press("right")
     assert (state.surge, state.yaw) == (1.0, 0.25)
     assert state.held and state.command() == (1.0, 0.25)
+    for _ in range(5):  # auto-repeat faster than step_interval_s: one step only
+        state.press("w" if _ % 2 else "down")
+        now[0] += 0.01
+    assert state.surge == 0.75
+    now[0] += 0.15
     state.press("a")
+    now[0] += 0.15
     state.press("left")
     assert state.yaw == -0.25
-    now[0] = 0.4
-    assert state.command() == (1.0, -0.25)
-    now[0] = 1.0  # no press for 1 s: released
+    assert state.command() == (0.75, -0.25)
+    now[0] += 1.0  # no press for 1 s: released
     assert not state.held
     assert state.command() is None
     assert (state.surge, state.yaw) == (0.0, 0.0)
-    state.press("s")
+    state.press("s")  # after a release the first press steps at once
     assert state.command() == (-0.25, 0.0)
     state.press("space")
     assert state.command() is None
