@@ -11,9 +11,7 @@ Pytest fixtures (import them into a ``conftest.py``): ``o2ca2_memory`` (a
 
 from __future__ import annotations
 
-from collections.abc import Iterator
-
-import pytest
+from typing import Any
 
 from o2ca2.testing.check import check_object
 from o2ca2.testing.harness import (
@@ -36,15 +34,11 @@ __all__ = [
 ]
 
 
-@pytest.fixture
-def o2ca2_memory() -> Iterator[MemoryHarness]:
-    """An in-memory system harness (fresh bus); everything is stopped afterwards."""
-    with memory_system() as harness:
-        yield harness
+def __getattr__(name: str) -> Any:
+    # the pytest fixtures are loaded on first use, so that importing o2ca2.testing (e.g. the demo
+    # object in a host process) does not import pytest
+    if name in ("o2ca2_memory", "o2ca2_zenoh"):
+        from o2ca2.testing import fixtures
 
-
-@pytest.fixture
-def o2ca2_zenoh() -> Iterator[ZenohHarness]:
-    """A loopback Zenoh system with a router and a name server; closed afterwards."""
-    with zenoh_system() as harness:
-        yield harness
+        return getattr(fixtures, name)
+    raise AttributeError(f"module 'o2ca2.testing' has no attribute {name!r}")
