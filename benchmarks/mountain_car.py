@@ -306,6 +306,7 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--configs", default="literal,sized,improved", help="SONQL configurations")
     ap.add_argument("--out", type=Path, default=Path("docs/results"), help="output directory")
     ap.add_argument("--tag", default="", help="suffix of the JSON results file")
+    ap.add_argument("--seed0", type=int, default=None, help="first SONQL trial seed (default 100)")
     args = ap.parse_args(argv)
     OUT = args.out
     OUT.mkdir(parents=True, exist_ok=True)
@@ -339,8 +340,9 @@ def main(argv: list[str] | None = None) -> int:
     if "sonql" in only:
         res["sonql"] = {}
         for i, name in enumerate(args.configs.split(",")):
+            seed0 = 100 * (i + 1) if args.seed0 is None else args.seed0 + 1000 * i
             res["sonql"][name] = run_sonql_config(
-                name, starts, valid, trials, 100 * (i + 1), iters=iters, eval_every=every,
+                name, starts, valid, trials, seed0, iters=iters, eval_every=every,
                 snaps_at=snaps, **configs[name],
             )  # fmt: skip
     if "ablation" in only:
