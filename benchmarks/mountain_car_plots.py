@@ -2,8 +2,8 @@
 
     python benchmarks/mountain_car_plots.py docs/results/mountain-car.json [more.json ...]
 
-Several JSON files are merged (later files add or override sections). Figures are written next
-to the first file.
+Several JSON files are merged (later files add sections; trials of a SONQL configuration found
+in several files are pooled). Figures are written next to the first file.
 """
 
 from __future__ import annotations
@@ -163,7 +163,13 @@ def main(paths: list[str]) -> int:
     for p in paths:
         part = json.loads(Path(p).read_text())
         for key, val in part.items():
-            if isinstance(val, dict) and isinstance(res.get(key), dict):
+            if key in ("sonql", "ablation") and key in res:
+                for name, cfg in val.items():  # same configuration in two files: pool trials
+                    if name in res[key]:
+                        res[key][name]["trials"].extend(cfg["trials"])
+                    else:
+                        res[key][name] = cfg
+            elif isinstance(val, dict) and isinstance(res.get(key), dict):
                 res[key].update(val)
             else:
                 res[key] = val
