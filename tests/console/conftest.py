@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import io
 import sys
 from collections.abc import Iterator
 from pathlib import Path
@@ -42,13 +41,3 @@ class Robot:
 def robot() -> Iterator[Robot]:
     with memory_system() as harness:
         yield Robot(harness)
-
-
-def screen_text(app: Any) -> str:
-    """The current screen as plain text (what a snapshot compares)."""
-    from rich.console import Console
-
-    width, height = app.size
-    console = Console(width=width, height=height, file=io.StringIO(), record=True)
-    console.print(app.screen._compositor.render_update(full=True))
-    return console.export_text()

@@ -8,7 +8,7 @@ import time
 from collections.abc import Callable
 
 import pytest
-from conftest import screen_text
+from console_helpers import screen_text
 from textual.widgets import DataTable
 
 from o2ca2.console.app import ConsoleApp

@@ -13,7 +13,7 @@ import time
 from pathlib import Path
 
 import pytest
-from conftest import screen_text
+from console_helpers import screen_text
 
 from o2ca2.console.app import ConsoleApp
 from o2ca2.console.backend import Backend
