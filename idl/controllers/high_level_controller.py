@@ -156,6 +156,17 @@ class _HighLevelController_release_teleoperation_Reply(IdlStruct):
     """Reply of ``controllers::HighLevelController::release_teleoperation``."""
 
 
+class _HighLevelController_set_following_dofs_Args(IdlStruct):
+    """Arguments of ``controllers::HighLevelController::set_following_dofs``."""
+
+    surge: bool
+    yaw: bool
+
+
+class _HighLevelController_set_following_dofs_Reply(IdlStruct):
+    """Reply of ``controllers::HighLevelController::set_following_dofs``."""
+
+
 class _HighLevelController_get_state_Args(IdlStruct):
     """Arguments of ``controllers::HighLevelController::_get_state``."""
 
@@ -174,6 +185,7 @@ _HIGH_LEVEL_CONTROLLER_IDL = (
     "  void disable_behaviour(in controllers::Behaviour behaviour);\n"
     "  @timeout(value=0.2) void teleoperate(in double surge, in double yaw) raises (controllers::InvalidCommand);\n"
     "  void release_teleoperation();\n"
+    "  void set_following_dofs(in boolean surge, in boolean yaw);\n"
     "  @published readonly attribute controllers::HighLevelState state;\n"
     "};\n"
     "struct common::Pose {\n"
@@ -229,7 +241,7 @@ _HIGH_LEVEL_CONTROLLER_IDL = (
 HIGH_LEVEL_CONTROLLER_INTERFACE = InterfaceSpec(
     name="controllers::HighLevelController",
     idl_text=_HIGH_LEVEL_CONTROLLER_IDL,
-    version_hash="ac99fe9be57d28ea",
+    version_hash="4ee8989a5b8d0700",
     operations={
         "enable_controller": OperationSpec(
             name="enable_controller",
@@ -292,6 +304,16 @@ HIGH_LEVEL_CONTROLLER_INTERFACE = InterfaceSpec(
             has_result=False,
             doc="Joystick released: the teleoperation behaviour becomes inactive at once.",
         ),
+        "set_following_dofs": OperationSpec(
+            name="set_following_dofs",
+            method="set_following_dofs",
+            kind="operation",
+            parameters=(ParameterSpec("surge", "in", bool), ParameterSpec("yaw", "in", bool)),
+            args_model=_HighLevelController_set_following_dofs_Args,
+            reply_model=_HighLevelController_set_following_dofs_Reply,
+            has_result=False,
+            doc="Which DOFs of target following execute their learnt action (the other's is 0): the thesis\nlearnt and tested each DOF on its own (§7.1.2). Both learners keep receiving samples.",
+        ),
         "_get_state": OperationSpec(
             name="_get_state",
             method="state",
@@ -353,6 +375,12 @@ class HighLevelControllerSkeleton(Skeleton):
         """Joystick released: the teleoperation behaviour becomes inactive at once."""
 
     @abstractmethod
+    def set_following_dofs(self, surge: bool, yaw: bool) -> None:
+        """Which DOFs of target following execute their learnt action (the other's is 0): the thesis
+        learnt and tested each DOF on its own (§7.1.2). Both learners keep receiving samples.
+        """
+
+    @abstractmethod
     def state(self) -> HighLevelState:
         """IDL ``@published readonly attribute controllers::HighLevelState state;``."""
 
@@ -389,6 +417,12 @@ class HighLevelControllerStub(Stub):
     def release_teleoperation(self, *, timeout: float | None = None) -> None:
         """Joystick released: the teleoperation behaviour becomes inactive at once."""
         return self._invoke("release_teleoperation", timeout)
+
+    def set_following_dofs(self, surge: bool, yaw: bool, *, timeout: float | None = None) -> None:
+        """Which DOFs of target following execute their learnt action (the other's is 0): the thesis
+        learnt and tested each DOF on its own (§7.1.2). Both learners keep receiving samples.
+        """
+        return self._invoke("set_following_dofs", timeout, surge=surge, yaw=yaw)
 
     def state(self, *, timeout: float | None = None) -> HighLevelState:
         """IDL ``@published readonly attribute controllers::HighLevelState state;``."""

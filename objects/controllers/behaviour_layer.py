@@ -94,6 +94,7 @@ class BehaviourLayer:
         self.coordinator = Coordinator(TASK_PRIORITIES, dims=3, k=c.k)
         self.enabled: dict[str, bool] = dict.fromkeys(TASK_PRIORITIES, True)
         self.last_action: tuple[float, float, float] = (0.0, 0.0, 0.0)
+        self.following_dofs: tuple[bool, bool] = (True, True)  # surge, yaw of target following
 
     def set_enabled(self, behaviour: str, enabled: bool) -> None:
         if behaviour not in self.enabled:
@@ -112,6 +113,11 @@ class BehaviourLayer:
         are inactive: nothing is known about the target); ``sonql_actions`` (v_x, v_yaw) None:
         the learners did not answer (following inactive)."""
         detected = target is not None and target.usable
+        if sonql_actions is not None:
+            sonql_actions = (
+                sonql_actions[0] if self.following_dofs[0] else 0.0,
+                sonql_actions[1] if self.following_dofs[1] else 0.0,
+            )
         if target is not None and detected:
             self.recovery.observe(True, target.f_y, target.f_x, pose)
         inactive = Response.inactive(3)

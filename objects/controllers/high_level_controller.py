@@ -168,6 +168,9 @@ class HighLevelController(HighLevelControllerSkeleton):
     def release_teleoperation(self) -> None:
         self._layer.teleoperation.command(0.0, 0.0, self.clock.now(), active=False)
 
+    def set_following_dofs(self, surge: bool, yaw: bool) -> None:
+        self._layer.following_dofs = (bool(surge), bool(yaw))
+
     def state(self) -> HighLevelState:
         return self._state
 

@@ -46,8 +46,7 @@ class LoopConfig:
 
     seed: int = 0
     start: tuple[float, float, float, float, float, float] = (0.0, 0.0, 0.6, 0.0, 0.0, 0.0)
-    learn_x: bool = True
-    learn_yaw: bool = True
+    dofs: tuple[str, ...] = ("x", "yaw")  # DOFs whose learner acts; the others' action is 0
     sonql: dict[str, float] = field(default_factory=dict)  # SonqlBehaviour keyword overrides
     layer: dict[str, float] = field(default_factory=dict)  # LayerConfig overrides
     vision: bool = True  # render frames for the real tracker; False: projected target (fast)
@@ -87,6 +86,7 @@ class ClosedLoop:
         self._velocity_filter = VelocityFilter()
         self.law = LowLevelLaw()
         self.layer = BehaviourLayer(LayerConfig(**c.layer))
+        self.layer.following_dofs = ("x" in c.dofs, "yaw" in c.dofs)
         self.learners = {
             "x": SonqlBehaviour("x", seed=1000 + c.seed, **c.sonql),  # type: ignore[arg-type]
             "yaw": SonqlBehaviour("yaw", seed=2000 + c.seed, **c.sonql),  # type: ignore[arg-type]
@@ -208,7 +208,7 @@ class ClosedLoop:
                 new.append(self._high_level())
             if k % 5 == 0:
                 for dof, learner in self.learners.items():
-                    if getattr(self.config, f"learn_{dof}"):
+                    if dof in self.config.dofs:
                         learner.step(None)  # type: ignore[arg-type]
             if k % 10 == 0:
                 out = self.law.step(self.sim.time_s, self._velocity, leak=False)

@@ -47,6 +47,9 @@ class FakeHighLevel(HighLevelControllerSkeleton):
         self.releases += 1
         self.commands.append((-1e9, 0.0, 0.0))
 
+    def set_following_dofs(self, surge: bool, yaw: bool) -> None:
+        pass
+
     def enable_controller(self) -> None:
         self.control = True
 

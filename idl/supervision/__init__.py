@@ -1,0 +1,1 @@
+"""Generated modules and IDL of the supervision interfaces."""

@@ -1,0 +1,157 @@
+"""The experiments of thesis §7.1.2–7.1.3 on the in-process closed loop (:mod:`.closed_loop`).
+
+* :func:`learn_dof` — one DOF learning from the thesis's start (robot at the tank centre facing a
+  static target placed next to the wall, x = 2.1 m); the other DOF's action is 0 (the thesis learnt
+  and tested each DOF on its own, Fig. 7.4 and 7.7). Then a greedy test (ε = 0) and the
+  teleoperation test: the operator drives the robot away, releases, and the behaviour must reach
+  the maximum reward again.
+* :func:`follow_circle` — task achievement (Fig. 7.11–7.12): both learnt DOFs, learning goes on,
+  the target moves on a circle about the tank axis.
+* :func:`push_to_wall` — coordination (Fig. 7.13): the target is pushed towards the robot, which
+  backs off until wall avoidance stops it between target and wall.
+
+Convergence criterion (:func:`iterations_to_learn`): the first iteration at which the mean of the
+last 20 rewards reaches ``threshold`` (0.9) — "near 1" — during learning, with ε = 0.3.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from objects.supervision.closed_loop import ClosedLoop, LoopConfig, StepRecord
+
+__all__ = [
+    "DofRun",
+    "follow_circle",
+    "iterations_to_learn",
+    "learn_dof",
+    "mean_last_20",
+    "push_to_wall",
+]
+
+TARGET_NEAR_WALL = (2.1, 0.0, 0.6)  # [m] the thesis's start: target next to the wall
+START_YAW = {"x": 0.0, "yaw": -0.35}  # [rad] yaw: the target starts 20° to starboard (r = -1)
+TELEOP = {"x": (-1.0, 0.0, 4.0), "yaw": (0.0, 1.0, 1.5)}  # surge, yaw, duration [s] per DOF
+
+
+@dataclass
+class DofRun:
+    """One learning run of one DOF: rewards by iteration and the test phases."""
+
+    dof: str
+    seed: int
+    rewards: list[float]  # learning phase, one per iteration (0.3 s)
+    iterations: int | None  # to the criterion, None if never reached
+    greedy_mean: float  # mean reward of the greedy test
+    teleop_return_steps: int | None  # iterations after release until r = 1 again
+    teleop_rewards: list[float]  # rewards of the teleoperation test (drive away, release)
+    loop: ClosedLoop
+
+
+def mean_last_20(rewards: list[float]) -> np.ndarray:
+    """The running mean of the last (up to) 20 rewards, one value per iteration."""
+    r = np.asarray(rewards, dtype=float)
+    c = np.concatenate([[0.0], np.cumsum(r)])
+    n = np.arange(1, len(r) + 1)
+    lo = np.maximum(0, n - 20)
+    return (c[n] - c[lo]) / (n - lo)
+
+
+def iterations_to_learn(rewards: list[float], threshold: float = 0.9) -> int | None:
+    """First iteration (1-based) whose mean of the last 20 rewards (20 full) is ≥ threshold."""
+    m = mean_last_20(rewards)
+    for i in range(19, len(m)):
+        if m[i] >= threshold:
+            return i + 1
+    return None
+
+
+def _reward(record: StepRecord, dof: str) -> float:
+    return record.reward_x if dof == "x" else record.reward_yaw
+
+
+def _greedy(loop: ClosedLoop, on: bool) -> None:
+    for learner in loop.learners.values():
+        p = learner.get_parameters()
+        eps = 0.0 if on else loop.config.sonql.get("epsilon", 0.3)
+        learner.set_parameters(p.model_copy(update={"epsilon": eps}))
+
+
+def learn_dof(
+    dof: str,
+    seed: int,
+    iterations: int = 500,
+    greedy_steps: int = 60,
+    teleop: bool = True,
+    sonql: dict[str, float] | None = None,
+) -> DofRun:
+    """Learn ``dof`` ("x" or "yaw") for ``iterations``; greedy test; teleoperation test."""
+    start = (0.0, 0.0, 0.6, 0.0, 0.0, START_YAW[dof])
+    config = LoopConfig(seed=seed, start=start, vision=False, dofs=(dof,), sonql=dict(sonql or {}))
+    loop = ClosedLoop(config)
+    x, y, z = TARGET_NEAR_WALL
+    loop.sim.set_scenario("static", x=x, y=y, z=z)
+    records = loop.run_steps(iterations)
+    rewards = [_reward(r, dof) for r in records]
+    _greedy(loop, True)
+    greedy = loop.run_steps(greedy_steps)
+    back: int | None = None
+    teleop_rewards: list[float] = []
+    if teleop:
+        surge, yaw, duration = TELEOP[dof]
+        for _ in range(round(duration / 0.3)):
+            loop.teleoperate(surge, yaw)
+            teleop_rewards += [_reward(r, dof) for r in loop.run_steps(1)]
+        loop.layer.teleoperation.command(0.0, 0.0, loop.sim.time_s, active=False)
+        after = [_reward(r, dof) for r in loop.run_steps(60)]
+        teleop_rewards += after
+        back = next((i + 1 for i, r in enumerate(after) if r == 1.0), None)
+    _greedy(loop, False)
+    return DofRun(
+        dof=dof,
+        seed=seed,
+        rewards=rewards,
+        iterations=iterations_to_learn(rewards),
+        greedy_mean=float(np.mean([_reward(r, dof) for r in greedy])),
+        teleop_return_steps=back,
+        teleop_rewards=teleop_rewards,
+        loop=loop,
+    )
+
+
+def follow_circle(
+    x_run: DofRun,
+    yaw_run: DofRun,
+    seed: int,
+    duration_s: float = 120.0,
+    radius_m: float = 1.3,
+    speed_m_s: float = 0.05,
+) -> ClosedLoop:
+    """Both learnt DOFs follow a target moving on a circle (learning continues, ε = 0.3)."""
+    loop = ClosedLoop(LoopConfig(seed=seed, vision=False, start=(0.0, 0.0, 0.6, 0.0, 0.0, 1.0)))
+    loop.learners["x"] = x_run.loop.learners["x"]
+    loop.learners["yaw"] = yaw_run.loop.learners["yaw"]
+    for learner in loop.learners.values():
+        learner._last_state = None
+    loop.sim.set_scenario("circle", radius=radius_m, depth=0.6, speed=speed_m_s)
+    loop.run_steps(round(duration_s / 0.3))
+    return loop
+
+
+def push_to_wall(
+    x_run: DofRun, yaw_run: DofRun, seed: int, duration_s: float = 60.0, speed_m_s: float = 0.05
+) -> ClosedLoop:
+    """The target, followed at the learnt distance, is pushed towards the robot, whose back is to
+    the wall (robot at x = -1.0 m facing +x): wall avoidance must stop it before the wall."""
+    loop = ClosedLoop(LoopConfig(seed=seed, vision=False, start=(-1.0, 0.0, 0.6, 0.0, 0.0, 0.0)))
+    loop.learners["x"] = x_run.loop.learners["x"]
+    loop.learners["yaw"] = yaw_run.loop.learners["yaw"]
+    for learner in loop.learners.values():
+        learner._last_state = None
+    loop.sim.set_scenario("static", x=-0.05, y=0.0, z=0.6)
+    loop.run_steps(round(10.0 / 0.3))  # settle at the learnt distance
+    loop.sim.set_scenario("moved", x=-1.45, y=0.0, z=0.6, speed=speed_m_s)
+    loop.run_steps(round(duration_s / 0.3))
+    return loop
