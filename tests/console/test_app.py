@@ -193,3 +193,27 @@ def test_estop_from_anywhere_even_a_dialog(robot) -> None:
             await until(pilot, lambda: robot.thrusters["thruster_x2"].calls.count("disable") == 2)
 
     asyncio.run(run())
+
+
+@pytest.mark.timeout(60)
+def test_teleop_app_alone_drives_and_stops(robot) -> None:
+    from o2ca2.console.teleop import TeleopSender, TeleopState
+    from o2ca2.console.teleop_app import TeleopApp
+
+    async def run() -> None:
+        backend = robot.backend
+        backend.refresh_once()
+        state = TeleopState()
+        app = TeleopApp(backend, state, TeleopSender(backend, state))
+        async with app.run_test(size=(100, 20)) as pilot:
+            deadline = time.monotonic() + 10.0
+            while not robot.hlc.commands:  # hold w
+                assert time.monotonic() < deadline
+                await pilot.press("w")
+                await pilot.pause(0.05)
+            await pilot.press("x")
+            thrusters = robot.thrusters.values()
+            await until(pilot, lambda: all(t.calls == ["disable"] for t in thrusters))
+            assert state.surge == 0.0
+
+    asyncio.run(run())
