@@ -93,8 +93,11 @@ class Launcher:
         self.problems: list[str] = []
 
     def _wanted(self, group: ProcessGroup) -> bool:
-        return group.host in self.hosts and not (
-            self.options.headless and any(_interactive(o) for o in group.objects)
+        headless = self.options.headless
+        return (
+            group.host in self.hosts
+            and not (headless and any(_interactive(o) for o in group.objects))
+            and (headless or not any(o.scenario for o in group.objects))
         )
 
     # -- commands -----------------------------------------------------------------------------
@@ -324,6 +327,14 @@ class Launcher:
             if objects and all(c.state not in (State.RUNNING, State.BACKOFF) for c in objects):
                 self.sink.say("every object process has ended")
                 return
+            scenarios = [c for c in objects if c.spec.name in self._scenario_groups()]
+            if scenarios and any(c.state not in (State.RUNNING, State.BACKOFF) for c in scenarios):
+                self.sink.say("the headless scenario has ended")
+                return
+
+    def _scenario_groups(self) -> set[str]:
+        """Names of the process groups holding a headless scenario object."""
+        return {g.name for g in self.groups if any(o.scenario for o in g.objects)}
 
     def _report_give_up(self, child: Child) -> None:
         lines = "\n".join(f"    {line}" for line in child.log.last_lines(10))

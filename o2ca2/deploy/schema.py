@@ -64,6 +64,8 @@ class ObjectSpec(_Strict):
     depends_on: list[str] = Field(default_factory=list)  # objects that must be up first
     restart: RestartPolicy | None = None  # default: the system's restart policy
     actuator: bool | None = None  # moves the robot (ACL "command" role); None: from the class
+    # a headless scenario: started only with --headless; the launch stops once its process ends
+    scenario: bool = False
 
     @field_validator("class_")
     @classmethod

@@ -1,0 +1,151 @@
+"""The target-following run's report: summary table (Markdown + JSON) and plots (PNG).
+
+:class:`Sample` is one high-level step as the supervision side sees it: the high-level
+controller's published state and, for evaluation only, the simulator's ground truth.
+:func:`write_report` turns a run's samples into ``summary.md``, ``summary.json``,
+``run.png`` (rewards, trajectory, activations) and ``policy.png`` (learnt policy and V(s)).
+"""
+
+from __future__ import annotations
+
+import json
+import math
+from dataclasses import asdict, dataclass
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+__all__ = ["BEHAVIOURS", "Sample", "summarize", "write_report"]
+
+BEHAVIOURS = ("wall_avoidance", "teleoperation", "target_recovery", "target_following")
+
+
+@dataclass(frozen=True)
+class Sample:
+    """One recorded step: time [s], phase, rewards, responses (a, surge, yaw), truth [m, rad]."""
+
+    t_s: float
+    phase: str
+    detected: bool
+    f_x: float
+    f_y: float
+    reward_x: float
+    reward_yaw: float
+    responses: dict[str, tuple[float, float, float]]
+    coordinated: tuple[float, float, float]
+    robot_x: float
+    robot_y: float
+    robot_yaw: float
+    target_x: float
+    target_y: float
+    wall_contacts: int
+
+    @property
+    def target_distance(self) -> float:
+        """True distance between robot and target centres [m] (evaluation only)."""
+        return math.hypot(self.target_x - self.robot_x, self.target_y - self.robot_y)
+
+    @classmethod
+    def of(cls, t_s: float, phase: str, state: Any, world: Any) -> Sample:
+        """From a ``HighLevelState`` and a ground-truth ``WorldState``."""
+
+        def triple(r: Any) -> tuple[float, float, float]:
+            return (float(r.activation), float(r.surge), float(r.yaw))
+
+        return cls(
+            t_s=t_s,
+            phase=phase,
+            detected=bool(state.target_detected),
+            f_x=float(state.f_x),
+            f_y=float(state.f_y),
+            reward_x=float(state.reward_x),
+            reward_yaw=float(state.reward_yaw),
+            responses={name: triple(getattr(state, name)) for name in BEHAVIOURS},
+            coordinated=triple(state.coordinated),
+            robot_x=float(world.pose.x),
+            robot_y=float(world.pose.y),
+            robot_yaw=float(world.pose.yaw),
+            target_x=float(world.target.x),
+            target_y=float(world.target.y),
+            wall_contacts=int(world.contacts.wall),
+        )
+
+
+def _mean(values: list[float]) -> float:
+    return float(np.mean(values)) if values else math.nan
+
+
+def summarize(samples: list[Sample], phase_starts: dict[str, float]) -> dict[str, Any]:
+    """Per-phase numbers: iterations, mean rewards, detection, distance; wall contacts."""
+    phases: dict[str, dict[str, float]] = {}
+    for phase in phase_starts:
+        rows = [s for s in samples if s.phase == phase]
+        if not rows:
+            continue
+        last = rows[-20:]
+        phases[phase] = {
+            "start_s": round(phase_starts[phase], 1),
+            "iterations": len(rows),
+            "mean_reward_x": round(_mean([s.reward_x for s in rows]), 3),
+            "mean_reward_yaw": round(_mean([s.reward_yaw for s in rows]), 3),
+            "last20_reward_x": round(_mean([s.reward_x for s in last]), 3),
+            "last20_reward_yaw": round(_mean([s.reward_yaw for s in last]), 3),
+            "detected": round(_mean([float(s.detected) for s in rows]), 3),
+            "mean_distance_m": round(_mean([s.target_distance for s in rows]), 3),
+        }
+    return {
+        "iterations": len(samples),
+        "duration_s": round(samples[-1].t_s, 1) if samples else 0.0,
+        "wall_contacts": samples[-1].wall_contacts if samples else 0,
+        "phases": phases,
+    }
+
+
+def _table(summary: dict[str, Any]) -> str:
+    head = (
+        "| phase | start [s] | iterations | mean r_x | mean r_yaw | last-20 r_x | last-20 r_yaw"
+        " | detected | robot–target [m] |\n|---|---|---|---|---|---|---|---|---|\n"
+    )
+    rows = "".join(
+        f"| {name} | {p['start_s']} | {p['iterations']} | {p['mean_reward_x']:+.2f} |"
+        f" {p['mean_reward_yaw']:+.2f} | {p['last20_reward_x']:+.2f} |"
+        f" {p['last20_reward_yaw']:+.2f} | {p['detected']:.2f} | {p['mean_distance_m']:.2f} |\n"
+        for name, p in summary["phases"].items()
+    )
+    return head + rows
+
+
+def write_report(
+    directory: Path,
+    samples: list[Sample],
+    phase_starts: dict[str, float],
+    maps: dict[str, tuple[list[float], list[float]]],
+    *,
+    wall_s: float = math.nan,
+    errors: list[str] | None = None,
+    extra: dict[str, Any] | None = None,
+) -> str:
+    """Write summary.md / summary.json / run.png / policy.png; return the Markdown summary."""
+    directory.mkdir(parents=True, exist_ok=True)
+    summary = summarize(samples, phase_starts)
+    summary["wall_clock_s"] = round(wall_s, 1)
+    summary["errors"] = (errors or [])[:20]
+    summary.update(extra or {})
+    text = (
+        f"# Target-following run\n\n{summary['iterations']} high-level steps over"
+        f" {summary['duration_s']} s (o2ca2 clock; {summary['wall_clock_s']} s wall clock);"
+        f" wall contacts: {summary['wall_contacts']}.\n\n{_table(summary)}"
+    )
+    if summary["errors"]:
+        text += "\nErrors:\n" + "".join(f"- {e}\n" for e in summary["errors"])
+    (directory / "summary.md").write_text(text)
+    (directory / "summary.json").write_text(json.dumps(summary, indent=2) + "\n")
+    (directory / "samples.json").write_text(json.dumps([asdict(s) for s in samples]) + "\n")
+    if samples:
+        from objects.supervision.plots import plot_policy_maps, plot_run
+
+        plot_run(samples, phase_starts, directory / "run.png")
+        if maps:
+            plot_policy_maps(maps, directory / "policy.png")
+    return text

@@ -1,0 +1,270 @@
+"""The headless main job's fixed scenario, as an o2ca2 object on the supervision computer.
+
+It drives the deployed URIS system like the thesis's operator drove the real one (§7.1.2–7.1.3),
+one phase after another on the o2ca2 clock (so a deployment time scale applies):
+
+1. ``starting`` — simulator reset (robot at the tank centre, 20° off the target), the target
+   static next to the wall (x = 2.1 m), both SONQL learners reset; waits ``settle_s`` for
+   localization and tracking;
+2. ``learning_yaw`` — only the yaw DOF of target following acts (the surge DOF's action is 0):
+   the yaw learner learns online;
+3. ``learning_x`` — both DOFs act; the X learner learns (yaw keeps learning);
+4. ``teleoperation`` — the operator drives the robot backwards for ``teleop_s``, then releases:
+   the behaviour must bring it back to the maximum reward;
+5. ``following`` — the target is moved (by hand, as in the thesis) from the wall to the circle's
+   start (``circle_radius_m``, 0), then goes round the tank axis on that circle at
+   ``circle_speed_m_s``; the robot follows it;
+6. ``report`` — plots and a summary table are written to ``report_dir``; the object then stops,
+   which ends its process and, in a headless launch, the whole launch.
+
+Every step it records the high-level controller's published state (responses, rewards, pose
+estimate) and, for evaluation only, the simulator's ground truth. Progress is printed every
+``print_every_s``. Nothing here commands the thruster chain directly; all actions go through the
+high-level controller's services, as the console's would.
+"""
+
+from __future__ import annotations
+
+import math
+import sys
+import threading
+import time
+from pathlib import Path
+from typing import Any
+
+import o2ca2
+from idl.controllers.high_level_controller import HighLevelControllerStub
+from idl.controllers.sonql_behaviour import SonqlBehaviourStub
+from idl.devices.ground_truth import GroundTruthStub
+from idl.devices.simulation import SimulationStub
+from idl.supervision.target_following_scenario import (
+    ScenarioProgress,
+    TargetFollowingScenarioSkeleton,
+)
+from objects.controllers.link import Link, LinkDown
+from objects.supervision.report import Sample, write_report
+
+__all__ = ["TargetFollowingScenario"]
+
+TARGET_X_M = 2.1  # [m] the learning target, next to the wall (thesis §7.1.2)
+PHASES = ("starting", "learning_yaw", "learning_x", "teleoperation", "following", "report")
+
+
+class TargetFollowingScenario(TargetFollowingScenarioSkeleton):
+    """Runs the fixed scenario once, writes the report, then stops itself."""
+
+    def __init__(
+        self,
+        *,
+        simulator: str = "simulator",
+        ground_truth: str = "ground_truth",
+        high_level: str = "high_level_controller",
+        sonql_x: str = "sonql_x",
+        sonql_yaw: str = "sonql_yaw",
+        settle_s: float = 6.0,
+        learning_yaw_s: float = 60.0,
+        learning_x_s: float = 100.0,
+        teleop_s: float = 3.0,
+        return_s: float = 20.0,
+        following_s: float = 80.0,
+        circle_radius_m: float = 1.6,
+        circle_speed_m_s: float = 0.05,
+        seed: int = 1,
+        report_dir: str = "runs/target-following",
+        print_every_s: float = 10.0,
+        stop_when_done: bool = True,
+    ) -> None:
+        self._sim: Link[Any] = Link(simulator, SimulationStub, owner=self, connect_timeout_s=1.0)
+        self._truth: Link[Any] = Link(ground_truth, GroundTruthStub, owner=self)
+        self._hlc: Link[Any] = Link(high_level, HighLevelControllerStub, owner=self)
+        self._sonql = {
+            "x": Link(sonql_x, SonqlBehaviourStub, owner=self),
+            "yaw": Link(sonql_yaw, SonqlBehaviourStub, owner=self),
+        }
+        self._durations = {
+            "starting": settle_s,
+            "learning_yaw": learning_yaw_s,
+            "learning_x": learning_x_s,
+            "teleoperation": teleop_s + return_s,
+            "following": following_s,
+        }
+        self._teleop_s = teleop_s
+        self._circle = (circle_radius_m, circle_speed_m_s)
+        self._seed = seed
+        self._report_dir = Path(report_dir)
+        self._print_every_s = print_every_s
+        self._stop_when_done = stop_when_done
+        self._phase = ""
+        self._t0: float | None = None
+        self._phase_t0 = 0.0
+        self._last_print = -math.inf
+        self._samples: list[Sample] = []
+        self._phase_starts: dict[str, float] = {}
+        self._finished = False
+        self._wall_contacts = 0
+        self._wall_time = time.monotonic()
+        self._errors: list[str] = []
+        self._circle_started = False
+
+    # ------------------------------------------------------------------ periodic thread
+
+    def step(self, tick: o2ca2.Tick) -> None:
+        if self._finished:
+            return
+        now = self.clock.now()
+        if self._t0 is None and not self._setup(now):
+            return
+        assert self._t0 is not None
+        self._record(now)
+        elapsed = now - self._phase_t0
+        if self._phase == "teleoperation":
+            self._teleoperate(elapsed)
+        if self._phase == "following" and not self._circle_started:
+            self._start_circle(elapsed)
+        if self._phase in self._durations and elapsed >= self._durations[self._phase]:
+            self._next_phase(now)
+        if now - self._last_print >= self._print_every_s:
+            self._last_print = now
+            self._say(self._progress_line(now))
+
+    def progress(self) -> ScenarioProgress:
+        now = self.clock.now()
+        mx, my = self._means()
+        return ScenarioProgress(
+            phase=self._phase or "waiting",
+            elapsed_s=now - self._t0 if self._t0 is not None else 0.0,
+            phase_elapsed_s=now - self._phase_t0 if self._t0 is not None else 0.0,
+            iterations=len(self._samples),
+            mean_reward_x_20=mx,
+            mean_reward_yaw_20=my,
+            wall_contacts=self._wall_contacts,
+            finished=self._finished,
+            report_dir=str(self._report_dir),
+        )
+
+    # ------------------------------------------------------------------ phases
+
+    def _setup(self, now: float) -> bool:
+        """Reset the world and the learners; False while a peer is not reachable yet."""
+        try:
+            self._sim.call("reset", self._seed, 0.0, 0.0, 0.6, -0.35)
+            self._sim.call("set_scenario", "static", TARGET_X_M, 0.0, 0.6, 0.0)
+            for link in self._sonql.values():
+                link.call("reset")
+            self._hlc.call("release_teleoperation")
+            self._hlc.call("set_following_dofs", False, True)
+            self._hlc.call("enable_controller")
+        except LinkDown as exc:
+            if now - self._last_print >= 5.0:
+                self._last_print = now
+                self._say(f"waiting for the system: {exc}")
+            return False
+        self._t0 = now
+        self._enter("starting", now)
+        self._say("world reset: robot at the tank centre, target next to the wall (2.1, 0) m")
+        return True
+
+    def _enter(self, phase: str, now: float) -> None:
+        self._phase, self._phase_t0 = phase, now
+        self._phase_starts[phase] = now - (self._t0 or now)
+        self._say(f"phase {phase}")
+
+    def _next_phase(self, now: float) -> None:
+        following = PHASES.index(self._phase) + 1
+        phase = PHASES[following]
+        try:
+            if phase == "learning_x":
+                self._hlc.call("set_following_dofs", True, True)
+            elif phase == "following":
+                radius, speed = self._circle
+                self._sim.call("move_target", radius, 0.0, 0.6, speed)
+        except LinkDown as exc:
+            self._errors.append(f"{phase}: {exc}")
+        self._enter(phase, now)
+        if phase == "report":
+            self._finish()
+
+    def _start_circle(self, elapsed_s: float) -> None:
+        radius, speed = self._circle
+        if elapsed_s < abs(TARGET_X_M - radius) / speed:
+            return
+        try:
+            self._sim.call("set_scenario", "circle", radius, 0.0, 0.6, speed)
+            self._circle_started = True
+        except LinkDown as exc:
+            self._errors.append(f"circle: {exc}")
+
+    def _teleoperate(self, elapsed_s: float) -> None:
+        try:
+            if elapsed_s < self._teleop_s:
+                self._hlc.call("teleoperate", -1.0, 0.0)
+            elif elapsed_s - self._teleop_s < 0.31:
+                self._hlc.call("release_teleoperation")
+        except (LinkDown, o2ca2.IdlException) as exc:
+            self._errors.append(f"teleoperation: {exc}")
+
+    def _finish(self) -> None:
+        self._finished = True
+        try:
+            self._hlc.call("release_teleoperation")
+            maps = {dof: self._policy_map(dof) for dof in ("x", "yaw")}
+        except LinkDown as exc:
+            self._errors.append(f"policy maps: {exc}")
+            maps = {}
+        summary = write_report(
+            self._report_dir,
+            self._samples,
+            self._phase_starts,
+            maps,
+            wall_s=time.monotonic() - self._wall_time,
+            errors=self._errors,
+        )
+        self._say("report written to " + str(self._report_dir.resolve()))
+        print(summary, flush=True)
+        if self._stop_when_done:
+            servant = getattr(self, "_o2ca2_servant", None)  # stop serving: the process ends
+            if servant is not None:
+                threading.Timer(0.5, servant.shutdown).start()
+
+    def _policy_map(self, dof: str) -> tuple[list[float], list[float]]:
+        lo, hi = -1.0, 1.0
+        return self._sonql[dof].call("policy_map", lo, hi, 41, lo, hi, 41)
+
+    # ------------------------------------------------------------------ recording
+
+    def _record(self, now: float) -> None:
+        try:
+            state = self._hlc.call("state")
+            world = self._truth.call("state")
+        except LinkDown as exc:
+            self._errors.append(f"record at {now:.1f} s: {exc}")
+            return
+        self._wall_contacts = int(world.contacts.wall)
+        self._samples.append(Sample.of(now - (self._t0 or now), self._phase, state, world))
+
+    def _means(self) -> tuple[float, float]:
+        last = self._samples[-20:]
+        if not last:
+            return 0.0, 0.0
+        return (
+            sum(s.reward_x for s in last) / len(last),
+            sum(s.reward_yaw for s in last) / len(last),
+        )
+
+    def _progress_line(self, now: float) -> str:
+        mx, my = self._means()
+        s = self._samples[-1] if self._samples else None
+        where = (
+            f" robot ({s.robot_x:+.2f}, {s.robot_y:+.2f}) m, target {s.target_distance:.2f} m"
+            if s
+            else ""
+        )
+        return (
+            f"t={now - (self._t0 or now):6.1f} s  {self._phase:<13} it={len(self._samples):4d}"
+            f"  mean r20 x={mx:+.2f} yaw={my:+.2f}  detected={bool(s and s.detected)}{where}"
+            f"  wall contacts={self._wall_contacts}"
+        )
+
+    def _say(self, text: str) -> None:
+        print(f"[scenario] {text}", file=sys.stdout, flush=True)
+        self.log.info("%s", text)
