@@ -36,6 +36,7 @@ class Tracker:
         self._alive: set[str] = set()
         self._thread = threading.Thread(target=self._run, name="naming:tracker", daemon=True)
         self._sub: Handle | None = None
+        self._stopping = False
 
     def start(self) -> None:
         self._thread.start()
@@ -45,6 +46,7 @@ class Tracker:
         )
 
     def stop(self) -> None:
+        self._stopping = True
         if self._sub is not None:
             self._sub.undeclare()
             self._sub = None
@@ -64,8 +66,9 @@ class Tracker:
                     record = self.registry.remove(name)
                     if record is not None and self.on_change:
                         self.on_change("departed", record)
-            except Exception:
-                _log.exception("tracking %s failed", name)
+            except Exception:  # keep tracking
+                if not self._stopping:  # (while stopping, the session may already be closed)
+                    _log.exception("tracking %s failed", name)
 
     def _register(self, name: str) -> None:
         record = None

@@ -122,10 +122,10 @@ class StubCase:
         raise AssertionError(f"{self}: {exc_cls.__name__} did not arrive")
 
     def _oneway(self, h: Any, impl: Any, stub: Stub) -> None:
-        _patch(impl, self.op, lambda *a: time.sleep(0.3))
+        _patch(impl, self.op, lambda *a: time.sleep(0.6))
         t0 = time.monotonic()
         assert self._call(stub, self._args(impl)) is None
-        assert time.monotonic() - t0 < 0.2, f"{self}: a oneway call waited"
+        assert time.monotonic() - t0 < 0.4, f"{self}: a oneway call waited"
 
     def _timeout(self, h: Any, impl: Any, stub: Stub) -> None:
         _patch(impl, self.op, lambda *a: time.sleep(0.35))

@@ -43,6 +43,10 @@ def test_name_servers_on_two_hosts_agree():
         )
         systems.append(router_b)
         serve_naming(router_a)
+        deadline = time.monotonic() + 5  # let the routers exchange their declarations first
+        while not router_b.transport.liveliness_list("o2ca2/alive/naming", 0.2):
+            assert time.monotonic() < deadline
+            time.sleep(0.02)
         replica = serve_naming(router_b)  # "naming" is taken: a replica name
         assert replica.name.startswith("naming.vision.")
         vision = System(SystemConfig.loopback(pb, host="vision", priorities="off"))

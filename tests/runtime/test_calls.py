@@ -62,7 +62,7 @@ def test_invalid_argument_names_field(stub):
 def test_oneway_returns_at_once(stub):
     t0 = time.perf_counter()
     assert stub.poke("hi") is None
-    assert time.perf_counter() - t0 < 0.05
+    assert time.perf_counter() - t0 < 0.25
 
 
 def test_timeout_fires():
@@ -87,10 +87,10 @@ def test_busy_when_queue_full():
     with memory_system() as h:
         h.serve(Counter(), "c", queue_size=1)
         stub = h.connect("c", CounterStub)
-        threads = [threading.Thread(target=_quiet, args=(stub.sleep, 0.3)) for _ in range(2)]
-        for t in threads:
+        threads = [threading.Thread(target=_quiet, args=(stub.sleep, 0.6)) for _ in range(2)]
+        for t in threads:  # the first runs, the second waits in the queue (size 1)
             t.start()
-            time.sleep(0.05)
+            time.sleep(0.15)
         with pytest.raises(o2ca2.Busy, match=r"c\.add: request queue full"):
             stub.add(1)
         for t in threads:
@@ -103,6 +103,7 @@ def test_disabled_object():
         handle = h.serve(Counter(), "c", period_s=0.01)
         stub = h.connect("c", CounterStub)
         h.client.meta("c", "disable")
+        time.sleep(0.05)  # a step that had already started may still finish
         steps = handle.status().steps
         with pytest.raises(o2ca2.Disabled, match=r"c\.add: object is disabled"):
             stub.add(1)

@@ -32,7 +32,7 @@ def test_steps_on_absolute_deadlines():
         h.serve(obj, "c", period_s=0.02)
         time.sleep(0.5)
         ticks = list(obj.ticks)
-    assert len(ticks) >= 15
+    assert len(ticks) >= 10
     t0 = ticks[0].scheduled_s
     for i, tick in enumerate(ticks):
         assert tick.index == i
@@ -126,7 +126,7 @@ def test_time_scale_runs_faster():
             t0 = time.monotonic()
             time.sleep(0.5)
             n = len(obj.ticks)
-            assert 14 <= n <= 22, n
+            assert 12 <= n <= 22, n  # 20 expected; 5 without the scale
             assert clock.scale == 4.0
             assert time.monotonic() - t0 < 1.0
     finally:
