@@ -78,7 +78,7 @@ def _wait(predicate: Callable[[], Any], timeout_s: float, what: str) -> Any:
 class Tmux:
     """One detached tmux server (its own socket) running one command."""
 
-    def __init__(self, command: str, width: int = 160, height: int = 45) -> None:
+    def __init__(self, command: str, width: int = 160, height: int = 50) -> None:
         self.socket = f"o2ca2-e2e-{uuid.uuid4().hex[:8]}"
         self._run(
             "new-session", "-d", "-s", "console", "-x", str(width), "-y", str(height), command
@@ -98,6 +98,14 @@ class Tmux:
 
     def close(self) -> None:
         subprocess.run(["tmux", "-L", self.socket, "kill-server"], capture_output=True, timeout=10)
+
+
+def _objects_shown(screen: str) -> int:
+    """The object count on the console's status line (0 before the first refresh)."""
+    import re
+
+    found = re.search(r"objects: (\d+)\s+name server: ok", screen)
+    return int(found.group(1)) if found else 0
 
 
 def _state(system: System) -> dict[str, Any]:
@@ -157,7 +165,10 @@ def test_drive_the_robot_with_keys_in_a_real_terminal() -> None:
                 f"--base-port {base}; sleep 60"
             )
             tmux = Tmux(command)
-            _wait(lambda: "thruster_x1" in tmux.screen(), 60, "the console's objects table")
+            try:
+                _wait(lambda: _objects_shown(tmux.screen()) >= 15, 60, "the objects table")
+            except AssertionError:
+                raise AssertionError("console screen:\n" + tmux.screen()) from None
             tmux.keys("3")
             _wait(lambda: "Teleoperation" in tmux.screen(), 20, "the teleoperation panel")
             start = _truth(system)["pose"]
