@@ -112,6 +112,34 @@ def test_survives_a_name_server_restart() -> None:
             assert "naming_unreachable" in kinds and "naming_back" in kinds
 
 
+@pytest.mark.timeout(60)
+def test_a_slow_object_shows_as_unreachable_and_reading_never_waits() -> None:
+    with zenoh_system() as harness:
+        for name in ("thruster_x1", "thruster_x2"):
+            harness.serve(FakeThruster(), name)
+        servant = harness.server.local_servant("thruster_x2")
+        answer = servant.meta
+
+        def slow(service: str):  # the object stops answering in time
+            if service == "status":
+                time.sleep(1.0)
+            return answer(service)
+
+        with Backend(harness.client, poll_s=0.2, status_timeout_s=0.3) as backend:
+            wait_for(lambda: (r := backend.row("thruster_x2")) and r.status is not None)
+            servant.meta = slow
+            try:
+                wait_for(lambda: backend.row("thruster_x2").state == "unreachable")
+                t0 = time.monotonic()
+                rows = {r.name: r for r in backend.rows()}
+                assert time.monotonic() - t0 < 0.05  # the UI reads a picture, not the network
+                assert rows["thruster_x1"].state == "running"
+                assert "thruster_x2" in rows["thruster_x2"].status_error
+            finally:
+                servant.meta = answer
+            wait_for(lambda: backend.row("thruster_x2").state == "running")
+
+
 def _router(endpoint: str) -> subprocess.Popen[str]:
     proc = subprocess.Popen(
         [sys.executable, "-m", "o2ca2.cli", "router", "--listen", endpoint],
