@@ -86,11 +86,19 @@ def learn_dof(
     greedy_steps: int = 60,
     teleop: bool = True,
     sonql: dict[str, float] | None = None,
+    yaw_from: DofRun | None = None,
 ) -> DofRun:
-    """Learn ``dof`` ("x" or "yaw") for ``iterations``; greedy test; teleoperation test."""
+    """Learn ``dof`` ("x" or "yaw") for ``iterations``; greedy test; teleoperation test.
+
+    ``yaw_from``: a yaw run whose learner also acts (and keeps learning) while X learns, as in
+    the main job (yaw is learnt first); without it the other DOF's action is 0."""
     start = (0.0, 0.0, 0.6, 0.0, 0.0, START_YAW[dof])
-    config = LoopConfig(seed=seed, start=start, vision=False, dofs=(dof,), sonql=dict(sonql or {}))
+    dofs = (dof, "yaw") if yaw_from is not None and dof == "x" else (dof,)
+    config = LoopConfig(seed=seed, start=start, vision=False, dofs=dofs, sonql=dict(sonql or {}))
     loop = ClosedLoop(config)
+    if yaw_from is not None:
+        loop.learners["yaw"] = yaw_from.loop.learners["yaw"]
+        loop.learners["yaw"]._last_state = None
     x, y, z = TARGET_NEAR_WALL
     loop.sim.set_scenario("static", x=x, y=y, z=z)
     records = loop.run_steps(iterations)

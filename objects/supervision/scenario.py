@@ -267,4 +267,3 @@ class TargetFollowingScenario(TargetFollowingScenarioSkeleton):
 
     def _say(self, text: str) -> None:
         print(f"[scenario] {text}", file=sys.stdout, flush=True)
-        self.log.info("%s", text)

@@ -1,0 +1,216 @@
+"""Target-following benchmark (thesis §7.1.2–7.1.3): learning, tests, task, coordination, load.
+
+Two modes:
+
+* ``--mode fast`` (default): the in-process closed loop (:mod:`objects.supervision.closed_loop`:
+  simulator library, target projected through the true camera with the tracker's σ and the real
+  SG velocity filter, thesis-σ pose, the real low-level law, behaviour layer and SONQL objects),
+  as fast as the CPU allows. Experiments, per seed: yaw DOF learning (X action 0), then X DOF
+  learning with that yaw learner acting (and still learning), each followed by a greedy test
+  and the teleoperation test (drive away, release, count iterations until r = 1 again); then,
+  with seed 0's learners: convergence curves (Fig. 7.10), policy and V(s) maps (Fig. 7.5–7.9),
+  the target on a circle (Fig. 7.11–7.12) and the target pushed towards the robot until wall
+  avoidance stops it (Fig. 7.13). Wall contacts are counted over every run.
+* ``--mode deployed``: the whole system as deployed (``o2ca2 launch deployments/uris.yaml
+  --headless``: every object, three simulated hosts, Zenoh, the headless scenario of
+  :mod:`objects.supervision.scenario`), at ``--time-scale`` (a copy of the deployment file with
+  that ``system.time_scale``); it measures the CPU use of the whole process tree from /proc and
+  counts the periodic threads' overruns in the logs, and copies the scenario's report.
+
+``--quick``: one seed, short phases, into a temporary directory (the test suite runs it).
+Results: ``docs/results/target-following.md`` quotes the numbers this prints.
+
+Run: ``python benchmarks/target_following.py [--quick] [--mode fast|deployed] [--seeds N]``.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+# benchmarks/simulator.py would shadow the simulator package: keep this folder off the path
+_HERE = Path(__file__).resolve().parent
+sys.path[:] = [p for p in sys.path if Path(p or ".").resolve() != _HERE]
+
+import numpy as np  # noqa: E402
+
+from objects.supervision.closed_loop import ClosedLoop, StepRecord  # noqa: E402
+from objects.supervision.deployed import run_deployed  # noqa: E402
+from objects.supervision.experiments import (  # noqa: E402
+    DofRun,
+    follow_circle,
+    learn_dof,
+    push_to_wall,
+)
+from objects.supervision.plots import plot_convergence, plot_policy_maps, plot_run  # noqa: E402
+from objects.supervision.report import Sample  # noqa: E402
+
+THESIS_ITERATIONS = {"x": 370, "yaw": 200}
+
+
+def _samples(records: list[StepRecord], phase: str) -> list[Sample]:
+    return [
+        Sample(
+            t_s=r.t_s,
+            phase=phase,
+            detected=r.detected,
+            f_x=r.f_x,
+            f_y=r.f_y,
+            reward_x=r.reward_x,
+            reward_yaw=r.reward_yaw,
+            responses=r.responses,
+            coordinated=r.final,
+            robot_x=r.robot[0],
+            robot_y=r.robot[1],
+            robot_yaw=r.robot[2],
+            target_x=r.target[0],
+            target_y=r.target[1],
+            wall_contacts=r.contacts,
+        )
+        for r in records
+    ]
+
+
+def _fmt(v: float | int | None) -> str:
+    return "—" if v is None else (f"{v:.2f}" if isinstance(v, float) else str(v))
+
+
+def fast(args: argparse.Namespace, out: Path) -> dict[str, object]:
+    quick = args.quick
+    n_yaw, n_x = (40, 60) if quick else (args.yaw_iterations, args.x_iterations)
+    seeds = [0] if quick else list(range(args.seeds))
+    rows: list[dict[str, object]] = []
+    runs: dict[int, tuple[DofRun, DofRun]] = {}
+    contacts = 0
+    t0 = time.perf_counter()
+    sim_s = 0.0
+    print("seed | yaw it | yaw greedy | yaw back | X it | X greedy | X back | contacts", flush=True)
+    for seed in seeds:
+        y = learn_dof("yaw", seed, iterations=n_yaw, greedy_steps=20 if quick else 60)
+        x = learn_dof("x", seed, iterations=n_x, greedy_steps=20 if quick else 60, yaw_from=y)
+        c = x.loop.records[-1].contacts + y.loop.records[-1].contacts
+        contacts += c
+        sim_s += x.loop.sim.time_s + y.loop.sim.time_s
+        row = {
+            "seed": seed,
+            "yaw_iterations": y.iterations,
+            "yaw_greedy": round(y.greedy_mean, 3),
+            "yaw_back": y.teleop_return_steps,
+            "yaw_last100": round(float(np.mean(y.rewards[-100:])), 3),
+            "x_iterations": x.iterations,
+            "x_greedy": round(x.greedy_mean, 3),
+            "x_back": x.teleop_return_steps,
+            "x_last100": round(float(np.mean(x.rewards[-100:])), 3),
+            "contacts": c,
+        }
+        rows.append(row)
+        runs[seed] = (y, x)
+        print(
+            " | ".join(
+                _fmt(row[k])  # type: ignore[arg-type]
+                for k in (
+                    "seed",
+                    "yaw_iterations",
+                    "yaw_greedy",
+                    "yaw_back",
+                    "x_iterations",
+                    "x_greedy",
+                    "x_back",
+                    "contacts",
+                )
+            ),
+            flush=True,
+        )
+    result: dict[str, object] = {"mode": "fast", "quick": quick, "runs": rows}
+    for dof in ("yaw", "x"):
+        its = [r[f"{dof}_iterations"] for r in rows]
+        reached = [int(i) for i in its if i is not None]  # type: ignore[call-overload]
+        result[f"{dof}_reached"] = f"{len(reached)}/{len(its)}"
+        result[f"{dof}_median_iterations"] = float(np.median(reached)) if reached else None
+        result[f"{dof}_max_iterations"] = max(reached) if reached else None
+        result[f"{dof}_at_or_below_thesis"] = sum(i <= THESIS_ITERATIONS[dof] for i in reached)
+    y0, x0 = runs[seeds[0]]
+    attempts = [runs[s][0].rewards for s in seeds[:6]]
+    plot_convergence(attempts, out / "target-following-convergence-yaw.png", "yaw DOF attempts")
+    attempts = [runs[s][1].rewards for s in seeds[:6]]
+    plot_convergence(attempts, out / "target-following-convergence-x.png", "X DOF attempts")
+    maps = {
+        "x": x0.loop.learners["x"].policy_map(-1, 1, 41, -1, 1, 41),
+        "yaw": x0.loop.learners["yaw"].policy_map(-1, 1, 41, -1, 1, 41),
+    }
+    plot_policy_maps(maps, out / "target-following-policy.png")
+    circle = follow_circle(x0, y0, seed=100, duration_s=20.0 if quick else 150.0)
+    push = push_to_wall(x0, y0, seed=101, duration_s=10.0 if quick else 45.0)
+    for name, loop in (("circle", circle), ("push", push)):
+        plot_run(_samples(loop.records, name), {}, out / f"target-following-{name}.png")
+        sim_s += loop.sim.time_s
+    contacts += circle.records[-1].contacts + push.records[-1].contacts
+    result["circle"] = _task_numbers(circle)
+    result["push"] = _push_numbers(push)
+    result["wall_contacts"] = contacts
+    cpu = time.perf_counter() - t0
+    result["simulated_s"] = round(sim_s, 1)
+    result["wall_s"] = round(cpu, 1)
+    result["speed_x_real_time"] = round(sim_s / cpu, 1)
+    return result
+
+
+def _task_numbers(loop: ClosedLoop) -> dict[str, float]:
+    recs = loop.records[len(loop.records) // 5 :]  # after the first fifth (acquisition)
+    d = [float(np.hypot(r.target[0] - r.robot[0], r.target[1] - r.robot[1])) for r in recs]
+    return {
+        "detected": round(float(np.mean([r.detected for r in recs])), 3),
+        "mean_reward_x": round(float(np.mean([r.reward_x for r in recs])), 3),
+        "mean_reward_yaw": round(float(np.mean([r.reward_yaw for r in recs])), 3),
+        "distance_mean_m": round(float(np.mean(d)), 3),
+        "distance_std_m": round(float(np.std(d)), 3),
+        "recovery_active": round(
+            float(np.mean([r.responses["target_recovery"][0] > 0 for r in recs])), 3
+        ),
+    }
+
+
+def _push_numbers(loop: ClosedLoop) -> dict[str, float]:
+    recs = loop.records
+    radius = [float(np.hypot(r.robot[0], r.robot[1])) for r in recs]
+    return {
+        "max_robot_radius_m": round(max(radius), 3),
+        "min_wall_distance_m": round(2.25 - max(radius), 3),
+        "max_wall_activation": round(max(r.responses["wall_avoidance"][0] for r in recs), 3),
+        "final_robot_target_m": round(
+            float(np.hypot(recs[-1].target[0] - recs[-1].robot[0], recs[-1].target[1])), 3
+        ),
+        "contacts": recs[-1].contacts,
+    }
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--mode", choices=("fast", "deployed"), default="fast")
+    parser.add_argument("--quick", action="store_true", help="one short seed (smoke test)")
+    parser.add_argument("--seeds", type=int, default=10)
+    parser.add_argument("--yaw-iterations", type=int, default=300)
+    parser.add_argument("--x-iterations", type=int, default=500)
+    parser.add_argument("--time-scale", type=float, default=1.0, help="deployed mode")
+    parser.add_argument("--deployment", type=Path, default=Path("deployments/uris.yaml"))
+    parser.add_argument("--out", type=Path, default=None, help="default docs/results")
+    args = parser.parse_args(argv)
+    out = args.out or (Path(tempfile.mkdtemp(prefix="tf-")) if args.quick else Path("docs/results"))
+    out.mkdir(parents=True, exist_ok=True)
+    if args.mode == "fast":
+        result = fast(args, out)
+    else:
+        result = run_deployed(args.deployment, args.time_scale, out, quick=args.quick)
+    name = f"target-following_{args.mode}{'_quick' if args.quick else ''}.json"
+    (out / name).write_text(json.dumps(result, indent=2) + "\n")
+    print(json.dumps({k: v for k, v in result.items() if k != "runs"}, indent=2))
+    print(f"results in {out}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

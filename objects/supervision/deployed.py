@@ -1,0 +1,158 @@
+"""The target-following scenario on the whole system as deployed, measured from outside.
+
+:func:`run_deployed` writes a copy of the deployment file with the requested
+``system.time_scale`` (and, for ``quick``, short scenario phases), runs ``o2ca2 launch COPY
+--headless`` (every object, three simulated hosts on this machine), and meanwhile samples the CPU
+time of the whole process tree from ``/proc`` once a second. Afterwards it counts each object's
+periodic-thread overruns from the launch output (the runtime logs every late step, with
+"(+N more)" when it groups them) and reads the scenario's ``summary.json``.
+"""
+
+from __future__ import annotations
+
+import os
+import re
+import shutil
+import subprocess
+import sys
+import tempfile
+import time
+from collections import Counter
+from pathlib import Path
+from typing import Any
+
+import yaml
+
+__all__ = ["count_overruns", "run_deployed", "tree_cpu_s"]
+
+_LATE = re.compile(
+    r"o2ca2\.object\.(?P<name>[\w.-]+): \S+: step \d+ ended [\d.]+ ms after its deadline"
+    r"(?: \(\+(?P<more>\d+) more\))?"
+)
+_QUICK_PHASES = {
+    "settle_s": 4.0,
+    "learning_yaw_s": 15.0,
+    "learning_x_s": 15.0,
+    "return_s": 6.0,
+    "following_s": 15.0,
+}
+
+
+def _children(pid: int) -> list[int]:
+    try:
+        text = Path(f"/proc/{pid}/task/{pid}/children").read_text()
+    except OSError:
+        return []
+    return [int(p) for p in text.split()]
+
+
+def _descendants(pid: int) -> list[int]:
+    out, todo = [], [pid]
+    while todo:
+        p = todo.pop()
+        out.append(p)
+        todo.extend(_children(p))
+    return out
+
+
+def tree_cpu_s(pid: int, seen: dict[int, float]) -> float:
+    """CPU time [s] (user + system) of ``pid`` and its descendants; ``seen`` keeps each
+    process's last value so that processes that have ended still count."""
+    tick = os.sysconf("SC_CLK_TCK")
+    for p in _descendants(pid):
+        try:
+            fields = Path(f"/proc/{p}/stat").read_text().rpartition(")")[2].split()
+        except OSError:
+            continue
+        seen[p] = (int(fields[11]) + int(fields[12])) / tick
+    return sum(seen.values())
+
+
+def count_overruns(log_text: str) -> dict[str, int]:
+    """Late or missed periodic steps per object, from the launch output."""
+    counts: Counter[str] = Counter()
+    for m in _LATE.finditer(log_text):
+        counts[m.group("name")] += 1 + int(m.group("more") or 0)
+    return dict(counts)
+
+
+def run_deployed(
+    deployment: Path, time_scale: float, out: Path, *, quick: bool = False, base_port: int = 17700
+) -> dict[str, Any]:
+    """Run the headless scenario at ``time_scale``; CPU, overruns and the scenario summary."""
+    spec = yaml.safe_load(deployment.read_text())
+    work = Path(tempfile.mkdtemp(prefix="tf-deployed-"))
+    spec["system"]["time_scale"] = float(time_scale)
+    security = spec.get("security", {})
+    if security.get("certs_dir"):
+        security["certs_dir"] = str((deployment.parent / security["certs_dir"]).resolve())
+    report = work / "report"
+    for host in spec["hosts"].values():
+        for obj in host.get("objects", []):
+            if obj.get("scenario"):
+                params = obj.setdefault("parameters", {})
+                params["report_dir"] = str(report)
+                if quick:
+                    params.update(_QUICK_PHASES)
+    copy = work / "deployment.yaml"
+    copy.write_text(yaml.safe_dump(spec, sort_keys=False))
+    log = work / "launch.log"
+    cmd = [
+        sys.executable,
+        "-m",
+        "o2ca2.cli",
+        "launch",
+        str(copy),
+        "--headless",
+        "--base-port",
+        str(base_port),
+        "--log-dir",
+        str(work / "logs"),
+    ]
+    seen: dict[int, float] = {}
+    samples: list[tuple[float, float]] = []
+    t0 = time.monotonic()
+    with log.open("w") as sink:
+        proc = subprocess.Popen(cmd, stdout=sink, stderr=subprocess.STDOUT)
+        try:
+            while proc.poll() is None:
+                samples.append((time.monotonic() - t0, tree_cpu_s(proc.pid, seen)))
+                time.sleep(1.0)
+        finally:
+            if proc.poll() is None:
+                proc.terminate()
+                proc.wait(30)
+    wall = time.monotonic() - t0
+    text = log.read_text()
+    up = next((i for i, line in enumerate(text.splitlines()) if "phase starting" in line), None)
+    summary_path = report / "summary.json"
+    summary = yaml.safe_load(summary_path.read_text()) if summary_path.exists() else {}
+    cpu = _steady_cpu(samples, text)
+    out.mkdir(parents=True, exist_ok=True)
+    tag = f"deployed-x{time_scale:g}{'-quick' if quick else ''}"
+    for name in ("run.png", "policy.png", "summary.md"):
+        if (report / name).exists():
+            shutil.copy(report / name, out / f"target-following-{tag}-{name}")
+    overruns = count_overruns(text)
+    return {
+        "mode": "deployed",
+        "time_scale": time_scale,
+        "exit_status": proc.returncode,
+        "wall_s": round(wall, 1),
+        "cpu_cores_mean": cpu,
+        "overruns_total": sum(overruns.values()),
+        "overruns": overruns,
+        "scenario_started": up is not None,
+        "scenario": summary,
+        "log": str(log),
+    }
+
+
+def _steady_cpu(samples: list[tuple[float, float]], text: str) -> float | None:
+    """Mean CPU cores used between the second third and the end of the run (start-up excluded:
+    the first imports and numba compilation dominate it)."""
+    if len(samples) < 6:
+        return None
+    k = len(samples) // 3
+    (ta, ca), (tb, cb) = samples[k], samples[-1]
+    return round((cb - ca) / (tb - ta), 2) if tb > ta else None
