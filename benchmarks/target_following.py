@@ -5,8 +5,8 @@ Two modes:
 * ``--mode fast`` (default): the in-process closed loop (:mod:`objects.supervision.closed_loop`:
   simulator library, target projected through the true camera with the tracker's σ and the real
   SG velocity filter, thesis-σ pose, the real low-level law, behaviour layer and SONQL objects),
-  as fast as the CPU allows. Experiments, per seed: yaw DOF learning (X action 0), then X DOF
-  learning with that yaw learner acting (and still learning), each followed by a greedy test
+  as fast as the CPU allows. Experiments, per seed: yaw DOF learning (X action 0) and X DOF
+  learning (yaw action 0), each from the thesis's start and each followed by a greedy test
   and the teleoperation test (drive away, release, count iterations until r = 1 again); then,
   with seed 0's learners: convergence curves (Fig. 7.10), policy and V(s) maps (Fig. 7.5–7.9),
   the target on a circle (Fig. 7.11–7.12) and the target pushed towards the robot until wall
@@ -91,7 +91,7 @@ def fast(args: argparse.Namespace, out: Path) -> dict[str, object]:
     print("seed | yaw it | yaw greedy | yaw back | X it | X greedy | X back | contacts", flush=True)
     for seed in seeds:
         y = learn_dof("yaw", seed, iterations=n_yaw, greedy_steps=20 if quick else 60)
-        x = learn_dof("x", seed, iterations=n_x, greedy_steps=20 if quick else 60, yaw_from=y)
+        x = learn_dof("x", seed, iterations=n_x, greedy_steps=20 if quick else 60)
         c = x.loop.records[-1].contacts + y.loop.records[-1].contacts
         contacts += c
         sim_s += x.loop.sim.time_s + y.loop.sim.time_s

@@ -3,12 +3,12 @@
 It drives the deployed URIS system like the thesis's operator drove the real one (§7.1.2–7.1.3),
 one phase after another on the o2ca2 clock (so a deployment time scale applies):
 
-1. ``starting`` — simulator reset (robot at the tank centre, 20° off the target), the target
+1. ``starting`` — simulator reset (robot at the tank centre facing the target), the target
    static next to the wall (x = 2.1 m), both SONQL learners reset; waits ``settle_s`` for
    localization and tracking;
-2. ``learning_yaw`` — only the yaw DOF of target following acts (the surge DOF's action is 0):
-   the yaw learner learns online;
-3. ``learning_x`` — both DOFs act; the X learner learns (yaw keeps learning);
+2. ``learning_x`` — only the X DOF of target following acts (the yaw DOF's action is 0; the
+   robot faces the target): the X learner learns online;
+3. ``learning_yaw`` — both DOFs act; the yaw learner learns (X keeps learning);
 4. ``teleoperation`` — the operator drives the robot backwards for ``teleop_s``, then releases:
    the behaviour must bring it back to the maximum reward;
 5. ``following`` — the target is moved (by hand, as in the thesis) from the wall to the circle's
@@ -47,7 +47,7 @@ from objects.supervision.report import Sample, write_report
 __all__ = ["TargetFollowingScenario"]
 
 TARGET_X_M = 2.1  # [m] the learning target, next to the wall (thesis §7.1.2)
-PHASES = ("starting", "learning_yaw", "learning_x", "teleoperation", "following", "report")
+PHASES = ("starting", "learning_x", "learning_yaw", "teleoperation", "following", "report")
 
 
 class TargetFollowingScenario(TargetFollowingScenarioSkeleton):
@@ -62,8 +62,8 @@ class TargetFollowingScenario(TargetFollowingScenarioSkeleton):
         sonql_x: str = "sonql_x",
         sonql_yaw: str = "sonql_yaw",
         settle_s: float = 6.0,
-        learning_yaw_s: float = 60.0,
         learning_x_s: float = 100.0,
+        learning_yaw_s: float = 60.0,
         teleop_s: float = 3.0,
         return_s: float = 20.0,
         following_s: float = 80.0,
@@ -83,8 +83,8 @@ class TargetFollowingScenario(TargetFollowingScenarioSkeleton):
         }
         self._durations = {
             "starting": settle_s,
-            "learning_yaw": learning_yaw_s,
             "learning_x": learning_x_s,
+            "learning_yaw": learning_yaw_s,
             "teleoperation": teleop_s + return_s,
             "following": following_s,
         }
@@ -147,12 +147,12 @@ class TargetFollowingScenario(TargetFollowingScenarioSkeleton):
     def _setup(self, now: float) -> bool:
         """Reset the world and the learners; False while a peer is not reachable yet."""
         try:
-            self._sim.call("reset", self._seed, 0.0, 0.0, 0.6, -0.35)
+            self._sim.call("reset", self._seed, 0.0, 0.0, 0.6, 0.0)
             self._sim.call("set_scenario", "static", TARGET_X_M, 0.0, 0.6, 0.0)
             for link in self._sonql.values():
                 link.call("reset")
             self._hlc.call("release_teleoperation")
-            self._hlc.call("set_following_dofs", False, True)
+            self._hlc.call("set_following_dofs", True, False)
             self._hlc.call("enable_controller")
         except LinkDown as exc:
             if now - self._last_print >= 5.0:
@@ -173,7 +173,7 @@ class TargetFollowingScenario(TargetFollowingScenarioSkeleton):
         following = PHASES.index(self._phase) + 1
         phase = PHASES[following]
         try:
-            if phase == "learning_x":
+            if phase == "learning_yaw":
                 self._hlc.call("set_following_dofs", True, True)
             elif phase == "following":
                 radius, speed = self._circle
