@@ -4,8 +4,8 @@ Starts ``o2ca2 launch deployments/uris.yaml`` (three simulated hosts, TLS + ACL)
 ``o2ca2 console deployments/uris.yaml`` in a detached tmux session, holds ``w`` on the
 teleoperation panel and checks through the objects (high-level controller state, simulator ground
 truth) that the robot moved, that the teleoperation behaviour deactivated by itself once the key
-was released, and that ``x`` disabled every thruster. Needs tmux; takes one to three minutes, so it
-runs only with ``O2CA2_E2E=1``.
+was released, and that ``x`` disabled every thruster. Needs tmux (``./dev`` installs it when run as
+root); takes one to three minutes. ``O2CA2_E2E=0`` skips it.
 """
 
 from __future__ import annotations
@@ -40,7 +40,7 @@ DEPLOYMENT = ROOT / "deployments" / "uris.yaml"
 pytestmark = [
     pytest.mark.zenoh,
     pytest.mark.slow,
-    pytest.mark.skipif(os.environ.get("O2CA2_E2E") != "1", reason="set O2CA2_E2E=1 to run"),
+    pytest.mark.skipif(os.environ.get("O2CA2_E2E") == "0", reason="O2CA2_E2E=0 skips it"),
     pytest.mark.skipif(shutil.which("tmux") is None, reason="needs tmux (apt-get install tmux)"),
 ]
 
