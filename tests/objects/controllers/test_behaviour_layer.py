@@ -58,3 +58,13 @@ def test_disabled_behaviour_and_depth_hold() -> None:
     assert step.heave_mps == pytest.approx(0.05)  # 0.1 m too shallow: go down
     with pytest.raises(ValueError, match="unknown behaviour"):
         layer.set_enabled("dance", True)
+
+
+def test_following_dofs_zero_the_disabled_dof() -> None:
+    layer = BehaviourLayer()
+    layer.following_dofs = (True, False)  # learning X alone (thesis §7.1.2)
+    step = layer.step(0.0, CENTRE, 0.6, SEEN, (0.5, -1.0))
+    assert step.final.action[2] == 0.0 and step.final.action[0] == pytest.approx(0.5)
+    layer.following_dofs = (False, True)
+    step = layer.step(0.3, CENTRE, 0.6, SEEN, (0.5, -1.0))
+    assert step.final.action[0] == 0.0 and step.final.action[2] == pytest.approx(-1.0)

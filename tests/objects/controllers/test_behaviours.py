@@ -94,3 +94,19 @@ def test_target_following_uses_the_two_sonql_actions() -> None:
     assert following.response(True, None, 0.1).activation == 0.0
     assert following.response(True, math.nan, 0.1).activation == 0.0
     assert following.response(True, 1.0, 1.0).magnitude == pytest.approx(1.0)
+
+
+def test_target_recovery_turns_to_where_the_target_is_now() -> None:
+    """With a pose, the spin goes to the side where the last-seen target lies from the current
+    pose: after wall avoidance turned the robot past it, the turn reverses (no limit cycle)."""
+    recovery = TargetRecovery()
+    # seen to starboard of a robot at (1.0, 0) heading +x: target estimated at about (1.7, 0.3)
+    recovery.observe(True, 0.5, f_x=-0.25, pose=Pose2D(1.0, 0.0, 0.0))
+    seen = recovery.last_seen_xy
+    assert seen is not None and seen[0] > 1.5 and seen[1] > 0.0
+    assert recovery.response(False, Pose2D(1.0, 0.0, 0.0)).action[2] == pytest.approx(0.8)
+    # the robot was since turned to starboard past the target (heading +90°): turn to port
+    turned = Pose2D(1.0, 0.0, math.radians(90.0))
+    assert recovery.response(False, turned).action[2] == pytest.approx(-0.8)
+    # without a pose: the side it left the image by (thesis wording)
+    assert recovery.response(False, None).action[2] == pytest.approx(0.8)
