@@ -307,6 +307,7 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--out", type=Path, default=Path("docs/results"), help="output directory")
     ap.add_argument("--tag", default="", help="suffix of the JSON results file")
     ap.add_argument("--seed0", type=int, default=None, help="first SONQL trial seed (default 100)")
+    ap.add_argument("--sizes", default="1,85,150,280", help="ablation database sizes to run")
     args = ap.parse_args(argv)
     OUT = args.out
     OUT.mkdir(parents=True, exist_ok=True)
@@ -348,13 +349,17 @@ def main(argv: list[str] | None = None) -> int:
     if "ablation" in only:
         budget = 10_000 if quick else 8_000_000
         res["ablation"] = {}
+        sizes = {int(x) for x in args.sizes.split(",")}
         for size, density in ABLATION_DENSITIES.items():
+            if size not in sizes:
+                continue
             d_iters = budget if size == 1 else int(budget / size)
             ev = max(d_iters // (8 if quick else 20), 1)
             ev = max(100, ev // 100 * 100)
             d_iters = max(ev, d_iters // ev * ev)
             res["ablation"][str(size)] = run_sonql_config(
-                f"D={size}", starts, valid, trials, 5000 + size, iters=d_iters, eval_every=ev,
+                f"D={size}", starts, valid, trials, (args.seed0 or 5000) + size,
+                iters=d_iters, eval_every=ev,
                 density=density, max_samples=1 if size == 1 else 0,
                 chunk=100 if size > 1 else ev,
             )  # fmt: skip
