@@ -4,8 +4,9 @@ It drives the deployed URIS system like the thesis's operator drove the real one
 one phase after another on the o2ca2 clock (so a deployment time scale applies):
 
 1. ``starting`` — simulator reset (robot at the tank centre facing the target), the target
-   static next to the wall (x = 2.1 m), both SONQL learners reset; waits ``settle_s`` for
-   localization and tracking;
+   static next to the wall (x = 2.1 m), the controller disabled (the robot waits); after
+   ``settle_s`` (localization and tracking locked) both SONQL learners are reset and the
+   controller enabled;
 2. ``learning_x`` — only the X DOF of target following acts (the yaw DOF's action is 0; the
    robot faces the target): the X learner learns online;
 3. ``learning_yaw`` — both DOFs act; the yaw learner learns (X keeps learning);
@@ -153,7 +154,7 @@ class TargetFollowingScenario(TargetFollowingScenarioSkeleton):
                 link.call("reset")
             self._hlc.call("release_teleoperation")
             self._hlc.call("set_following_dofs", True, False)
-            self._hlc.call("enable_controller")
+            self._hlc.call("disable_controller")  # the robot waits at the centre until learning
         except LinkDown as exc:
             if now - self._last_print >= 5.0:
                 self._last_print = now
@@ -173,7 +174,13 @@ class TargetFollowingScenario(TargetFollowingScenarioSkeleton):
         following = PHASES.index(self._phase) + 1
         phase = PHASES[following]
         try:
-            if phase == "learning_yaw":
+            if (
+                phase == "learning_x"
+            ):  # learning starts from the thesis's start, with fresh learners
+                for link in self._sonql.values():
+                    link.call("reset")
+                self._hlc.call("enable_controller")
+            elif phase == "learning_yaw":
                 self._hlc.call("set_following_dofs", True, True)
             elif phase == "following":
                 radius, speed = self._circle
