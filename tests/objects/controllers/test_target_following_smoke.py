@@ -29,6 +29,7 @@ pytestmark = pytest.mark.slow
 THRUSTERS = ("x1", "x2", "z1", "z2")
 
 
+@pytest.mark.timeout(90)
 def test_robot_turns_towards_an_unseen_target() -> None:
     with memory_system() as h:
         h.serve(SimulatorObject(seed=3, world_name="smoke"), "simulator")
