@@ -267,6 +267,7 @@ def run_timing(quick: bool) -> dict[str, Any]:
     out: dict[str, Any] = {"database_samples": n}
 
     def per_1000(fn: Any, reps: int) -> float:
+        fn()  # warm-up: compilation, torch's lazy initialization
         t0 = time.perf_counter()
         for _ in range(reps):
             fn()
@@ -284,7 +285,7 @@ def run_timing(quick: bool) -> dict[str, Any]:
     )
     net = QNetwork(3, (15, 15))
     net.load_flat(params)
-    m = min(n, 40)  # time the slow reference on a slice of the database, scaled to n samples
+    m = min(n, 20)  # time the slow reference on a slice of the database, scaled to n samples
     out["torch_autograd_per_sample"] = (
         per_1000(lambda: torch_sweep(net, S[:m], A[:m], R[:m], S2[:m], T[:m], acts, 1e-4, 0.95), 1)
         * n
