@@ -160,7 +160,10 @@ class TargetRecovery:
     (starboard if never seen), as the thesis states it. Turning to where the target is, rather than
     to the side it left the image by, matters once another behaviour (wall avoidance) has turned the
     robot meanwhile: the two then cooperate instead of cancelling each other (the limit cycle of
-    docs/controllers.md).
+    docs/controllers.md). Once the robot has faced that point (bearing within half the field of
+    view) without finding the target, the point is stale (the target has moved): the spin keeps
+    its direction until the target is seen, sweeping the whole tank as the thesis's constant spin
+    does (re-deciding the side there would swing the robot about the empty point for ever).
     """
 
     yaw_action: float = 0.8
@@ -170,6 +173,8 @@ class TargetRecovery:
     size_constant_px_m: float = 71.0  # target size [px] × distance [m] (0.2 m sphere, 384 px)
     _last_side: float = 1.0
     _last_seen_xy: tuple[float, float] | None = None
+    _side: float | None = None  # the spin's direction since the target was lost
+    _stale: bool = False  # the last-seen point was faced without finding the target
 
     def observe(
         self,
@@ -181,6 +186,7 @@ class TargetRecovery:
         """Remember where the target is while detected (side; tank-frame point with a pose)."""
         if not (detected and f_y is not None and math.isfinite(f_y)):
             return
+        self._side, self._stale = None, False
         if f_y != 0.0:
             self._last_side = 1.0 if f_y > 0.0 else -1.0
         if pose is None or not pose.usable or f_x is None or not math.isfinite(f_x):
@@ -206,14 +212,21 @@ class TargetRecovery:
         return self._last_seen_xy
 
     def side(self, pose: Pose2D | None = None) -> float:
-        """+1 (starboard) or -1 (port): the turn that faces the last-seen target soonest."""
+        """+1 (starboard) or -1 (port): the turn that faces the last-seen target soonest, kept
+        once that point has been faced (stale)."""
+        side = self._side if self._side is not None else self._last_side
+        if self._stale:
+            return side
         if pose is not None and pose.usable and self._last_seen_xy is not None:
             dx, dy = self._last_seen_xy[0] - pose.x_m, self._last_seen_xy[1] - pose.y_m
             if math.hypot(dx, dy) > 1e-6:
                 bearing = _wrap(math.atan2(dy, dx) - pose.yaw_rad)
-                if bearing != 0.0:
-                    return 1.0 if bearing > 0.0 else -1.0
-        return self._last_side
+                if abs(bearing) < self.half_fov_rad and self._side is not None:
+                    self._stale = True  # faced it, not there: keep turning
+                elif bearing != 0.0:
+                    side = 1.0 if bearing > 0.0 else -1.0
+        self._side = side
+        return side
 
     def response(self, detected: bool, pose: Pose2D | None = None) -> Response:
         if detected:

@@ -109,4 +109,19 @@ def test_target_recovery_turns_to_where_the_target_is_now() -> None:
     turned = Pose2D(1.0, 0.0, math.radians(90.0))
     assert recovery.response(False, turned).action[2] == pytest.approx(-0.8)
     # without a pose: the side it left the image by (thesis wording)
-    assert recovery.response(False, None).action[2] == pytest.approx(0.8)
+    fresh = TargetRecovery()
+    fresh.observe(True, 0.5)
+    assert fresh.response(False, None).action[2] == pytest.approx(0.8)
+
+
+def test_target_recovery_keeps_turning_once_the_last_seen_point_is_empty() -> None:
+    recovery = TargetRecovery()
+    recovery.observe(True, 0.0, f_x=0.0, pose=Pose2D(0.0, 0.0, 0.0))  # seen dead ahead
+    behind = Pose2D(0.0, 0.0, math.radians(150.0))  # lost; the point is 150° to port
+    assert recovery.response(False, behind).action[2] == pytest.approx(-0.8)
+    facing = Pose2D(0.0, 0.0, math.radians(-10.0))  # turned past it: the target is not there
+    assert recovery.response(False, facing).action[2] == pytest.approx(-0.8)
+    past = Pose2D(0.0, 0.0, math.radians(-40.0))  # keeps the direction (sweeps the tank)
+    assert recovery.response(False, past).action[2] == pytest.approx(-0.8)
+    recovery.observe(True, 0.3, f_x=0.0, pose=past)  # found again: a new decision next time
+    assert recovery.response(False, past).action[2] == pytest.approx(0.8)
