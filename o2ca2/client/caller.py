@@ -50,10 +50,11 @@ class RemoteCaller:
         self._params = f"v={interface.version_hash}" if interface.version_hash else ""
 
     def call(self, op: OperationSpec, args: BaseModel, timeout_s: float | None) -> BaseModel | None:
-        timeout = timeout_s if timeout_s is not None else self.system.config.default_timeout_s
+        system = self.system
+        timeout = timeout_s if timeout_s is not None else system.config.default_timeout_s
         payload, attachment = encode_model(args)
-        key = self._keys.get(op.name) or self.system.keys.call(self.root, op.name)
-        tr = self.system.transport
+        key = self._keys.get(op.name) or system.keys.call(self.root, op.name)
+        tr = system.transport
         if op.oneway:
             self._retry(
                 lambda remaining: tr.send_oneway(key, payload, attachment) or _no_route(),
@@ -62,11 +63,21 @@ class RemoteCaller:
             )
             return None
         params = self._params
-        reply = self._retry(
-            lambda remaining: tr.query(key, payload, attachment, remaining, params),
-            op.name,
-            timeout,
-        )
+        # the first attempt is made here (the common case); _retry takes over when the object
+        # is not visible yet, with the deadline counted from now
+        wall_timeout = system.clock.wall_duration(timeout)
+        started = time.monotonic()
+        try:
+            reply = tr.query(key, payload, attachment, max(wall_timeout, 0.001), params)
+        except NoRoute:
+            reply = self._retry(
+                lambda remaining: tr.query(key, payload, attachment, remaining, params),
+                op.name,
+                timeout,
+                started,
+            )
+        except TransportTimeout:
+            raise errors.CallTimeout(self.name, op.name, f"no reply within {timeout:g} s") from None
         if reply.ok:
             return decode_model(op.reply_model, reply.payload, reply.attachment)
         raise decode_error(reply.payload, self.name, op.name, self.interface.exceptions)
@@ -83,27 +94,37 @@ class RemoteCaller:
             raise decode_error(reply.payload, self.name, service)
         return json.loads(reply.payload)
 
-    def _retry(self, attempt: Any, operation: str, timeout_s: float) -> Any:
+    def _retry(
+        self, attempt: Any, operation: str, timeout_s: float, failed_at: float | None = None
+    ) -> Any:
+        """Run ``attempt(remaining_wall_s)`` until it does not raise :class:`NoRoute` or the
+        timeout passes; ``failed_at``: monotonic start of a first attempt that already failed."""
         clock = self.system.clock
         wall_timeout = clock.wall_duration(timeout_s)
-        deadline = time.monotonic() + wall_timeout
         backoff = 0.002
+        skip = failed_at is not None  # that first attempt already found no route
+        deadline = (time.monotonic() if failed_at is None else failed_at) + wall_timeout
         remaining = wall_timeout  # the first attempt gets exactly the call's timeout
         while True:
-            try:
-                return attempt(max(remaining, 0.001))
-            except NoRoute:
-                if remaining <= backoff:
-                    raise errors.Unavailable(
-                        self.name, operation, f"not reachable within {timeout_s:g} s"
+            if not skip:
+                try:
+                    return attempt(max(remaining, 0.001))
+                except NoRoute:
+                    pass
+                except TransportTimeout:
+                    raise errors.CallTimeout(
+                        self.name, operation, f"no reply within {timeout_s:g} s"
                     ) from None
-                time.sleep(backoff)
-                backoff = min(backoff * 2, 0.05)
+            else:
+                skip = False
                 remaining = deadline - time.monotonic()
-            except TransportTimeout:
-                raise errors.CallTimeout(
-                    self.name, operation, f"no reply within {timeout_s:g} s"
+            if remaining <= backoff:
+                raise errors.Unavailable(
+                    self.name, operation, f"not reachable within {timeout_s:g} s"
                 ) from None
+            time.sleep(backoff)
+            backoff = min(backoff * 2, 0.05)
+            remaining = deadline - time.monotonic()
 
 
 def _no_route() -> bool:

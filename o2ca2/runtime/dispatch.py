@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import operator
 import traceback
 from typing import Any
 
@@ -25,16 +26,28 @@ def invalid_argument(
     return errors.InvalidArgument(object_name, operation, "; ".join(parts) + more)
 
 
-def _plan(op: OperationSpec) -> tuple[tuple[str, ...], tuple[str, ...]]:
-    entry = _PLANS.get(id(op))
-    if entry is None or entry[0] is not op:
+class _Plan:
+    """What :func:`invoke` needs about one operation, computed once."""
+
+    __slots__ = ("getter", "n_in", "names", "op", "validate")
+
+    def __init__(self, op: OperationSpec) -> None:
         ins = tuple(p.name for p in op.parameters if p.direction != "out")
-        names = (("result",) if op.has_result else ()) + op.out_names
-        entry = _PLANS[id(op)] = (op, (ins, names))  # keeps op alive: the id stays unique
-    return entry[1]
+        self.op = op  # keeps op alive, so that its id stays unique
+        self.n_in = len(ins)
+        self.getter = operator.attrgetter(*ins) if ins else None
+        self.names = (("result",) if op.has_result else ()) + op.out_names
+        self.validate = op.reply_model.__pydantic_validator__.validate_python
 
 
-_PLANS: dict[int, tuple[OperationSpec, tuple[tuple[str, ...], tuple[str, ...]]]] = {}
+_PLANS: dict[int, _Plan] = {}
+
+
+def _plan(op: OperationSpec) -> _Plan:
+    plan = _PLANS.get(id(op))
+    if plan is None or plan.op is not op:
+        plan = _PLANS[id(op)] = _Plan(op)
+    return plan
 
 
 def invoke(obj: Any, op: OperationSpec, args: BaseModel, object_name: str) -> BaseModel | None:
@@ -43,14 +56,24 @@ def invoke(obj: Any, op: OperationSpec, args: BaseModel, object_name: str) -> Ba
     Exceptions from the method propagate unchanged; a return value that does not fit the reply
     model becomes a :class:`RemoteError` (a bug in the object, not in the caller).
     """
-    ins, names = _plan(op)
-    returned = getattr(obj, op.method)(*[getattr(args, n) for n in ins])
+    plan = _PLANS.get(id(op))
+    if plan is None or plan.op is not op:
+        plan = _plan(op)
+    method = getattr(obj, op.method)
+    n_in = plan.n_in
+    if n_in == 1:
+        returned = method(plan.getter(args))  # type: ignore[misc]
+    elif n_in:
+        returned = method(*plan.getter(args))  # type: ignore[misc]
+    else:
+        returned = method()
     if op.oneway:
         return None
-    if not names:
-        return op.reply_model()
+    names = plan.names
     if len(names) == 1:
         fields = {names[0]: returned}
+    elif not names:
+        fields = {}
     else:
         if not isinstance(returned, tuple | list) or len(returned) != len(names):
             raise errors.RemoteError(
@@ -58,7 +81,7 @@ def invoke(obj: Any, op: OperationSpec, args: BaseModel, object_name: str) -> Ba
             )
         fields = dict(zip(names, returned, strict=True))
     try:
-        return op.reply_model(**fields)
+        return plan.validate(fields)  # type: ignore[no-any-return]
     except ValidationError as exc:
         raise errors.RemoteError(
             object_name,

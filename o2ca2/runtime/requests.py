@@ -28,12 +28,19 @@ class Stats:
     latency: DurationStats = field(default_factory=DurationStats)
 
 
-@dataclass
 class Request:
-    op: OperationSpec
-    query: IncomingQuery | None  # None: an in-process oneway call
-    args: BaseModel | None  # already validated (in-process) or None (decode from query)
-    enqueued: float  # perf_counter [s]
+    """One queued request (a slotted class: built on the transport thread for every call)."""
+
+    __slots__ = ("args", "enqueued", "op", "query")
+
+    def __init__(
+        self,
+        op: OperationSpec,
+        query: IncomingQuery | None,  # None: an in-process oneway call
+        args: BaseModel | None,  # already validated (in-process) or None (decode from query)
+        enqueued: float,  # perf_counter [s]
+    ) -> None:
+        self.op, self.query, self.args, self.enqueued = op, query, args, enqueued
 
 
 class BoundedQueue:

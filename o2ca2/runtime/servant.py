@@ -332,26 +332,28 @@ class Servant:
 
     def _serve_one(self, req: Request) -> None:
         op, q = req.op, req.query
-        self.stats.requests += 1
+        stats = self.stats
+        stats.requests += 1
         try:
             args = req.args
             if args is None:
                 assert q is not None
                 args = self._decode(op, q)
-            self._check_enabled(op)
+            if not self.enabled:
+                self._check_enabled(op)
             with self.lock:
                 reply = invoke(self.obj, op, args, self.name)
-            if q is not None and not op.oneway and reply is not None:
+            if reply is not None and q is not None:  # (None: a oneway operation)
                 payload, attachment = encode_model(reply)
                 q.reply(payload, attachment)
         except Exception as exc:
-            self.stats.request_errors += 1
+            stats.request_errors += 1
             if not isinstance(exc, errors.CallError | errors.IdlException):
                 self.log.warning("%s.%s raised %s: %s", self.name, op.name, type(exc).__name__, exc)
             if q is not None and not op.oneway:
                 self._reply_error(q, exc, traceback.format_exc())
         finally:
-            self.stats.latency.add(time.perf_counter() - req.enqueued)
+            stats.latency.add(time.perf_counter() - req.enqueued)
             drop = getattr(q, "drop", None)
             if drop is not None:
                 drop()

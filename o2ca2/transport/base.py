@@ -9,8 +9,7 @@ quickly (the runtime only enqueues).
 from __future__ import annotations
 
 from collections.abc import Callable
-from dataclasses import dataclass
-from typing import Protocol
+from typing import NamedTuple, Protocol
 
 __all__ = [
     "Handle",
@@ -31,9 +30,11 @@ class TransportTimeout(Exception):
     """A queryable matched but no reply came within the timeout."""
 
 
-@dataclass(frozen=True)
-class Reply:
-    """One reply: ``ok`` False means an error reply (payload = JSON error, docs/protocol.md §4)."""
+class Reply(NamedTuple):
+    """One reply: ``ok`` False means an error reply (payload = JSON error, docs/protocol.md §4).
+
+    (A named tuple: immutable, and about three times cheaper to build than a frozen dataclass.)
+    """
 
     ok: bool
     payload: bytes

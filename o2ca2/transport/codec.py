@@ -101,27 +101,76 @@ def _top_level_binary(model: type[BaseModel]) -> frozenset[str] | None:
     return None if nested else frozenset(direct)
 
 
+class _Plan:
+    """How one model class is encoded and decoded (computed once per class).
+
+    ``binary`` is None for a model without ``bytes`` (plain pydantic JSON); otherwise the
+    top-level ``bytes`` fields as ``(name, b'"name":')`` when no other field holds bytes (the
+    fast path), or ``nested`` is True (the general tree walk).
+    """
+
+    __slots__ = ("binary", "exclude", "nested", "only_binary", "serializer", "validator")
+
+    def __init__(self, model: type[BaseModel]) -> None:
+        if not model.__pydantic_complete__:
+            model.model_rebuild()  # the real validator, not pydantic's placeholder
+        self.serializer = model.__pydantic_serializer__
+        self.validator = model.__pydantic_validator__
+        self.nested = False
+        self.binary: tuple[tuple[str, bytes], ...] | None = None
+        self.exclude: frozenset[str] = frozenset()
+        self.only_binary = False
+        if has_binary(model):
+            fields = _top_level_binary(model)
+            if fields is None:
+                self.nested = True
+            else:
+                names = [n for n in model.model_fields if n in fields]  # declaration order
+                self.binary = tuple((n, json.dumps(n).encode() + b":") for n in names)
+                self.exclude = fields
+                self.only_binary = len(fields) == len(model.model_fields)
+
+
+_PLANS: dict[type[BaseModel], _Plan] = {}
+
+
+def _plan(model: type[BaseModel]) -> _Plan:
+    plan = _PLANS.get(model)
+    if plan is None:
+        plan = _PLANS[model] = _Plan(model)
+    return plan
+
+
 def encode_model(model: BaseModel) -> tuple[bytes, bytes | None]:
     """``(payload, attachment)`` for ``model``; attachment is None when there is no binary."""
-    cls = type(model)
-    if not has_binary(cls):
-        return model.__pydantic_serializer__.to_json(model), None
-    blobs: list[bytes] = []
-    fields = _top_level_binary(cls)
-    if fields is not None:  # fast path: bytes only in top-level fields
-        data = model.__pydantic_serializer__.to_python(model, exclude=set(fields))
-        offset = 0
-        for name in fields:
-            value = getattr(model, name)
-            if value is None:
-                data[name] = None
-                continue
-            blobs.append(bytes(value))
-            data[name] = {_BIN: [offset, len(value)]}
-            offset += len(value)
-    else:
+    plan = _PLANS.get(type(model)) or _plan(type(model))
+    binary = plan.binary
+    if binary is None:
+        if not plan.nested:
+            return plan.serializer.to_json(model), None
+        blobs: list[bytes] = []
         data = _cut(model.model_dump(mode="python"), blobs, [0])
-    return pydantic_core.to_json(data), b"".join(blobs) if blobs else b""
+        return pydantic_core.to_json(data), b"".join(blobs)
+    # fast path: bytes only in top-level fields; their references are written first, in
+    # declaration order (so the attachment is still in document order), then the other fields
+    blobs = []
+    refs = []
+    offset = 0
+    for name, prefix in binary:
+        value = getattr(model, name)
+        if value is None:
+            refs.append(prefix + b"null")
+            continue
+        blobs.append(value if type(value) is bytes else bytes(value))
+        refs.append(b'%s{"$bin":[%d,%d]}' % (prefix, offset, len(value)))
+        offset += len(value)
+    head = b",".join(refs)
+    if plan.only_binary:
+        payload = b"{" + head + b"}"
+    else:  # same JSON as before for the other fields (pydantic-core, non-finite as constants)
+        rest = pydantic_core.to_json(plan.serializer.to_python(model, exclude=plan.exclude))
+        payload = b"{" + head + (b"," + rest[1:] if len(rest) > 2 else b"}")
+    return payload, b"".join(blobs)
 
 
 def decode_model(
@@ -129,17 +178,18 @@ def decode_model(
 ) -> BaseModel:
     """Validate ``payload`` (+ ``attachment``) as ``model``; raises pydantic ``ValidationError``
     or ``ValueError`` for malformed JSON."""
-    if not has_binary(model):
-        return model.model_validate_json(payload or b"{}")
+    plan = _PLANS.get(model) or _plan(model)
+    binary = plan.binary
+    if binary is None and not plan.nested:
+        return plan.validator.validate_json(payload or b"{}")  # type: ignore[no-any-return]
     data = pydantic_core.from_json(payload or b"{}")
-    fields = _top_level_binary(model)
-    if fields is not None and isinstance(data, dict):
-        for name in fields:
+    if binary is not None and isinstance(data, dict):
+        for name, _ in binary:
             ref = data.get(name)
             if isinstance(ref, dict):
                 data[name] = _paste(ref, attachment or b"")
-        return model.model_validate(data)
-    return model.model_validate(_paste(data, attachment or b""))
+        return plan.validator.validate_python(data)  # type: ignore[no-any-return]
+    return plan.validator.validate_python(_paste(data, attachment or b""))  # type: ignore[no-any-return]
 
 
 # ---------------------------------------------------------------------------------------- errors

@@ -44,11 +44,12 @@ _QUERIER_CACHE = 512
 class _ZQuery:
     """Adapter of a ``zenoh.Query`` to :class:`IncomingQuery`; replying also drops the query."""
 
-    __slots__ = ("_q", "attachment", "key", "parameters", "payload")
+    __slots__ = ("_key_expr", "_q", "attachment", "key", "parameters", "payload")
 
     def __init__(self, q: zenoh.Query) -> None:
         self._q: zenoh.Query | None = q
-        self.key = str(q.key_expr)
+        self._key_expr = key_expr = q.key_expr  # replies go on the query's own key
+        self.key = str(key_expr)
         self.parameters = str(q.parameters)
         payload = q.payload
         self.payload = payload.to_bytes() if payload is not None else b""
@@ -59,7 +60,7 @@ class _ZQuery:
         q = self._q
         if q is not None:
             try:
-                q.reply(q.key_expr, payload, attachment=attachment)
+                q.reply(self._key_expr, payload, attachment=attachment)
             finally:
                 self.drop()
 
@@ -117,6 +118,8 @@ class ZenohTransport:
             ) from None
         self._entities: set[_Entity] = set()
         self._queriers: OrderedDict[tuple[str, float], zenoh.Querier] = OrderedDict()
+        # (key, exact timeout) -> querier: the lock-free hit path of _querier (emptied on evictions)
+        self._hot: dict[tuple[str, float], zenoh.Querier] = {}
         self._lock = threading.Lock()
         self._closed = False
 
@@ -149,19 +152,26 @@ class ZenohTransport:
         return self._keep(self.session.declare_queryable(key, callback))
 
     def _querier(self, key: str, timeout_s: float) -> zenoh.Querier:
+        querier = self._hot.get((key, timeout_s))
+        if querier is not None:
+            return querier
         # timeouts rounded up to 10 ms, so that a few queriers per key serve every call
-        timeout_s = math.ceil(timeout_s * 100) / 100
-        cache_key = (key, timeout_s)
+        rounded = math.ceil(timeout_s * 100) / 100
+        cache_key = (key, rounded)
         with self._lock:
             querier = self._queriers.get(cache_key)
             if querier is not None:
                 self._queriers.move_to_end(cache_key)
-                return querier
-            querier = self.session.declare_querier(key, timeout=timeout_s, consolidation=_NONE)
-            self._queriers[cache_key] = querier
-            while len(self._queriers) > _QUERIER_CACHE:
-                _, old = self._queriers.popitem(last=False)
-                old.undeclare()
+            else:
+                querier = self.session.declare_querier(key, timeout=rounded, consolidation=_NONE)
+                self._queriers[cache_key] = querier
+                while len(self._queriers) > _QUERIER_CACHE:
+                    _, old = self._queriers.popitem(last=False)
+                    self._hot.clear()
+                    old.undeclare()
+            if len(self._hot) >= 4 * _QUERIER_CACHE:  # retries with odd timeouts: start over
+                self._hot.clear()
+            self._hot[(key, timeout_s)] = querier
             return querier
 
     def query(
@@ -185,11 +195,13 @@ class ZenohTransport:
                 consolidation=_NONE,
             )
         for reply in handler:
-            return self._convert(reply, key)
+            return self._convert(reply, key, False)
         raise NoRoute(key)
 
     @staticmethod
-    def _convert(reply: zenoh.Reply, key: str) -> Reply:
+    def _convert(reply: zenoh.Reply, key: str, reply_key: bool = True) -> Reply:
+        """``reply_key`` False: name the reply by the (concrete) query key, which is the key
+        o2ca2 objects reply on, sparing a string conversion per call."""
         ok = reply.ok
         if ok is not None:
             att = ok.attachment
@@ -197,7 +209,7 @@ class ZenohTransport:
                 True,
                 ok.payload.to_bytes(),
                 att.to_bytes() if att is not None else None,
-                str(ok.key_expr),
+                str(ok.key_expr) if reply_key else key,
             )
         err = reply.err
         payload = err.payload.to_bytes() if err is not None else b""
@@ -289,6 +301,7 @@ class ZenohTransport:
             self._closed = True
             queriers = list(self._queriers.values())
             self._queriers.clear()
+            self._hot.clear()
         for entity in list(self._entities):
             entity.undeclare()
         for querier in queriers:
