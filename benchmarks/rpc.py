@@ -13,6 +13,7 @@ from __future__ import annotations
 import argparse
 import json
 import os
+import random
 import signal
 import statistics
 import subprocess
@@ -85,13 +86,18 @@ def serve(endpoint: str, pyro_port: int, mode: str) -> None:
 
 def _measure(cases: dict[str, Callable[[], object]], n: int) -> dict[str, tuple[float, float]]:
     """Median and p99 [µs] of each case; the cases are interleaved call by call, so that they
-    all see the same background load (the machine may be shared)."""
+    all see the same background load (the machine may be shared), in a new random order every
+    round: a call right after a Zenoh call also pays for that call's tail (its final message
+    through the router), about 15 µs, so a fixed order would favour the case after Pyro5."""
     for fn in cases.values():
         for _ in range(max(20, n // 10)):
             fn()
     samples: dict[str, list[float]] = {name: [] for name in cases}
+    order = list(cases.items())
+    shuffle = random.Random(3).shuffle
     for _ in range(n):
-        for name, fn in cases.items():
+        shuffle(order)
+        for name, fn in order:
             t0 = time.perf_counter()
             fn()
             samples[name].append(time.perf_counter() - t0)

@@ -43,23 +43,16 @@ class Request:
         self.op, self.query, self.args, self.enqueued = op, query, args, enqueued
 
 
-class BoundedQueue:
-    """A bounded FIFO on ``queue.SimpleQueue`` (C, about twice as fast to wake as ``Queue``)."""
+class BoundedQueue(queue.SimpleQueue):  # type: ignore[type-arg]
+    """A bounded FIFO: ``queue.SimpleQueue`` (C, about twice as fast to wake as ``Queue``, and
+    its ``get`` runs without a Python frame) plus a size limit on ``put_nowait``."""
 
     def __init__(self, maxsize: int) -> None:
+        super().__init__()
         self.maxsize = maxsize
-        self._q: queue.SimpleQueue[Request | None] = queue.SimpleQueue()
 
     def put_nowait(self, item: Request | None) -> None:
-        if item is not None and self._q.qsize() >= self.maxsize:
+        """Enqueue, or raise ``queue.Full`` (``None``, the stop marker, always fits)."""
+        if item is not None and self.qsize() >= self.maxsize:
             raise queue.Full
-        self._q.put(item)
-
-    def get(self) -> Request | None:
-        return self._q.get()
-
-    def get_nowait(self) -> Request | None:
-        return self._q.get_nowait()
-
-    def qsize(self) -> int:
-        return self._q.qsize()
+        self.put(item)

@@ -295,13 +295,11 @@ class Servant:
                 finally:
                     self.lock.release()
                 return
-            try:
-                self._queue.put_nowait(Request(op, q, None, time.perf_counter()))
-            except queue.Full:
+            pending = self._queue
+            if pending.qsize() >= pending.maxsize:  # (BoundedQueue.put_nowait, inlined)
                 self.stats.busy += 1
-                raise errors.Busy(
-                    self.name, op.name, f"request queue full ({self._queue.maxsize})"
-                ) from None
+                raise errors.Busy(self.name, op.name, f"request queue full ({pending.maxsize})")
+            pending.put(Request(op, q, None, time.perf_counter()))
         except Exception as exc:
             self._reply_error(q, exc, traceback.format_exc())
 
@@ -334,6 +332,7 @@ class Servant:
         op, q = req.op, req.query
         stats = self.stats
         stats.requests += 1
+        replied = False  # (a reply, ok or error, also finalizes the query)
         try:
             args = req.args
             if args is None:
@@ -346,17 +345,20 @@ class Servant:
             if reply is not None and q is not None:  # (None: a oneway operation)
                 payload, attachment = encode_model(reply)
                 q.reply(payload, attachment)
+                replied = True
         except Exception as exc:
             stats.request_errors += 1
             if not isinstance(exc, errors.CallError | errors.IdlException):
                 self.log.warning("%s.%s raised %s: %s", self.name, op.name, type(exc).__name__, exc)
-            if q is not None and not op.oneway:
+            if q is not None and not op.oneway and not replied:
+                replied = True
                 self._reply_error(q, exc, traceback.format_exc())
         finally:
             stats.latency.add(time.perf_counter() - req.enqueued)
-            drop = getattr(q, "drop", None)
-            if drop is not None:
-                drop()
+            if not replied:
+                drop = getattr(q, "drop", None)
+                if drop is not None:
+                    drop()
 
     def _decode(self, op: OperationSpec, q: IncomingQuery) -> BaseModel:
         try:

@@ -59,24 +59,34 @@ class _ZQuery:
     def reply(self, payload: bytes, attachment: bytes | None = None) -> None:
         q = self._q
         if q is not None:
+            self._q = None
             try:
                 q.reply(self._key_expr, payload, attachment=attachment)
             finally:
-                self.drop()
+                _finalize(q)
 
     def reply_err(self, payload: bytes) -> None:
         q = self._q
         if q is not None:
+            self._q = None
             try:
                 q.reply_err(payload, encoding=zenoh.Encoding.APPLICATION_JSON)
             finally:
-                self.drop()
+                _finalize(q)
 
     def drop(self) -> None:
         q, self._q = self._q, None
         if q is not None:
-            with contextlib.suppress(zenoh.ZError):  # the session may be closing
-                q.drop()
+            _finalize(q)
+
+
+def _finalize(q: zenoh.Query) -> None:
+    """Drop a query: that ends the caller's get (notes P2)."""
+    # (the session may be closing; a try block, because contextlib.suppress costs 3 frames)
+    try:  # noqa: SIM105
+        q.drop()
+    except zenoh.ZError:
+        pass
 
 
 class _Entity:
@@ -183,7 +193,10 @@ class ZenohTransport:
         parameters: str = "",
     ) -> Reply:
         if timeout_s >= 0.05:  # stable timeouts (per-operation): cached queriers
-            handler = self._querier(key, timeout_s).get(
+            querier = self._hot.get((key, timeout_s))
+            if querier is None:
+                querier = self._querier(key, timeout_s)
+            handler = querier.get(
                 payload=payload, attachment=attachment, parameters=parameters or None
             )
         else:  # the tail of a retried call: one-off get
@@ -195,13 +208,16 @@ class ZenohTransport:
                 consolidation=_NONE,
             )
         for reply in handler:
-            return self._convert(reply, key, False)
+            ok = reply.ok
+            if ok is not None:  # (the common case of _convert, inlined)
+                att = ok.attachment
+                blob = att.to_bytes() if att is not None else None
+                return Reply(True, ok.payload.to_bytes(), blob, key)
+            return self._convert(reply, key)
         raise NoRoute(key)
 
     @staticmethod
-    def _convert(reply: zenoh.Reply, key: str, reply_key: bool = True) -> Reply:
-        """``reply_key`` False: name the reply by the (concrete) query key, which is the key
-        o2ca2 objects reply on, sparing a string conversion per call."""
+    def _convert(reply: zenoh.Reply, key: str) -> Reply:
         ok = reply.ok
         if ok is not None:
             att = ok.attachment
@@ -209,7 +225,7 @@ class ZenohTransport:
                 True,
                 ok.payload.to_bytes(),
                 att.to_bytes() if att is not None else None,
-                str(ok.key_expr) if reply_key else key,
+                str(ok.key_expr),
             )
         err = reply.err
         payload = err.payload.to_bytes() if err is not None else b""
