@@ -1,7 +1,7 @@
 """Compiled learning loops and greedy evaluations on mountain car (benchmark side of §7.2).
 
 These run whole stretches of learning iterations inside numba, reusing the library's kernels
-(`db_insert`, `nql_update`, `q_update`), so a benchmark trial has no per-step Python overhead.
+(`db_insert`, `nql_update_fused`, `q_update`), so a benchmark trial has no per-step Python overhead.
 Normalization is fixed to the task: p ↦ (p + 0.35)/0.85, v ↦ v/0.07, a ∈ {−1, 0, 1} as is.
 RNG: numba's own generator, seeded with :func:`seed`.
 """
@@ -11,7 +11,7 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 
-from ..kernels import best_action, db_insert, forward, nql_update
+from ..kernels import best_action, db_insert, forward, nql_update_fused
 from ..tabular import grid_index, q_update
 from .mountain_car import MAX_STEPS, P_MAX, P_MIN, V_MAX, V_MIN, step
 
@@ -59,7 +59,9 @@ def sonql_run(
     a = np.empty(1)
     x = np.empty(sizes[0])
     y = np.empty(aoff[-1])
+    Y = np.zeros((aoff[-1], 4))
     delta = np.empty(aoff[-1])
+    order = np.arange(S.shape[0])
     updates = 0
     for _ in range(n_iter):
         p, v, t = env[0], env[1], env[2]
@@ -86,15 +88,17 @@ def sonql_run(
             n = max_samples
         # phase 3
         if order_mode == ORDER_SHUFFLED:
-            order = np.random.permutation(n)
+            order[:n] = np.random.permutation(n)
         elif order_mode == ORDER_NEWEST_FIRST:
-            order = np.arange(n - 1, -1, -1)
+            for k in range(n):
+                order[k] = n - 1 - k
         else:
-            order = np.arange(n)
+            for k in range(n):
+                order[k] = k
         for k in range(n):
             idx = order[k]
-            nql_update(params, sizes, woff, aoff, S[idx], A[idx], R[idx], S2[idx], T[idx],
-                       acts, alpha, gamma, x, y, delta)  # fmt: skip
+            nql_update_fused(params, sizes, woff, aoff, S[idx], A[idx], R[idx], S2[idx], T[idx],
+                             acts, alpha, gamma, Y, delta)  # fmt: skip
         updates += n
         t += 1
         if goal or t >= MAX_STEPS:

@@ -5,9 +5,17 @@ from __future__ import annotations
 import math
 
 import numpy as np
+import pytest
 import torch
 
-from objects.controllers.sonql.kernels import PHI_A, PHI_B, best_action, forward, sweep
+from objects.controllers.sonql.kernels import (
+    PHI_A,
+    PHI_B,
+    best_action,
+    forward,
+    sweep,
+    sweep_plain,
+)
 from objects.controllers.sonql.network import Layout, QNetwork, init_params
 
 
@@ -99,3 +107,24 @@ def test_bounded_init_keeps_hidden_fields_in_linear_range() -> None:
         forward(params, lay.sizes, lay.woff, lay.aoff, x, y)
         hidden = y[lay.aoff[1] : lay.aoff[-2]]
         assert np.all(np.abs(hidden) <= PHI_A * math.tanh(PHI_B) + 1e-12)
+
+
+@pytest.mark.parametrize("n_actions", [3, 2, 5])
+def test_fused_sweep_equals_plain_kernel(n_actions: int) -> None:
+    """The batched/fused sweep is the same sequential rule as the straightforward kernel."""
+    rng = np.random.default_rng(11)
+    lay = Layout(3, (15, 15))
+    params = init_params(lay, "lecun", rng)
+    plain = params.copy()
+    n = 60
+    S = rng.uniform(-1, 1, (n, 2))
+    A = rng.uniform(-1, 1, (n, 1))
+    R = rng.choice([-1.0, 1.0], n)
+    S2 = rng.uniform(-1, 1, (n, 2))
+    T = rng.random(n) < 0.2
+    acts = np.linspace(-1.0, 1.0, n_actions)[:, None]
+    order = rng.permutation(n)
+    args = (lay.sizes, lay.woff, lay.aoff, S, A, R, S2, T, order, 0, n, acts, 0.05, 0.95)
+    sweep(params, *args)
+    sweep_plain(plain, *args)
+    np.testing.assert_allclose(params, plain, rtol=0, atol=1e-13)
