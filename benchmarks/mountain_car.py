@@ -199,13 +199,37 @@ def sonql_trial(
     }
 
 
+def _trial_job(job: tuple[int, np.ndarray, np.ndarray, dict[str, Any]]) -> dict[str, Any]:
+    seed, starts, valid, kw = job
+    return sonql_trial(seed, starts, valid, **kw)
+
+
 def run_sonql_config(
-    name: str, starts: np.ndarray, valid: np.ndarray, trials: int, seed0: int, **kw: Any
+    name: str,
+    starts: np.ndarray,
+    valid: np.ndarray,
+    trials: int,
+    seed0: int,
+    jobs: int = 1,
+    on_trial: Any = None,
+    **kw: Any,
 ) -> dict[str, Any]:
-    """Several trials of one SONQL configuration; keeps trial 0's network snapshots."""
+    """Several trials of one SONQL configuration; keeps trial 0's network snapshots.
+
+    ``jobs`` > 1 runs trials in that many worker processes (one trial per core at a time);
+    ``on_trial(partial summary)`` is called after every finished trial (for incremental saves).
+    """
     out: list[dict[str, Any]] = []
-    for trial in range(trials):
-        res = sonql_trial(seed0 + trial, starts, valid, **kw)
+    jobs_list = [(seed0 + t, starts, valid, kw) for t in range(trials)]
+    if jobs > 1:
+        import multiprocessing as mp
+
+        pool = mp.get_context("fork").Pool(jobs)
+        results = pool.imap(_trial_job, jobs_list)
+    else:
+        pool = None
+        results = map(_trial_job, jobs_list)
+    for trial, res in enumerate(results):
         if trial > 0:
             res.pop("snaps")
             res.pop("params")
@@ -213,6 +237,14 @@ def run_sonql_config(
         log(f"{name} trial {trial}: final {res['final']:.2f} selected {res['selected']:.2f} "
             f"ensemble {res['ensemble']:.2f} "
             f"db {res['db_final']} updates {res['updates']} ({res['seconds']:.0f} s)")  # fmt: skip
+        if on_trial is not None:
+            on_trial(_config_summary(kw, out))
+    if pool is not None:
+        pool.close()
+    return _config_summary(kw, out)
+
+
+def _config_summary(kw: dict[str, Any], out: list[dict[str, Any]]) -> dict[str, Any]:
     finals = np.array([r["final"] for r in out])
     return {
         "config": {k: v for k, v in kw.items() if k != "snaps_at"},
@@ -253,7 +285,7 @@ def run_timing(quick: bool) -> dict[str, Any]:
     import torch
 
     from objects.controllers.sonql import SONQL, SONQLConfig
-    from objects.controllers.sonql.kernels import sweep
+    from objects.controllers.sonql.kernels import sweep, sweep_plain
     from objects.controllers.sonql.network import QNetwork
     from objects.controllers.sonql.reference import torch_batched_step, torch_sweep
 
@@ -274,15 +306,37 @@ def run_timing(quick: bool) -> dict[str, Any]:
         return (time.perf_counter() - t0) / reps * 1000
 
     order = np.arange(n, dtype=np.int64)
+    reps = 20 if quick else 200
+    out["numba_sweep_plain"] = per_1000(
+        lambda: sweep_plain(params, lay.sizes, lay.woff, lay.aoff, S, A, R, S2, T, order, 0, n,
+                            acts, 1e-4, 0.95), reps)  # fmt: skip
     out["numba_sweep"] = per_1000(
         lambda: sweep(params, lay.sizes, lay.woff, lay.aoff, S, A, R, S2, T, order, 0, n, acts,
-                      1e-4, 0.95), 20 if quick else 200)  # fmt: skip
+                      1e-4, 0.95), reps)  # fmt: skip
+    # a whole compiled iteration (step, database update, fused sweep, action), t = 0.09, from
+    # a database already at its steady size: 1000 iterations per call
+    cap = 16384
+    Sd, Ad, Rd = np.zeros((cap, 2)), np.zeros((cap, 1)), np.zeros(cap)
+    S2d, Td = np.zeros((cap, 2)), np.zeros(cap, dtype=np.bool_)
+    Sd[:n], Ad[:n], Rd[:n], S2d[:n], Td[:n] = S, A, R, S2, T
+    env = np.array([-0.5, 0.0, 0.0, 0.0])
+    state = {"n": n}
+
+    def compiled_iterations() -> None:
+        p2 = params.copy()
+        state["n"], _u = J.sonql_run(p2, lay.sizes, lay.woff, lay.aoff, Sd, Ad, Rd, S2d, Td,
+                                     n, env, 1000, 1e-4, 0.95, 0.3, 0.09, 0,
+                                     J.ORDER_INSERTION)  # fmt: skip
+
+    out["compiled_iteration"] = per_1000(compiled_iterations, 2 if quick else 5) / 1000
+    out["compiled_iteration_db"] = int(state["n"])
     agent = SONQL(SONQLConfig((-1.2, -0.07), (0.5, 0.07), (-1.0, 0.0, 1.0), seed=0))
     agent.database = db
     agent.assemble_sample((0.0, 0.0), -1.0)
     out["library_api_step"] = per_1000(
         lambda: agent.step((0.01, 0.001), -1.0), 20 if quick else 100
     )
+    out["library_api_learn_step"] = per_1000(lambda: agent.learn_sweep(), reps)
     net = QNetwork(3, (15, 15))
     net.load_flat(params)
     m = min(n, 20)  # time the slow reference on a slice of the database, scaled to n samples
@@ -309,6 +363,7 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--tag", default="", help="suffix of the JSON results file")
     ap.add_argument("--seed0", type=int, default=None, help="first SONQL trial seed (default 100)")
     ap.add_argument("--sizes", default="1,85,150,280", help="ablation database sizes to run")
+    ap.add_argument("--jobs", type=int, default=1, help="worker processes for SONQL trials")
     args = ap.parse_args(argv)
     OUT = args.out
     OUT.mkdir(parents=True, exist_ok=True)
@@ -319,6 +374,16 @@ def main(argv: list[str] | None = None) -> int:
     valid = random_starts(200, np.random.default_rng(VALID_SEED))
     res: dict[str, Any] = {"quick": quick, "trials": trials, "argv": sys.argv[1:]}
     t_all = time.time()
+    path = OUT / f"mountain-car{args.tag}.json"
+
+    def save_partial(section: str, name: str) -> Any:
+        def save(summary_: dict[str, Any]) -> None:
+            res.setdefault(section, {})[name] = summary_
+            res["seconds"] = time.time() - t_all
+            path.write_text(json.dumps(res))
+
+        return save
+
     if "baselines" in only:
         res["baselines"] = run_baselines(starts)
         log(f"baselines: {json.dumps({k: v for k, v in res['baselines'].items()})}")
@@ -344,7 +409,8 @@ def main(argv: list[str] | None = None) -> int:
         for i, name in enumerate(args.configs.split(",")):
             seed0 = 100 * (i + 1) if args.seed0 is None else args.seed0 + 1000 * i
             res["sonql"][name] = run_sonql_config(
-                name, starts, valid, trials, seed0, iters=iters, eval_every=every,
+                name, starts, valid, trials, seed0, jobs=args.jobs,
+                on_trial=save_partial("sonql", name), iters=iters, eval_every=every,
                 snaps_at=snaps, **configs[name],
             )  # fmt: skip
     if "ablation" in only:
@@ -367,7 +433,6 @@ def main(argv: list[str] | None = None) -> int:
     if "timing" in only:
         res["timing"] = run_timing(quick)
     res["seconds"] = time.time() - t_all
-    path = OUT / f"mountain-car{args.tag}.json"
     path.write_text(json.dumps(res))
     log(f"wrote {path} ({res['seconds']:.0f} s)")
     return 0

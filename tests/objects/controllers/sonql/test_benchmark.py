@@ -76,3 +76,18 @@ def test_batched_step_is_summed_gradient() -> None:
     with torch.no_grad():
         q2 = net(torch.tensor(np.concatenate([S, A], axis=1)))
     assert not torch.equal(q, q2)
+
+
+def test_parallel_trials_equal_sequential() -> None:
+    """Trials in worker processes give the same results, in order, as in one process."""
+    bench = load_benchmark()
+    rng = np.random.default_rng(0)
+    starts, valid = rng.uniform(-0.5, 0.0, (20, 2)) * [1, 0.1], rng.uniform(-0.5, 0, (10, 2)) * 0.1
+    kw = dict(iters=200, eval_every=100, density=0.09)
+    seen: list[int] = []
+    par = bench.run_sonql_config("p", starts, valid, 2, 7, jobs=2,
+                                 on_trial=lambda s: seen.append(s["final"]["n"]), **kw)  # fmt: skip
+    seq = bench.run_sonql_config("s", starts, valid, 2, 7, **kw)
+    assert seen == [1, 2]
+    assert [t["final"] for t in par["trials"]] == [t["final"] for t in seq["trials"]]
+    assert par["updates"] == seq["updates"]
