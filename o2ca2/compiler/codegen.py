@@ -70,9 +70,12 @@ def docstring(text: str, indent: int) -> str:
     """A triple-quoted docstring at ``indent`` levels (no trailing newline)."""
     pad = INDENT * indent
     text = text.strip().replace("\\", "\\\\").replace('"""', '\\"\\"\\"')
-    if text.endswith('"'):
-        text += " "
     lines = [line.rstrip() for line in text.splitlines()] or [""]
+    # a quote next to the delimiters would make four in a row; ruff format pads them the same way
+    if lines[0].startswith('"'):
+        lines[0] = " " + lines[0]
+    if len(lines) == 1 and lines[0].endswith('"'):  # a longer one closes on its own line
+        lines[0] += " "
     if len(lines) == 1:  # ruff keeps a one-line docstring on one line, however long
         return f'{pad}"""{lines[0]}"""'
     body = "\n".join(pad + line if line else "" for line in lines)

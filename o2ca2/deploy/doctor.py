@@ -123,6 +123,9 @@ def _check_objects(
 
     epochs: dict[str, float] = {}
     for host, obj in loaded.spec.objects():
+        if obj.name not in listed and obj.scenario:
+            report.ok(f"{host}/{obj.name}: a headless scenario, runs only with --headless")
+            continue
         if obj.name not in listed:
             report.fail(
                 f"{host}/{obj.name} is not running",

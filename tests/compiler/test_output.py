@@ -123,3 +123,9 @@ def test_version_hash_ignores_layout_and_comments(tmp_path: Path) -> None:
 def test_version_hash_changes_with_types(tmp_path: Path, change: tuple[str, str]) -> None:
     reference = _hash(tmp_path, BASE)
     assert _hash(tmp_path, BASE.replace(*change)) != reference
+
+
+def test_comments_with_quotes_at_either_end_become_valid_docstrings() -> None:
+    module = load(Path(__file__).parent / "format" / "quoted_comments.idl")
+    assert module.Choice.__doc__.strip() == '"a" or "b"'
+    assert module.EchoSkeleton.echo.__doc__.strip() == '"loud" echo'
