@@ -43,6 +43,14 @@ def register(subparsers: argparse._SubParsersAction) -> None:
         action="store_true",
         help="write nothing; fail, naming the files, when a module is stale",
     )
+    compile_.add_argument(
+        "--emit-tests",
+        dest="emit_tests",
+        type=Path,
+        default=None,
+        metavar="DIR",
+        help="also write, per interface, a pytest module driving its generated stub",
+    )
     compile_.set_defaults(func=run_compile)
 
     schema = commands.add_parser(
@@ -101,6 +109,35 @@ def run_compile(args: argparse.Namespace) -> int:
         for target in stale:
             print(f"stale: {target} (run o2ca2 idl compile)", file=sys.stderr)
         return 1
+    if args.emit_tests is not None and not args.check:
+        return emit_stub_tests([output_path(f, args.out_dir) for f in files], args.emit_tests)
+    return 0
+
+
+def _module_name(path: Path) -> str:
+    """The dotted name of a generated module: its folders up to the last ``__init__.py``."""
+    parts = [path.stem]
+    folder = path.resolve().parent
+    while (folder / "__init__.py").is_file():
+        parts.insert(0, folder.name)
+        folder = folder.parent
+    if str(folder) not in sys.path:
+        sys.path.insert(0, str(folder))
+    return ".".join(parts)
+
+
+def emit_stub_tests(modules: list[Path], out_dir: Path) -> int:
+    """Write the generated stub tests of every module that has an interface (``--emit-tests``)."""
+    from o2ca2.errors import ConfigError
+    from o2ca2.testing.stubtests import write_stub_tests
+
+    for module in modules:
+        try:
+            written = write_stub_tests([_module_name(module)], out_dir)
+        except ConfigError:  # a file of types only: no stub to test
+            continue
+        for path, fixtures in written:
+            print(f"generated {path} (needs fixtures: {', '.join(fixtures)})")
     return 0
 
 

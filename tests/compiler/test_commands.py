@@ -88,3 +88,13 @@ def test_main_job_compiles_the_tree(tmp_path: Path, capsys: pytest.CaptureFixtur
     assert (tmp_path / "idl" / "things" / "thing.py").is_file()
     assert (tmp_path / "idl" / "things" / "__init__.py").is_file()
     assert "1 module(s) generated" in capsys.readouterr().out
+
+
+def test_compile_emit_tests_writes_a_stub_test_per_interface(tmp_path: Path) -> None:
+    root = Path(__file__).resolve().parents[2] / "idl"
+    files = [root / "actuators" / "thruster.idl", root / "common" / "types.idl"]
+    out = tmp_path / "stub_tests"
+    assert main(["idl", "compile", *map(str, files), "--emit-tests", str(out)]) == 0
+    written = sorted(p.name for p in out.iterdir())
+    assert written == ["test_thruster_stubs.py"]  # types.idl has no interface
+    assert "thruster_impl" in (out / "test_thruster_stubs.py").read_text()
