@@ -1,10 +1,17 @@
-"""Shared fixtures: the simulator's true cameras and renderers (built once per test session)."""
+"""Shared fixtures: the simulator's true cameras and renderers (built once per test session), and
+the fresh implementations the generated stub tests drive (``*_impl``)."""
 
 from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Any
 
 import numpy as np
 import pytest
 
+from objects.sensors.localization.service import LocalizationObject
+from objects.sensors.target_tracking.service import TargetTrackingObject
+from objects.sensors.water_leakage import WaterLeakage
 from simulator.camera_model import CameraModel, default_downward_camera, default_forward_camera
 from simulator.params import CameraRenderParams, TankParams, TargetParams, WaterParams
 from simulator.render_floor import DownwardRenderer
@@ -46,3 +53,38 @@ def forward_renderer(forward_camera: CameraModel) -> ForwardRenderer:
         TargetParams(),
         np.random.default_rng(3),
     )
+
+
+# ---------------------------------------------------------------- generated stub tests
+
+
+@dataclass
+class _WaterSensors:
+    """A water-sensors device double: five dry sensors."""
+
+    wet: list[bool] = field(default_factory=lambda: [False] * 5)
+
+    def read(self) -> Any:
+        return self
+
+
+class _NoCamera:
+    """A camera device double that is never asked (the stub tests disable ``step``)."""
+
+    def grab(self) -> Any:
+        raise RuntimeError("no camera in the stub tests")
+
+
+@pytest.fixture
+def water_leakage_impl() -> WaterLeakage:
+    return WaterLeakage(_WaterSensors())
+
+
+@pytest.fixture
+def localization_impl() -> LocalizationObject:
+    return LocalizationObject(camera=_NoCamera())
+
+
+@pytest.fixture
+def target_tracking_impl() -> TargetTrackingObject:
+    return TargetTrackingObject(camera=_NoCamera())
