@@ -11,6 +11,7 @@ import pytest
 
 import o2ca2
 from idl.common.types import Odometry, Pose, TimeStamp, Velocity
+from idl.controllers.low_level_controller import ControlDof
 from idl.sensors.target_tracking import TargetState
 from objects.controllers.high_level_controller import HighLevelController
 from objects.controllers.low_level_controller import LowLevelController
@@ -62,8 +63,16 @@ class _Sonql:
 
 @pytest.fixture
 def low_level_controller_impl() -> LowLevelController:
+    """A controller on doubles of its peers; set_gains and set_setpoint_max_age get valid values
+    (the default examples, all-zero gains and a 0 s age, are refused)."""
     thrusters = {name: _Thruster() for name in ("x1", "x2", "z1", "z2")}
-    return LowLevelController(_Localization(), _Leak(), thrusters)
+    obj = LowLevelController(_Localization(), _Leak(), thrusters)
+    dof = next(iter(ControlDof))
+    obj.o2ca2_examples = {
+        "set_gains": {"dof": dof, "gains": obj.get_gains(dof)},
+        "set_setpoint_max_age": {"age_s": 1.0},
+    }
+    return obj
 
 
 @pytest.fixture
@@ -73,12 +82,14 @@ def high_level_controller_impl() -> HighLevelController:
 
 @pytest.fixture
 def sonql_behaviour_impl(tmp_path: Path) -> SonqlBehaviour:
-    """A fresh behaviour; save/load use a file under ``tmp_path`` (saved once, so load works)
-    and policy_map a small grid (its default example, 0 × 0 states, is refused)."""
+    """A fresh behaviour; save/load use a file under ``tmp_path`` (saved once, so load works),
+    policy_map a small grid and set_parameters the current parameters (the default examples, an
+    empty path, a 0 × 0 grid and all-zero parameters, are refused)."""
     obj = SonqlBehaviour("x", seed=3)
     saved = tmp_path / "agent"
     obj.save(str(saved))
     obj.o2ca2_examples = {
+        "set_parameters": {"parameters": obj.get_parameters()},
         "save": {"path": str(saved)},
         "load": {"path": str(saved.with_suffix(".npz"))},
         "policy_map": {
