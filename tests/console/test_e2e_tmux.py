@@ -159,7 +159,17 @@ def test_drive_the_robot_with_keys_in_a_real_terminal() -> None:
             backend = Backend(system)
             backend.refresh_once()
             for behaviour in ("target_recovery", "target_following"):  # only the operator drives
-                assert control.set_behaviour(backend, "high_level_controller", behaviour, False).ok
+                # just after start-up the controller's first steps may still hold it (peers warm
+                # up): retry with a generous timeout until it answers
+                _wait(
+                    lambda b=behaviour: (
+                        control.set_behaviour(
+                            backend, "high_level_controller", b, False, timeout_s=3.0
+                        ).ok
+                    ),
+                    60,
+                    f"disabling {behaviour}",
+                )
             command = (
                 f"cd {ROOT} && {sys.executable} -m o2ca2.cli console {DEPLOYMENT} "
                 f"--base-port {base}; sleep 60"
