@@ -13,6 +13,7 @@ import itertools
 import logging
 import queue
 import threading
+import time
 from collections.abc import Callable
 from dataclasses import dataclass, field
 
@@ -40,19 +41,25 @@ class _Query:
         self.parameters = parameters
         self._done = threading.Event()
         self.result: Reply | None = None
+        self.sent_s = time.monotonic()
+        self.replied_s = 0.0
 
     def reply(self, payload: bytes, attachment: bytes | None = None) -> None:
         if not self._done.is_set():
             self.result = Reply(True, bytes(payload), attachment, self.key)
+            self.replied_s = time.monotonic()
             self._done.set()
 
     def reply_err(self, payload: bytes) -> None:
         if not self._done.is_set():
             self.result = Reply(False, bytes(payload), None, self.key)
+            self.replied_s = time.monotonic()
             self._done.set()
 
     def wait(self, timeout_s: float) -> Reply:
-        if not self._done.wait(timeout_s):
+        # a reply that came after the deadline is a timeout, even when this thread was stalled
+        # past it and finds the reply already there when it wakes
+        if not self._done.wait(timeout_s) or self.replied_s - self.sent_s > timeout_s:
             raise TransportTimeout(self.key)
         assert self.result is not None
         return self.result
