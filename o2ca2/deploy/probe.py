@@ -58,9 +58,16 @@ class Probe:
             return listed, "name server"
         return self.alive(), "tokens"
 
-    def meta(self, name: str, service: str) -> dict[str, Any]:
-        """Call a meta-service (describe, status...) of ``name``."""
-        return self.system.meta(name, service)
+    def meta(self, name: str, service: str, timeout_s: float = 5.0) -> dict[str, Any]:
+        """Call a meta-service (describe, status...) of ``name``, trying twice within
+        ``timeout_s`` each [s]: a busy object (the simulator's process renders and steps physics)
+        may answer late, and doctor reports a running object, not a slow first reply."""
+        from o2ca2.errors import CallTimeout
+
+        try:
+            return self.system.meta(name, service, timeout_s)
+        except CallTimeout:
+            return self.system.meta(name, service, timeout_s)
 
     def close(self) -> None:
         self.system.close()
