@@ -15,6 +15,7 @@ from o2ca2.compiler import model as m
 from o2ca2.compiler.annotations import annotation_value
 from o2ca2.compiler.constants import describe_value, underlying
 from o2ca2.compiler.diagnostics import Diagnostics
+from o2ca2.compiler.naming import RUNTIME_TYPES
 
 __all__ = ["check_file", "interface_items"]
 
@@ -36,19 +37,7 @@ _SHADOWING = {
     "Annotated",
     "ClassVar",
     "Field",
-    "Len",
-    "MaxLen",
-    "Char",
-    "WChar",
-    "Octet",
-    "Int8",
-    "Int16",
-    "Int32",
-    "Int64",
-    "UInt8",
-    "UInt16",
-    "UInt32",
-    "UInt64",
+    *RUNTIME_TYPES,
 }
 
 

@@ -19,7 +19,7 @@ from collections.abc import Iterator
 from o2ca2.compiler import model as m
 from o2ca2.compiler.codegen import py_name
 
-__all__ = ["RESERVED", "NameTable", "exported_decls", "python_names", "spec_name"]
+__all__ = ["RESERVED", "RUNTIME_TYPES", "NameTable", "exported_decls", "python_names", "spec_name"]
 
 # Declarations that become a Python name of their module.
 _NAMED = (m.Struct, m.Union_, m.Enum, m.Typedef, m.Const, m.ExceptionDef, m.Interface)
@@ -36,6 +36,23 @@ def exported_decls(definitions: list[m.Decl]) -> Iterator[m.Decl]:
             yield decl
 
 
+# The named types generated modules import from ``o2ca2.generated_runtime``.
+RUNTIME_TYPES = (
+    "Len",
+    "MaxLen",
+    "Char",
+    "WChar",
+    "Octet",
+    "Int8",
+    "Int16",
+    "Int32",
+    "Int64",
+    "UInt8",
+    "UInt16",
+    "UInt32",
+    "UInt64",
+)
+
 # Names the generated code imports or defines itself; a declaration called so is scoped.
 RESERVED = frozenset(
     {
@@ -51,19 +68,7 @@ RESERVED = frozenset(
         "Skeleton",
         "Stub",
         "Tick",
-        "Len",
-        "MaxLen",
-        "Char",
-        "WChar",
-        "Octet",
-        "Int8",
-        "Int16",
-        "Int32",
-        "Int64",
-        "UInt8",
-        "UInt16",
-        "UInt32",
-        "UInt64",
+        *RUNTIME_TYPES,
         "enum",
         "abstractmethod",
         "annotations",
