@@ -10,6 +10,12 @@ Each step:
 4. sends the surge, heave (depth hold) and yaw set-points to the low-level controller;
 5. publishes every behaviour's response, the coordinated response and what it saw (``state``).
 
+Localization and target tracking are read from what they publish after each of their steps
+(:class:`~objects.controllers.peer_readers.Peer`: the newest sample, judged by its time stamp),
+so a step waits only for the calls that must be answered: the two SONQL objects and the
+set-point. Every ``report_every`` steps the log gets the ages of the sensor data the steps used
+and the steps' durations (the deployed system's timing, docs/results/target-following-deployed.md).
+
 Missing or invalid data makes the affected behaviours inactive and is listed in
 ``state.detail``; the controller itself never stops stepping. When disabled it sends zero
 set-points once and then nothing (the low-level controller's watchdog keeps them at zero).
@@ -18,6 +24,7 @@ set-points once and then nothing (the low-level controller's watchdog keeps them
 from __future__ import annotations
 
 import math
+import time
 from collections.abc import Mapping
 from typing import Any
 
@@ -35,7 +42,12 @@ from idl.controllers.sonql_behaviour import SonqlBehaviourStub
 from objects.controllers.behaviour_layer import BehaviourLayer, LayerConfig, TargetObservation
 from objects.controllers.coordination import Response
 from objects.controllers.link import Link, LinkDown
-from objects.controllers.peer_readers import read_pose, read_target
+from objects.controllers.peer_readers import (
+    localization_peer,
+    read_pose,
+    read_target,
+    target_peer,
+)
 from objects.controllers.rewards import X_REWARD, YAW_REWARD
 
 __all__ = ["LOCALIZATION_STUB", "TARGET_TRACKING_STUB", "HighLevelController"]
@@ -64,12 +76,13 @@ class HighLevelController(HighLevelControllerSkeleton):
         *,
         layer: Mapping[str, float] | None = None,
         sensor_max_age_s: float = 0.5,
+        report_every: int = 100,
         localization_stub: str = LOCALIZATION_STUB,
         target_tracking_stub: str = TARGET_TRACKING_STUB,
     ) -> None:
         self._layer = BehaviourLayer(LayerConfig(**(layer or {})))
-        self._localization: Link[Any] = Link(localization, localization_stub, owner=self)
-        self._target: Link[Any] = Link(target_tracking, target_tracking_stub, owner=self)
+        self._localization = localization_peer(localization, localization_stub, self)
+        self._target = target_peer(target_tracking, target_tracking_stub, self)
         self._low_level: Link[Any] = Link(low_level, LowLevelControllerStub, owner=self)
         self._sonql = {
             "x": Link(sonql_x, SonqlBehaviourStub, owner=self),
@@ -80,14 +93,17 @@ class HighLevelController(HighLevelControllerSkeleton):
         self._zero_pending = False
         self._steps = 0
         self._state = HighLevelState(controller_enabled=True)
+        self._timing = _Timing(report_every)
 
     # ------------------------------------------------------------------ periodic thread
 
     def step(self, tick: o2ca2.Tick) -> None:
+        t0 = time.perf_counter()
         now = self.clock.now()
         details: list[str] = []
+        ages: dict[str, float] = {}
         pose = read_pose(self._localization, now, self._max_age_s, details)
-        target = read_target(self._target, now, self._max_age_s, details)
+        target = read_target(self._target, now, self._max_age_s, details, ages)
         actions = self._sonql_actions(target, details)
         result = self._layer.step(
             now,
@@ -138,6 +154,16 @@ class HighLevelController(HighLevelControllerSkeleton):
             wall_distance=result.wall_distance_m or 0.0,
             detail="; ".join(details),
         )
+        if pose is not None:
+            ages["pose"] = pose.age_s
+        ages["step"] = time.perf_counter() - t0
+        line = self._timing.add(ages)
+        if line:
+            self.log.info("%s: %s", self.object_name, line)
+
+    def on_stop(self) -> None:
+        self._localization.close()
+        self._target.close()
 
     def on_disable(self) -> None:
         """Meta-service ``disable`` (if the runtime calls this hook): zero set-points now."""
@@ -212,6 +238,30 @@ class HighLevelController(HighLevelControllerSkeleton):
             self._low_level.call("set_setpoint", setpoint.surge, setpoint.heave, setpoint.yaw)
         except (LinkDown, InvalidSetpoint) as exc:
             details.append(f"low-level controller: {exc}")
+
+
+class _Timing:
+    """Means and maxima of the sensor ages and step durations [s] over ``every`` steps."""
+
+    def __init__(self, every: int) -> None:
+        self._every = every
+        self._values: dict[str, list[float]] = {}
+        self._steps = 0
+
+    def add(self, values: Mapping[str, float]) -> str:
+        """Record one step; every ``every`` steps, the summary line (else "")."""
+        for key, value in values.items():
+            if math.isfinite(value):
+                self._values.setdefault(key, []).append(value)
+        self._steps += 1
+        if self._every <= 0 or self._steps < self._every:
+            return ""
+        parts = [
+            f"{key} mean {1e3 * sum(v) / len(v):.0f} ms max {1e3 * max(v):.0f} ms (n {len(v)})"
+            for key, v in sorted(self._values.items())
+        ]
+        self._values, self._steps = {}, 0
+        return f"last {self._every} steps: " + ", ".join(parts)
 
 
 def _report(response: Response, enabled: bool) -> ResponseReport:

@@ -9,18 +9,25 @@ periodic thread is never blocked by repeated connection attempts.
 
 Calls go through :meth:`Link.call`, which turns every failure into :class:`LinkDown` with a
 message that names the peer, so callers handle one exception type.
+
+A :class:`Feed` is the other way to hear from a peer: it subscribes to one of its published
+attributes and keeps the newest sample, so a periodic thread reads a measurement without waiting
+for a reply.
 """
 
 from __future__ import annotations
 
+import contextlib
 import importlib
+import threading
 import time
+from collections import deque
 from collections.abc import Callable
 from typing import Any, Generic, TypeVar
 
 import o2ca2
 
-__all__ = ["Link", "LinkDown", "import_stub"]
+__all__ = ["Feed", "Link", "LinkDown", "import_stub"]
 
 T = TypeVar("T")
 
@@ -126,3 +133,105 @@ class Link(Generic[T]):
         except o2ca2.CallError as exc:
             self.last_error = f"{type(exc).__name__}: {exc}"
             raise LinkDown(f"{self.name}.{method}: {self.last_error}") from exc
+
+
+class Feed(Generic[T]):
+    """The latest value a peer publishes on one attribute, received by subscription.
+
+    Reading it never blocks and never makes a call: a periodic thread that needs another
+    object's measurement (the controllers: localization and target tracking, published after
+    each of their steps) takes the newest sample it has, and judges it by its own time stamp.
+    ``target`` is the peer's name; ``stub`` (class or ``"module:Class"``) gives the interface
+    that decodes the samples; ``owner`` is the object holding the feed (the subscription is
+    made on the system it is served on). The subscription is declared on the first
+    :meth:`latest` (so the owner may be constructed before it is served) and again ``retry_s``
+    [s] after a failure. ``keep`` > 1 also keeps the last ``keep`` samples for :meth:`drain`
+    (a consumer that must see every sample, e.g. every camera frame).
+
+    A ready client (a stub or a test double) cannot be watched: :attr:`watching` is False and
+    the caller reads it with :class:`Link` calls instead.
+    """
+
+    def __init__(
+        self,
+        target: str | Any,
+        attribute: str,
+        stub: type[o2ca2.Stub] | str,
+        *,
+        owner: Any = None,
+        keep: int = 1,
+        retry_s: float = 1.0,
+        now: Callable[[], float] = time.monotonic,
+    ) -> None:
+        self.watching = isinstance(target, str)
+        self._name = target if isinstance(target, str) else getattr(target, "object_name", "")
+        self._attribute = attribute
+        self._stub = stub
+        self._owner = owner
+        self._retry_s = retry_s
+        self._now = now
+        self._next_attempt = 0.0
+        self._handle: Any = None
+        self._lock = threading.Lock()
+        self._latest: Any = None
+        self._queue: deque[Any] = deque(maxlen=max(1, keep))
+        self.received = 0
+        self.last_error = ""
+
+    @property
+    def name(self) -> str:
+        return self._name or "?"
+
+    def _subscribe(self) -> bool:
+        if self._handle is not None:
+            return True
+        now = self._now()
+        if now < self._next_attempt:
+            return False
+        try:
+            stub = import_stub(self._stub) if isinstance(self._stub, str) else self._stub
+            servant = getattr(self._owner, "_o2ca2_servant", None)
+            self._handle = o2ca2.watch(
+                self._name,
+                self._attribute,
+                self._on_sample,
+                interface=stub.interface,
+                system=getattr(servant, "system", None),
+            )
+        except Exception as exc:  # any failure: try again later
+            self.last_error = f"cannot watch {self.name}.{self._attribute}: {exc}"
+            self._next_attempt = now + self._retry_s
+            return False
+        return True
+
+    def _on_sample(self, value: Any) -> None:  # transport thread
+        with self._lock:
+            self._latest = value
+            self._queue.append(value)
+            self.received += 1
+
+    def latest(self) -> Any:
+        """The newest sample, or None (nothing received yet; reason in :attr:`last_error`)."""
+        if not self._subscribe():
+            return None
+        with self._lock:
+            value = self._latest
+        if value is None:
+            self.last_error = f"{self.name}: no {self._attribute} received yet"
+        return value
+
+    def drain(self) -> list[Any]:
+        """Every sample received since the last drain (at most ``keep``), oldest first."""
+        if not self._subscribe():
+            return []
+        with self._lock:
+            values = list(self._queue)
+            self._queue.clear()
+        return values
+
+    def close(self) -> None:
+        """Stop watching (the owner's ``on_stop``)."""
+        handle, self._handle = self._handle, None
+        if handle is not None:
+            with contextlib.suppress(Exception):  # a transport that is already closed
+                handle.undeclare()

@@ -18,7 +18,10 @@ notification whenever it changes):
 
 Peers (names are constructor parameters): ``localization`` (any object whose ``odometry()`` returns
 a ``common::Odometry``-shaped value: ``valid``, ``stamp.time_s`` and body ``velocity`` u, v, w,
-p, q, r), ``water_leakage`` and ``thruster_x1`` … ``thruster_z2``.
+p, q, r), ``water_leakage`` and ``thruster_x1`` … ``thruster_z2``. A localization given by name
+is read from its published ``state`` (:class:`~objects.controllers.peer_readers.Peer`: the newest
+estimate, judged by its time stamp), so the 0.1 s step never waits for the vision computer; the
+onboard peers (leak sensors, thrusters) are called, and connected in ``on_start``.
 """
 
 from __future__ import annotations
@@ -45,6 +48,7 @@ from objects.controllers.allocation import THRUSTERS
 from objects.controllers.link import Link, LinkDown
 from objects.controllers.low_level_law import BodyVelocity, LowLevelLaw, LowLevelStep
 from objects.controllers.low_level_law import StopReason as LawStop
+from objects.controllers.peer_readers import localization_peer
 from objects.controllers.pid import PidGains, PidState
 
 __all__ = ["LOCALIZATION_STUB", "LowLevelController"]
@@ -88,7 +92,7 @@ class LowLevelController(LowLevelControllerSkeleton):
         self._law = LowLevelLaw(setpoint_max_age_s=setpoint_max_age_s)  # dt set by each tick
         for dof, value in custom.items():
             self._law.set_gains(dof, value)
-        self._localization: Link[Any] = Link(localization, localization_stub, owner=self)
+        self._localization = localization_peer(localization, localization_stub, self)
         self._leak: Link[Any] = Link(water_leakage, WaterLeakageStub, owner=self)
         names = dict(thrusters or {name: f"thruster_{name}" for name in THRUSTERS})
         if set(names) != set(THRUSTERS):
@@ -106,10 +110,13 @@ class LowLevelController(LowLevelControllerSkeleton):
     # ------------------------------------------------------------------ lifecycle
 
     def on_start(self) -> None:
+        self._leak.get_or_none()  # connect now, not in the first 0.1 s step
+        self._localization.read([])  # (subscribes)
         self._send({name: 0.0 for name in THRUSTERS})
 
     def on_stop(self) -> None:
         self._send({name: 0.0 for name in THRUSTERS})
+        self._localization.close()
 
     def on_disable(self) -> None:
         """Meta-service ``disable`` (if the runtime calls this hook): stop the thrusters now,
@@ -199,16 +206,15 @@ class LowLevelController(LowLevelControllerSkeleton):
             return False
 
     def _read_velocity(self, now: float, details: list[str]) -> BodyVelocity | None:
+        odometry = self._localization.read(details)
+        if odometry is None:
+            return None
         try:
-            odometry = self._localization.call("odometry")
-        except LinkDown as exc:
-            details.append(str(exc))
+            nu = odometry.velocity
+            age = now - float(odometry.stamp.time_s)
+        except (AttributeError, TypeError, ValueError) as exc:
+            details.append(f"localization: unexpected odometry ({exc})")
             return None
-        except o2ca2.IdlException as exc:
-            details.append(f"localization: {type(exc).__name__}: {exc}")
-            return None
-        nu = odometry.velocity
-        age = now - float(odometry.stamp.time_s)
         valid = bool(odometry.valid) and age <= self._localization_max_age_s
         if not odometry.valid:
             details.append("localization reports an invalid estimate")
