@@ -10,19 +10,26 @@ from ``data`` (or ``image``/``pixels``), the size from ``width_px``/``height_px`
 ``width``/``height``), ``channels`` (1 if absent), the time from ``stamp_s`` (or ``stamp.time_s``,
 ``time_s``) and the number from ``number`` (or ``frame``/``seq``). A reply that already carries a
 numpy ``image`` is used as is.
+
+A camera given by *name* is watched instead: the device publishes every new frame on its
+``frame`` attribute and :meth:`CameraSource.frames` returns every frame received since the last
+call, oldest first, so a vision object whose 0.08 s step is not in phase with the camera still
+processes each frame once (its Savitzky–Golay filters assume one sample per frame period), and
+no step waits for an image to cross the network. A ready client (stub or test double) is called.
 """
 
 from __future__ import annotations
 
+import time
 from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
 from numpy.typing import NDArray
 
-from objects.controllers.link import Link, LinkDown
+from objects.controllers.link import Feed, Link, LinkDown
 
-__all__ = ["CAMERA_STUB", "CameraSource", "Grab", "decode_frame"]
+__all__ = ["CAMERA_STUB", "CameraSource", "FrameGaps", "Grab", "decode_frame"]
 
 CAMERA_STUB = "idl.devices.camera:CameraStub"
 """Where the simulator's generated camera-device stub is expected (resolved on first use)."""
@@ -68,14 +75,56 @@ def decode_frame(reply: Any) -> Grab:
 
 
 class CameraSource:
-    """Grabs frames from the camera device ``camera`` (a name or a client) with ``operation``."""
+    """Frames of the camera device ``camera``: watched when it is a name, else grabbed with
+    ``operation``. No frame for ``stale_s`` [s] of wall time counts as a camera failure."""
 
     def __init__(
-        self, camera: str | Any, stub: str = CAMERA_STUB, operation: str = "grab", owner: Any = None
+        self,
+        camera: str | Any,
+        stub: str = CAMERA_STUB,
+        operation: str = "grab",
+        owner: Any = None,
+        *,
+        keep: int = 4,
+        stale_s: float = 0.5,
     ) -> None:
         self._link: Link[Any] = Link(camera, stub, owner=owner)
+        self._feed: Feed[Any] = Feed(camera, "frame", stub, owner=owner, keep=keep)
         self._operation = operation
+        self._stale_s = stale_s
+        self._last_frame_at: float | None = None
+        self._started_at: float | None = None
         self.last_error = ""
+
+    def frames(self) -> list[Grab] | None:
+        """The frames received since the last call, oldest first ([] if none is new yet); None
+        when the camera fails (reason in :attr:`last_error`)."""
+        if not self._feed.watching:
+            grab = self.grab()
+            return None if grab is None else [grab]
+        now = time.monotonic()
+        if self._started_at is None:
+            self._started_at = now
+        out: list[Grab] = []
+        for sample in self._feed.drain():
+            try:
+                out.append(decode_frame(sample))
+            except ValueError as exc:
+                self.last_error = f"{self.name}: {exc}"
+        if out:
+            self._last_frame_at = now
+            self.last_error = ""
+            return out
+        since = self._last_frame_at if self._last_frame_at is not None else self._started_at
+        if now - since > self._stale_s:
+            self.last_error = self._feed.last_error or (
+                f"{self.name}: no frame for {now - since:.1f} s"
+            )
+            return None
+        return []
+
+    def close(self) -> None:
+        self._feed.close()
 
     @property
     def name(self) -> str:
@@ -93,3 +142,31 @@ class CameraSource:
             return None
         self.last_error = ""
         return grab
+
+
+class FrameGaps:
+    """Counts frames whose stamp follows the previous one by more than ``1.5 × period_s`` (a
+    frame the vision object never processed); logs a line every ``every`` frames."""
+
+    def __init__(self, period_s: float = 0.08, every: int = 375) -> None:
+        self._period_s = period_s
+        self._every = every
+        self._last_s: float | None = None
+        self._frames = 0
+        self._gaps = 0
+
+    def add(self, stamp_s: float, owner: Any) -> None:
+        if self._last_s is not None and stamp_s - self._last_s > 1.5 * self._period_s:
+            self._gaps += 1
+        self._last_s = stamp_s
+        self._frames += 1
+        if self._every and self._frames >= self._every:
+            log = getattr(owner, "log", None)
+            if log is not None:
+                log.info(
+                    "%s: last %d frames: %d gaps (a frame missed)",
+                    getattr(owner, "object_name", "?"),
+                    self._frames,
+                    self._gaps,
+                )
+            self._frames = self._gaps = 0

@@ -1,9 +1,11 @@
 """The localization o2ca2 object (thesis §6.3, §6.4.2): vision computer, periodic 0.08 s.
 
-Every step grabs the latest downward frame from the camera device and, when it is a new one, runs
-:class:`~objects.sensors.localization.Localizer` on it. ``odometry()`` gives the last estimate —
-pose in {T}, velocity in {R}, validity and the frame's time stamp — which the low-level controller
-reads every 0.1 s; ``state`` (published after every step) adds the diagnostics.
+Every step takes the downward frames the camera device published since the last step (normally
+one; a device given as a client is grabbed from) and runs
+:class:`~objects.sensors.localization.Localizer` on each new one, in order. ``odometry()`` gives
+the last estimate — pose in {T}, velocity in {R}, validity and the frame's time stamp — which the
+low-level controller reads every 0.1 s; ``state`` (published after every step) adds the
+diagnostics.
 
 When the camera does not answer, the estimate keeps its old time stamp and is marked invalid, so
 its age tells clients it is stale. Constructed with the calibrated camera file (default
@@ -19,7 +21,7 @@ from typing import Any
 import o2ca2
 from idl.common.types import Odometry, Pose, TimeStamp, Velocity
 from idl.sensors.localization import LocalizationSkeleton, LocalizationState, PositionSource
-from objects.sensors.camera_source import CAMERA_STUB, CameraSource
+from objects.sensors.camera_source import CAMERA_STUB, CameraSource, FrameGaps
 from objects.sensors.localization.localizer import LocalizationEstimate, Localizer, LocalizerConfig
 from simulator.camera_model import CameraModel
 
@@ -50,6 +52,7 @@ class LocalizationObject(LocalizationSkeleton):
         self._last_number: int | None = None
         self._last_stamp: float | None = None
         self._frames = 0
+        self._gaps = FrameGaps()
         self._valid = 0
         self._state = LocalizationState(
             odometry=Odometry(
@@ -68,17 +71,22 @@ class LocalizationObject(LocalizationSkeleton):
         )
 
     def step(self, tick: o2ca2.Tick) -> None:
-        grab = self._camera.grab()
-        if grab is None:
+        grabs = self._camera.frames()
+        if grabs is None:
             self._invalidate(f"camera {self._camera.name}: {self._camera.last_error}")
             return
-        if grab.number == self._last_number and grab.stamp_s == self._last_stamp:
-            return  # no new frame since the last step
-        self._last_number, self._last_stamp = grab.number, grab.stamp_s
-        self._frames += 1
-        estimate = self._localizer.process(grab.image, grab.stamp_s)
-        self._valid += estimate.valid
-        self._state = self._to_state(estimate)
+        for grab in grabs:  # every frame since the last step, oldest first
+            if grab.number == self._last_number and grab.stamp_s == self._last_stamp:
+                continue  # no new frame since the last step
+            self._last_number, self._last_stamp = grab.number, grab.stamp_s
+            self._frames += 1
+            self._gaps.add(grab.stamp_s, self)
+            estimate = self._localizer.process(grab.image, grab.stamp_s)
+            self._valid += estimate.valid
+            self._state = self._to_state(estimate)
+
+    def on_stop(self) -> None:
+        self._camera.close()
 
     def _to_state(self, e: LocalizationEstimate) -> LocalizationState:
         u, v, w, p, q, r = (float(x) for x in e.velocity)

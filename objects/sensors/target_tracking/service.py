@@ -1,9 +1,11 @@
 """The target-tracking o2ca2 object (thesis §6.2, §6.4.2): vision computer, periodic 0.08 s.
 
-Every step grabs the latest forward colour frame from the camera device and, when it is a new one,
-runs :class:`~objects.sensors.target_tracking.TargetTracker` on it. ``target()`` gives the last
-normalized position f, its velocity df/dt, the detected flag and the frame's time stamp; ``state``
-is the same, published after every step. A camera that does not answer gives "not detected".
+Every step takes the forward colour frames the camera device published since the last step
+(normally one; a device given as a client is grabbed from) and runs
+:class:`~objects.sensors.target_tracking.TargetTracker` on each new one, in order. ``target()``
+gives the last normalized position f, its velocity df/dt, the detected flag and the frame's time
+stamp; ``state`` is the same, published after every step. A camera that does not answer gives
+"not detected".
 """
 
 from __future__ import annotations
@@ -13,7 +15,7 @@ from typing import Any
 import o2ca2
 from idl.common.types import TimeStamp
 from idl.sensors.target_tracking import TargetState, TargetTrackingSkeleton, TargetVector
-from objects.sensors.camera_source import CAMERA_STUB, CameraSource
+from objects.sensors.camera_source import CAMERA_STUB, CameraSource, FrameGaps
 from objects.sensors.target_tracking.tracker import (
     TargetMeasurement,
     TargetTracker,
@@ -43,14 +45,15 @@ class TargetTrackingObject(TargetTrackingSkeleton):
         self._tracker = TargetTracker(width_px, height_px, config)
         self._last: tuple[int, float] | None = None
         self._frames = 0
+        self._gaps = FrameGaps()
         self._detections = 0
         self._state = self._to_state(
             TargetMeasurement(0.0, False, [0.0] * 3, [0.0] * 3)  # type: ignore[arg-type]
         )
 
     def step(self, tick: o2ca2.Tick) -> None:
-        grab = self._camera.grab()
-        if grab is None:
+        grabs = self._camera.frames()
+        if grabs is None:
             self._tracker.reset()
             self._state = self._state.model_copy(
                 update={
@@ -60,13 +63,18 @@ class TargetTrackingObject(TargetTrackingSkeleton):
                 }
             )
             return
-        if self._last == (grab.number, grab.stamp_s):
-            return  # no new frame since the last step
-        self._last = (grab.number, grab.stamp_s)
-        self._frames += 1
-        m = self._tracker.process(grab.image, grab.stamp_s)
-        self._detections += m.detected
-        self._state = self._to_state(m)
+        for grab in grabs:  # every frame since the last step, oldest first
+            if self._last == (grab.number, grab.stamp_s):
+                continue  # no new frame since the last step
+            self._last = (grab.number, grab.stamp_s)
+            self._frames += 1
+            self._gaps.add(grab.stamp_s, self)
+            m = self._tracker.process(grab.image, grab.stamp_s)
+            self._detections += m.detected
+            self._state = self._to_state(m)
+
+    def on_stop(self) -> None:
+        self._camera.close()
 
     def _to_state(self, m: TargetMeasurement) -> TargetState:
         return TargetState(
