@@ -16,7 +16,7 @@ from typing import Any
 
 import numpy as np
 
-__all__ = ["BEHAVIOURS", "Sample", "summarize", "write_report"]
+__all__ = ["BEHAVIOURS", "Sample", "summarize", "timing", "write_report"]
 
 BEHAVIOURS = ("wall_avoidance", "teleoperation", "target_recovery", "target_following")
 
@@ -40,6 +40,8 @@ class Sample:
     target_x: float
     target_y: float
     wall_contacts: int
+    fv_x: float = 0.0  # target velocity as the controller saw it [1/s]
+    fv_y: float = 0.0
 
     @property
     def target_distance(self) -> float:
@@ -69,6 +71,8 @@ class Sample:
             target_x=float(world.target.x),
             target_y=float(world.target.y),
             wall_contacts=int(world.contacts.wall),
+            fv_x=float(state.fv_x),
+            fv_y=float(state.fv_y),
         )
 
 
@@ -116,6 +120,45 @@ def _table(summary: dict[str, Any]) -> str:
     return head + rows
 
 
+def timing(statuses: dict[str, dict[str, Any]]) -> dict[str, dict[str, float]]:
+    """Per object, from its ``status`` meta-service: period, steps, overruns, missed periods,
+    execution mean / p99 / max and start lateness p99 / max [ms] of its periodic thread."""
+    out: dict[str, dict[str, float]] = {}
+    for name, st in statuses.items():
+        ex, late = st.get("execution") or {}, st.get("lateness") or {}
+        out[name] = {
+            "period_ms": round(1e3 * float(st.get("period_s") or 0.0), 1),
+            "steps": int(st.get("steps") or 0),
+            "overruns": int(st.get("overruns") or 0),
+            "missed_periods": int(st.get("missed_periods") or 0),
+            "exec_mean_ms": round(1e3 * float(ex.get("mean_s") or 0.0), 2),
+            "exec_p99_ms": round(1e3 * float(ex.get("p99_s") or 0.0), 2),
+            "exec_max_ms": round(1e3 * float(ex.get("max_s") or 0.0), 2),
+            "late_p99_ms": round(1e3 * float(late.get("p99_s") or 0.0), 2),
+            "late_max_ms": round(1e3 * float(late.get("max_s") or 0.0), 2),
+            "requests": int(st.get("requests") or 0),
+            "request_p99_ms": round(
+                1e3 * float((st.get("request_latency") or {}).get("p99_s") or 0.0), 2
+            ),
+        }
+    return out
+
+
+def _timing_table(rows: dict[str, dict[str, float]]) -> str:
+    head = (
+        "| object | period [ms] | steps | overruns | exec mean / p99 / max [ms]"
+        " | start late p99 / max [ms] | requests | request p99 [ms] |\n"
+        "|---|---|---|---|---|---|---|---|\n"
+    )
+    return head + "".join(
+        f"| {n} | {r['period_ms']:g} | {r['steps']} | {r['overruns']} |"
+        f" {r['exec_mean_ms']:.1f} / {r['exec_p99_ms']:.1f} / {r['exec_max_ms']:.1f} |"
+        f" {r['late_p99_ms']:.1f} / {r['late_max_ms']:.1f} | {r['requests']} |"
+        f" {r['request_p99_ms']:.1f} |\n"
+        for n, r in rows.items()
+    )
+
+
 def write_report(
     directory: Path,
     samples: list[Sample],
@@ -125,18 +168,26 @@ def write_report(
     wall_s: float = math.nan,
     errors: list[str] | None = None,
     extra: dict[str, Any] | None = None,
+    objects: dict[str, dict[str, Any]] | None = None,
 ) -> str:
-    """Write summary.md / summary.json / run.png / policy.png; return the Markdown summary."""
+    """Write summary.md / summary.json / run.png / policy.png; return the Markdown summary.
+
+    ``objects``: the runtime status of each object (its ``status`` meta-service), summarized
+    as the periodic threads' timing table."""
     directory.mkdir(parents=True, exist_ok=True)
     summary = summarize(samples, phase_starts)
     summary["wall_clock_s"] = round(wall_s, 1)
     summary["errors"] = (errors or [])[:20]
+    summary["timing"] = timing(objects or {})
     summary.update(extra or {})
     text = (
         f"# Target-following run\n\n{summary['iterations']} high-level steps over"
         f" {summary['duration_s']} s (o2ca2 clock; {summary['wall_clock_s']} s wall clock);"
         f" wall contacts: {summary['wall_contacts']}.\n\n{_table(summary)}"
     )
+    if summary["timing"]:
+        text += "\nPeriodic threads (runtime status at the end of the run):\n\n"
+        text += _timing_table(summary["timing"])
     if summary["errors"]:
         text += "\nErrors:\n" + "".join(f"- {e}\n" for e in summary["errors"])
     (directory / "summary.md").write_text(text)

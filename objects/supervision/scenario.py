@@ -15,8 +15,10 @@ one phase after another on the o2ca2 clock (so a deployment time scale applies):
 5. ``following`` — the target is moved (by hand, as in the thesis) from the wall to the circle's
    start (``circle_radius_m``, 0), then goes round the tank axis on that circle at
    ``circle_speed_m_s``; the robot follows it;
-6. ``report`` — plots and a summary table are written to ``report_dir``; the object then stops,
-   which ends its process and, in a headless launch, the whole launch.
+6. ``report`` — plots and a summary table are written to ``report_dir`` (with the runtime
+   status of every object in ``objects``: steps, overruns, execution and lateness of its
+   periodic thread), in a thread of its own so the periodic step stays short; the object then
+   stops, which ends its process and, in a headless launch, the whole launch.
 
 Every step it records the high-level controller's published state (responses, rewards, pose
 estimate) and, for evaluation only, the simulator's ground truth. Progress is printed every
@@ -48,6 +50,21 @@ from objects.supervision.report import Sample, write_report
 __all__ = ["TargetFollowingScenario"]
 
 TARGET_X_M = 2.1  # [m] the learning target, next to the wall (thesis §7.1.2)
+URIS_OBJECTS = (
+    "simulator",
+    "camera_forward",
+    "camera_downward",
+    "ground_truth",
+    "thruster_x1",
+    "water_leakage",
+    "low_level_controller",
+    "sonql_x",
+    "sonql_yaw",
+    "high_level_controller",
+    "target_tracking",
+    "localization",
+)
+"""Objects whose runtime status (periodic-thread timing) the report lists by default."""
 PHASES = ("starting", "learning_x", "learning_yaw", "teleoperation", "following", "report")
 
 
@@ -74,6 +91,7 @@ class TargetFollowingScenario(TargetFollowingScenarioSkeleton):
         report_dir: str = "runs/target-following",
         print_every_s: float = 10.0,
         stop_when_done: bool = True,
+        objects: list[str] | None = None,
     ) -> None:
         self._sim: Link[Any] = Link(simulator, SimulationStub, owner=self, connect_timeout_s=1.0)
         self._truth: Link[Any] = Link(ground_truth, GroundTruthStub, owner=self)
@@ -101,11 +119,13 @@ class TargetFollowingScenario(TargetFollowingScenarioSkeleton):
         self._last_print = -math.inf
         self._samples: list[Sample] = []
         self._phase_starts: dict[str, float] = {}
-        self._finished = False
+        self._finished = False  # no more steps: the report is being written
+        self._report_done = False
         self._wall_contacts = 0
         self._wall_time = time.monotonic()
         self._errors: list[str] = []
         self._circle_started = False
+        self._objects = list(URIS_OBJECTS if objects is None else objects)
 
     # ------------------------------------------------------------------ periodic thread
 
@@ -139,7 +159,7 @@ class TargetFollowingScenario(TargetFollowingScenarioSkeleton):
             mean_reward_x_20=mx,
             mean_reward_yaw_20=my,
             wall_contacts=self._wall_contacts,
-            finished=self._finished,
+            finished=self._report_done,
             report_dir=str(self._report_dir),
         )
 
@@ -189,7 +209,8 @@ class TargetFollowingScenario(TargetFollowingScenarioSkeleton):
             self._errors.append(f"{phase}: {exc}")
         self._enter(phase, now)
         if phase == "report":
-            self._finish()
+            self._finished = True
+            threading.Thread(target=self._finish, name="scenario:report", daemon=True).start()
 
     def _start_circle(self, elapsed_s: float) -> None:
         radius, speed = self._circle
@@ -211,7 +232,6 @@ class TargetFollowingScenario(TargetFollowingScenarioSkeleton):
             self._errors.append(f"teleoperation: {exc}")
 
     def _finish(self) -> None:
-        self._finished = True
         try:
             self._hlc.call("release_teleoperation")
             maps = {dof: self._policy_map(dof) for dof in ("x", "yaw")}
@@ -225,13 +245,27 @@ class TargetFollowingScenario(TargetFollowingScenarioSkeleton):
             maps,
             wall_s=time.monotonic() - self._wall_time,
             errors=self._errors,
+            objects=self._statuses(),
         )
+        self._report_done = True
         self._say("report written to " + str(self._report_dir.resolve()))
         print(summary, flush=True)
         if self._stop_when_done:
             servant = getattr(self, "_o2ca2_servant", None)  # stop serving: the process ends
             if servant is not None:
                 threading.Timer(0.5, servant.shutdown).start()
+
+    def _statuses(self) -> dict[str, dict[str, Any]]:
+        """Each listed object's runtime status (``status`` meta-service); absent ones skipped."""
+        servant = getattr(self, "_o2ca2_servant", None)
+        system = getattr(servant, "system", None)
+        out: dict[str, dict[str, Any]] = {}
+        for name in [*self._objects, self.object_name]:
+            try:
+                out[name] = o2ca2.meta(name, "status", system=system)
+            except Exception as exc:  # an object that is gone or never was
+                self._errors.append(f"status of {name}: {type(exc).__name__}: {exc}")
+        return out
 
     def _policy_map(self, dof: str) -> tuple[list[float], list[float]]:
         lo, hi = -1.0, 1.0
