@@ -142,15 +142,21 @@ class Servant:
         return joined
 
     def _drain_queue(self) -> None:
+        """Refuse the queued requests; queued lifecycle hooks still run, then the thread ends."""
+        hooks = []
         while True:
             try:
                 item = self._queue.get_nowait()
             except queue.Empty:
                 break
-            if item is not None and item.query is not None:
+            if isinstance(item, _Hook):
+                hooks.append(item)
+            elif item is not None and item.query is not None:
                 self._reply_error(
                     item.query, errors.Stopped(self.name, item.op.name, "object stopped")
                 )
+        for hook in hooks:
+            self._queue.put(hook)
         self._queue.put_nowait(None)
 
     def wait(self, timeout: float | None = None) -> bool:
@@ -216,14 +222,37 @@ class Servant:
         )
 
     def enable(self) -> None:
+        """Enable at once; the object's ``on_enable()`` runs right after (see :meth:`_hook`)."""
         if not self.enabled:
             self.enabled = True
             self.notify("enabled", f"{self.name} enabled")
+            self._hook("on_enable")
 
     def disable(self) -> None:
+        """Disable at once; the object's ``on_disable()`` runs right after (see :meth:`_hook`)."""
         if self.enabled:
             self.enabled = False
             self.notify("disabled", f"{self.name} disabled")
+            self._hook("on_disable")
+
+    def _hook(self, hook: str) -> None:
+        """Queue the object's lifecycle ``hook`` (if it defines one) for the requests thread.
+
+        Never run here: meta-services are answered on the transport's callback thread, and a
+        hook may call other objects. On the requests thread it runs under the object lock, in
+        order with the requests queued before it; the queue's size limit does not apply to it.
+        """
+        if callable(getattr(self.obj, hook, None)):
+            self._queue.put(_Hook(self, hook))
+
+    def _run_hook(self, hook: str) -> None:
+        """Run a lifecycle hook under the object lock; an exception is logged and notified."""
+        try:
+            with self.lock:
+                getattr(self.obj, hook)()
+        except Exception as exc:
+            self.log.exception("%s.%s raised", self.name, hook)
+            self.notify("hook_error", f"{self.name}.{hook}: {type(exc).__name__}: {exc}", hook=hook)
 
     def shutdown(self) -> None:
         """Stop from another thread (so a meta-service reply can go out first)."""
@@ -326,7 +355,10 @@ class Servant:
             self.priority, self.name, self.system.config.priorities
         )
         while (item := self._queue.get()) is not None:
-            self._serve_one(item)
+            if item.__class__ is Request:
+                self._serve_one(item)
+            else:  # a lifecycle hook
+                item.run()
 
     def _serve_one(self, req: Request) -> None:
         op, q = req.op, req.query
@@ -440,3 +472,15 @@ class Servant:
     def notify(self, kind: str, message: str, **data: Any) -> None:
         """Publish a notification on ``notify/<kind>`` and log it."""
         self.telemetry.notify(kind, message, **data)
+
+
+class _Hook:
+    """A lifecycle hook (``on_enable`` / ``on_disable``) waiting in the request queue."""
+
+    __slots__ = ("hook", "servant")
+
+    def __init__(self, servant: Servant, hook: str) -> None:
+        self.servant, self.hook = servant, hook
+
+    def run(self) -> None:
+        self.servant._run_hook(self.hook)
