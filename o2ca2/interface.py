@@ -23,7 +23,7 @@ from __future__ import annotations
 import abc
 import functools
 import logging
-from collections.abc import Mapping
+from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
 from typing import Any, ClassVar, Literal, Protocol
 
@@ -76,6 +76,15 @@ class OperationSpec:
     def out_names(self) -> tuple[str, ...]:
         """Names of the values that come back besides the result (inout then out, in order)."""
         return tuple(p.name for p in self.parameters if p.direction != "in")
+
+    @functools.cached_property
+    def validate_args(self) -> Callable[[dict[str, Any]], BaseModel]:
+        """``args_model``'s own validator (what ``args_model(**kwargs)`` runs), looked up once:
+        ``validate_args(kwargs)`` builds the same validated model without a Python frame."""
+        model = self.args_model
+        if not model.__pydantic_complete__:
+            model.model_rebuild()  # the real validator, not pydantic's placeholder
+        return model.__pydantic_validator__.validate_python  # type: ignore[no-any-return]
 
 
 @dataclass(frozen=True)
@@ -176,10 +185,11 @@ def unpack_reply(op: OperationSpec, reply: BaseModel | None) -> Any:
     """Turn a reply model into what a stub returns (the CORBA Python mapping, see module doc)."""
     if reply is None:
         return None
-    values = [reply.result] if op.has_result else []
-    values += [getattr(reply, name) for name in op.out_names]
-    if not values:
-        return None
+    outs = op.out_names
+    if not outs:  # the common case: the result alone, or nothing
+        return reply.result if op.has_result else None  # type: ignore[attr-defined]
+    values = [reply.result] if op.has_result else []  # type: ignore[attr-defined]
+    values += [getattr(reply, name) for name in outs]
     if len(values) == 1:
         return values[0]
     return tuple(values)
@@ -200,7 +210,7 @@ class Stub:
     def _invoke(self, operation: str, timeout: float | None, /, **arguments: Any) -> Any:
         op = self.interface.operations[operation]
         try:
-            args = op.args_model(**arguments)
+            args = op.validate_args(arguments)  # = op.args_model(**arguments)
         except ValidationError as exc:
             from o2ca2.runtime.dispatch import invalid_argument
 

@@ -59,6 +59,8 @@ class Servant:
         self.clock = system.clock
         self.root = system.keys.object_root(name)
         self._version_param = f"v={spec.version_hash}"
+        # full call key -> operation: the lookup of the common path of handle_query
+        self._calls = {system.keys.call(self.root, n): op for n, op in spec.operations.items()}
         # (in memory the "transport thread" is the caller's own: never inline there)
         self._inline = system.config.inline_requests and system.transport.kind == "zenoh"
         self.log = logging.getLogger(f"o2ca2.object.{name}")
@@ -290,20 +292,22 @@ class Servant:
 
     def handle_query(self, q: IncomingQuery, root: str | None = None) -> None:
         """Transport callback: never blocks, always replies (or enqueues to reply later)."""
-        kind, _, rest = q.key[len(root or self.root) + 1 :].partition("/")
         try:
-            if kind == "meta":
-                import json
-
-                q.reply(json.dumps(self.meta(rest)).encode())
-                return
-            if kind != "call":
-                raise errors.NotFound(self.name, rest or kind, f"no such key {q.key!r}")
-            op = self.spec.operations.get(rest)
+            op = self._calls.get(q.key) if root is None else None
             if op is None:
-                close = difflib.get_close_matches(rest, list(self.spec.operations), n=3)
-                hint = f" (did you mean {', '.join(close)}?)" if close else ""
-                raise errors.NotFound(self.name, rest, f"no such operation{hint}")
+                kind, _, rest = q.key[len(root or self.root) + 1 :].partition("/")
+                if kind == "meta":
+                    import json
+
+                    q.reply(json.dumps(self.meta(rest)).encode())
+                    return
+                if kind != "call":
+                    raise errors.NotFound(self.name, rest or kind, f"no such key {q.key!r}")
+                op = self.spec.operations.get(rest)
+                if op is None:
+                    close = difflib.get_close_matches(rest, list(self.spec.operations), n=3)
+                    hint = f" (did you mean {', '.join(close)}?)" if close else ""
+                    raise errors.NotFound(self.name, rest, f"no such operation{hint}")
             if self.state != "running":
                 raise errors.Stopped(self.name, op.name, "object stopped")
             params = q.parameters
