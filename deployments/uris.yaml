@@ -29,7 +29,6 @@ hosts:
     port: 7447
     security: {allow: [command]}          # its controllers command the thrusters
     objects:
-      - {name: simulator, class: "simulator.objects:SimulatorObject", group: simulator}
       - {name: motor_x1, class: "simulator.objects:MotorDriverDevice", group: simulator,
          parameters: {thruster: x1}}
       - {name: motor_x2, class: "simulator.objects:MotorDriverDevice", group: simulator,
@@ -38,12 +37,14 @@ hosts:
          parameters: {thruster: z1}}
       - {name: motor_z2, class: "simulator.objects:MotorDriverDevice", group: simulator,
          parameters: {thruster: z2}}
+      - {name: water_sensors, class: "simulator.objects:WaterSensorsDevice", group: simulator}
+      - {name: ground_truth, class: "simulator.objects:GroundTruthDevice", group: simulator}
+      # the 10 ms physics thread starts once its process has served the other devices
+      - {name: simulator, class: "simulator.objects:SimulatorObject", group: simulator}
       - {name: camera_forward, class: "simulator.objects:CameraDevice", group: simulator,
          parameters: {camera: forward}}
       - {name: camera_downward, class: "simulator.objects:CameraDevice", group: simulator,
          parameters: {camera: downward}}
-      - {name: water_sensors, class: "simulator.objects:WaterSensorsDevice", group: simulator}
-      - {name: ground_truth, class: "simulator.objects:GroundTruthDevice", group: simulator}
 
       - {name: thruster_x1, class: "objects.actuators.thruster:Thruster",
          parameters: {motor: motor_x1}, depends_on: [motor_x1]}
@@ -74,11 +75,13 @@ hosts:
     address: 10.0.0.2
     port: 7447
     security: {allow: []}
-    objects:
+    objects:                  # both process every camera frame (12.5 Hz) once; they look for
+      # new frames every 0.04 s rather than the IDL's 0.08 s so that a frame waits ≤ 40 ms
+      # (the thesis's grabber woke the thread per frame): docs/results/target-following-deployed.md
       - {name: target_tracking, class: "objects.sensors.target_tracking.service:TargetTrackingObject",
-         parameters: {camera: camera_forward}, depends_on: [camera_forward]}
+         parameters: {camera: camera_forward}, depends_on: [camera_forward], period: 0.04}
       - {name: localization, class: "objects.sensors.localization.service:LocalizationObject",
-         parameters: {camera: camera_downward}, depends_on: [camera_downward]}
+         parameters: {camera: camera_downward}, depends_on: [camera_downward], period: 0.04}
 
   supervision:                # the operator's computer: architecture control and teleoperation
     address: 10.0.0.3

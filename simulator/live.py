@@ -21,6 +21,7 @@ separate o2ca2 objects, each with its own object lock, sharing this one simulato
 
 from __future__ import annotations
 
+import copy
 import threading
 from collections import deque
 from dataclasses import dataclass
@@ -73,11 +74,13 @@ class LiveWorld:
         self.configure(params)
 
     def configure(self, params: SimulatorParams | None) -> None:
-        """Replace the simulator with a fresh one built from ``params``."""
+        """Replace the simulator with a fresh one built from ``params`` (built and warmed up
+        outside :attr:`lock`, then swapped in)."""
+        sim = Simulator(params)
+        sim.render_forward()  # warm-up: floor texture, compiled kernels (~1 s, once)
+        sim.render_downward()
         with self.lock:
-            self.sim = Simulator(params)
-            self.sim.render_forward()  # warm-up: floor texture, compiled kernels (~1 s, once)
-            self.sim.render_downward()
+            self.sim = sim
             self._restart()
 
     def _restart(self) -> None:
@@ -92,11 +95,18 @@ class LiveWorld:
         self._history: deque[tuple[float, float]] = deque()
 
     def reset(self, seed: int | None = None, eta: NDArray | None = None) -> None:
-        """Reset the simulator (validated first: a bad pose leaves everything unchanged)."""
+        """Reset the simulator (validated first: a bad pose leaves everything unchanged).
+
+        The reset state (new renderers, random streams: ~30 ms) is built on a copy *outside*
+        :attr:`lock` and swapped in, so the 10 ms physics thread and the cameras never wait for
+        it; the old simulator keeps running until the swap.
+        """
         with self.lock:
-            if eta is not None:
-                self.sim.check_pose(eta)
-            self.sim.reset(seed=seed, eta=eta)
+            old = self.sim
+        fresh = copy.copy(old)  # shares only the immutable parts; reset() replaces all state
+        fresh.reset(seed=seed, eta=eta)  # raises ValueError on a bad pose: nothing changed
+        with self.lock:
+            self.sim = fresh
             self._restart()
 
     def stamp(self) -> float:
