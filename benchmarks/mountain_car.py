@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import math
 import sys
 import time
 from pathlib import Path
@@ -143,6 +144,9 @@ def sonql_trial(
     chunk: int = 100,
     snaps_at: tuple[int, ...] = (),
     ensemble: int = 5,
+    kernel: str = "simd",
+    epsilon: float = 0.3,
+    valid_every: int | None = None,
 ) -> dict[str, Any]:
     """One SONQL trial on mountain car with the thesis network (2 × 15) and γ 0.95, ε 0.3.
 
@@ -151,7 +155,21 @@ def sonql_trial(
     iterations record the test score (500 starts) and a validation score (200 other starts)
     used only to pick a network. ``ensemble``: the final score is also measured for the greedy
     policy of the mean Q of the last ``ensemble`` checkpoint networks (beyond the thesis).
+    ``kernel``: "simd" (the packed SIMD sweep, φ without libm) or "fused" (the earlier kernel,
+    libm φ; retraces the runs made before the SIMD kernel bit for bit).
+    ``valid_every``: validation checks more often than test checkpoints (default: at every
+    checkpoint); "selected" is the test score of the network with the best validation score
+    (the later one on ties), measured once at the end.
     """
+    valid_every = eval_every if valid_every is None else valid_every
+    chunk = math.gcd(chunk, valid_every, eval_every)
+    run = J.sonql_run if kernel == "simd" else J.sonql_run_fused
+
+    def greedy(p: np.ndarray, st: np.ndarray) -> np.ndarray:
+        if kernel == "simd":
+            return J.sonql_greedy_steps_packed(p, lay.sizes, lay.woff, st)
+        return J.sonql_greedy_steps(p, lay.sizes, lay.woff, lay.aoff, st)
+
     lay = Layout(3, (15, 15))
     rng = np.random.default_rng(seed)
     params = init_params(lay, init, rng)
@@ -163,7 +181,7 @@ def sonql_trial(
     n = updates = done = 0
     rows: list[tuple[int, int, int, float, float]] = []
     snaps: dict[str, list[float]] = {}
-    best_valid, best_test = np.inf, np.nan
+    best_valid, best_params = np.inf, None
     recent: list[np.ndarray] = []
     t0 = time.time()
     while done < iters:
@@ -171,21 +189,24 @@ def sonql_trial(
         a = alpha
         if alpha_end is not None and done >= decay_from * iters:
             a += (alpha_end - alpha) * (done - decay_from * iters) / ((1 - decay_from) * iters)
-        n, u = J.sonql_run(params, lay.sizes, lay.woff, lay.aoff, S, A, R, S2, T, n, env, k,
-                           a, 0.95, 0.3, density, max_samples, ORDERS[order])  # fmt: skip
+        n, u = run(params, lay.sizes, lay.woff, lay.aoff, S, A, R, S2, T, n, env, k,
+                   a, 0.95, epsilon, density, max_samples, ORDERS[order])  # fmt: skip
         updates += u
         done += k
+        val = np.nan
+        if done % valid_every == 0 or done % eval_every == 0 or done == iters:
+            val = greedy(params, valid).mean()
+            if val <= best_valid:
+                best_valid, best_params = val, params.copy()
         if done % eval_every == 0 or done == iters:
-            test = J.sonql_greedy_steps(params, lay.sizes, lay.woff, lay.aoff, starts).mean()
-            val = J.sonql_greedy_steps(params, lay.sizes, lay.woff, lay.aoff, valid).mean()
+            test = greedy(params, starts).mean()
             rows.append((done, updates, n, float(test), float(val)))
             recent.append(params.copy())
-            if val <= best_valid:
-                best_valid, best_test = val, test
         if done in snaps_at:
             snaps[str(done)] = params.tolist()
     stack = np.array(recent[-ensemble:])
     ens = J.ensemble_greedy_steps(stack, lay.sizes, lay.woff, lay.aoff, starts).mean()
+    best_test = greedy(best_params, starts).mean()
     return {
         "rows": rows,
         "final": rows[-1][3],
@@ -288,6 +309,7 @@ def run_timing(quick: bool) -> dict[str, Any]:
     from objects.controllers.sonql.kernels import sweep, sweep_plain
     from objects.controllers.sonql.network import QNetwork
     from objects.controllers.sonql.reference import torch_batched_step, torch_sweep
+    from objects.controllers.sonql.simd import sweep_simd
 
     torch.set_num_threads(1)
     db = _filled_database(0.09, 3000 if quick else 30_000)
@@ -313,6 +335,9 @@ def run_timing(quick: bool) -> dict[str, Any]:
     out["numba_sweep"] = per_1000(
         lambda: sweep(params, lay.sizes, lay.woff, lay.aoff, S, A, R, S2, T, order, 0, n, acts,
                       1e-4, 0.95), reps)  # fmt: skip
+    out["numba_sweep_simd"] = per_1000(
+        lambda: sweep_simd(params, lay.sizes, lay.woff, lay.aoff, S, A, R, S2, T, order, 0, n,
+                           acts, 1e-4, 0.95), reps)  # fmt: skip
     # a whole compiled iteration (step, database update, fused sweep, action), t = 0.09, from
     # a database already at its steady size: 1000 iterations per call
     cap = 16384
@@ -322,14 +347,31 @@ def run_timing(quick: bool) -> dict[str, Any]:
     env = np.array([-0.5, 0.0, 0.0, 0.0])
     state = {"n": n}
 
-    def compiled_iterations() -> None:
+    def compiled_iterations(run: Any) -> None:
         p2 = params.copy()
-        state["n"], _u = J.sonql_run(p2, lay.sizes, lay.woff, lay.aoff, Sd, Ad, Rd, S2d, Td,
-                                     n, env, 1000, 1e-4, 0.95, 0.3, 0.09, 0,
-                                     J.ORDER_INSERTION)  # fmt: skip
+        state["n"], _u = run(p2, lay.sizes, lay.woff, lay.aoff, Sd.copy(), Ad.copy(), Rd.copy(),
+                             S2d.copy(), Td.copy(), n, env.copy(), 1000, 1e-4, 0.95, 0.3, 0.09, 0,
+                             J.ORDER_INSERTION)  # fmt: skip
 
-    out["compiled_iteration"] = per_1000(compiled_iterations, 2 if quick else 5) / 1000
+    # the whole iteration, 1000 iterations per call (so the result is per 1000 iterations)
+    k = 2 if quick else 5
+    out["compiled_iteration"] = per_1000(lambda: compiled_iterations(J.sonql_run), k) / 1000
+    out["compiled_iteration_fused"] = (
+        per_1000(lambda: compiled_iterations(J.sonql_run_fused), k) / 1000
+    )
     out["compiled_iteration_db"] = int(state["n"])
+    # one trial's evaluation work: 500 test + 200 validation greedy episodes of a learnt net
+    starts = random_starts(700, np.random.default_rng(9))
+    p3 = params.copy()
+    J.sonql_run(p3, lay.sizes, lay.woff, lay.aoff, Sd.copy(), Ad.copy(), Rd.copy(),
+                S2d.copy(), Td.copy(), n, env.copy(), 3000, 1e-3, 0.95, 0.3, 0.09, 0,
+                J.ORDER_INSERTION)  # fmt: skip
+    out["eval_700_episodes_packed"] = (
+        per_1000(lambda: J.sonql_greedy_steps_packed(p3, lay.sizes, lay.woff, starts), k) / 1000
+    )
+    out["eval_700_episodes_tanh"] = (
+        per_1000(lambda: J.sonql_greedy_steps(p3, lay.sizes, lay.woff, lay.aoff, starts), k) / 1000
+    )
     agent = SONQL(SONQLConfig((-1.2, -0.07), (0.5, 0.07), (-1.0, 0.0, 1.0), seed=0))
     agent.database = db
     agent.assemble_sample((0.0, 0.0), -1.0)
@@ -402,12 +444,26 @@ def main(argv: list[str] | None = None) -> int:
         "improved": dict(density=DENSITY_470, order="shuffled"),
         "improved_anneal": dict(density=DENSITY_470, order="shuffled", alpha_end=0.0),
         "sized_anneal": dict(density=DENSITY_470, alpha_end=0.0),
+        "sized_fused": dict(density=DENSITY_470, kernel="fused"),  # the kernel of the 52 trials
+        "literal_fused": dict(density=0.09, kernel="fused"),
         "literal_anneal": dict(density=0.09, alpha_end=0.0),
+        # screening of the quality goals (beyond the thesis): a larger α, decayed to 0 over the
+        # second half of the run
+        "sized_a2_anneal": dict(density=DENSITY_470, alpha=2e-4, alpha_end=0.0),
+        "sized_a3_anneal": dict(density=DENSITY_470, alpha=3e-4, alpha_end=0.0),
+        "sized_a3": dict(density=DENSITY_470, alpha=3e-4),
+        "sized_a3_anneal_v250": dict(
+            density=DENSITY_470, alpha=3e-4, alpha_end=0.0, valid_every=250
+        ),
+        "sized_a5_anneal_v250": dict(
+            density=DENSITY_470, alpha=5e-4, alpha_end=0.0, valid_every=250
+        ),
     }
     if "sonql" in only:
         res["sonql"] = {}
         for i, name in enumerate(args.configs.split(",")):
-            seed0 = 100 * (i + 1) if args.seed0 is None else args.seed0 + 1000 * i
+            # with --seed0 every configuration uses the same seeds (paired comparisons)
+            seed0 = 100 * (i + 1) if args.seed0 is None else args.seed0
             res["sonql"][name] = run_sonql_config(
                 name, starts, valid, trials, seed0, jobs=args.jobs,
                 on_trial=save_partial("sonql", name), iters=iters, eval_every=every,

@@ -19,6 +19,7 @@ from .database import LearningSample, SampleDatabase
 from .kernels import best_action, q_values, sweep
 from .network import Layout, QNetwork, init_params
 from .normalization import Normalizer
+from .simd import sweep_simd
 
 
 class SONQL:
@@ -131,7 +132,8 @@ class SONQL:
             order = self._order
             stop = n if max_samples is None else min(n, self._cursor + int(max_samples))
             db = self.database
-            sweep(
+            run = sweep_simd if self.config.kernel == "simd" else sweep
+            run(
                 self.params, self.layout.sizes, self.layout.woff, self.layout.aoff,
                 db.S, db.A, db.R, db.S2, db.T, order, self._cursor, stop,
                 self.actions_norm, self.config.alpha, self.config.gamma,

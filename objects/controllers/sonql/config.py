@@ -10,6 +10,7 @@ import numpy as np
 
 InitMode = Literal["bounded", "lecun"]
 SweepOrder = Literal["insertion", "newest_first", "shuffled"]
+Kernel = Literal["fused", "simd"]
 
 
 @dataclass(frozen=True)
@@ -36,6 +37,9 @@ class SONQLConfig:
             [−1, 1] for any input in range (§5.3.3); ``"lecun"``: uniform with variance 1/fan-in.
         sweep_order: order of the samples in each database sweep.
         seed: seed of the weight initialization and of the ε-greedy choices.
+        kernel: compiled sweep of phase 3: ``"fused"`` (:func:`.kernels.sweep`, libm φ) or
+            ``"simd"`` (:func:`.simd.sweep_simd`, the same rule on a packed network, φ without
+            libm; equal to float rounding and faster).
     """
 
     state_low: Sequence[float]
@@ -54,6 +58,7 @@ class SONQLConfig:
     init: InitMode = "lecun"
     sweep_order: SweepOrder = "insertion"
     seed: int | None = None
+    kernel: Kernel = "fused"
 
     def __post_init__(self) -> None:
         def tup(x: object) -> object:
@@ -89,6 +94,8 @@ class SONQLConfig:
             raise ValueError(f"unknown init mode {self.init!r}")
         if self.sweep_order not in ("insertion", "newest_first", "shuffled"):
             raise ValueError(f"unknown sweep order {self.sweep_order!r}")
+        if self.kernel not in ("fused", "simd"):
+            raise ValueError(f"unknown kernel {self.kernel!r}: use 'fused' or 'simd'")
 
     def action_matrix(self) -> np.ndarray:
         """The action set as a float64 matrix of shape (k actions, m dimensions)."""

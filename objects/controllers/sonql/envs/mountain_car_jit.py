@@ -12,6 +12,7 @@ import numpy as np
 from numba import njit
 
 from ..kernels import best_action, db_insert, forward, nql_update_fused
+from ..simd import forward_packed, pack, packed_layout, unpack, update_packed
 from ..tabular import grid_index, q_update
 from .mountain_car import MAX_STEPS, P_MAX, P_MIN, V_MAX, V_MIN, step
 
@@ -42,11 +43,13 @@ def _random_start():
 
 
 @njit(cache=True)
-def sonql_run(
+def sonql_run_fused(
     params, sizes, woff, aoff, S, A, R, S2, T, n, env, n_iter,
     alpha, gamma, epsilon, density, max_samples, order_mode,
 ):  # fmt: skip
-    """Run ``n_iter`` SONQL iterations: step, database update, full sweep, ε-greedy action.
+    """:func:`sonql_run` with the earlier fused kernel (``nql_update_fused``, libm φ).
+
+    Kept to retrace the runs made before the SIMD kernel (same results bit for bit).
 
     ``env`` = [p, v, steps in episode, pending action index] (−1: none yet), updated in place.
     Returns ``(n samples, network updates done)``. Arrays need capacity > n + 1.
@@ -106,6 +109,125 @@ def sonql_run(
             t = 0
         env[0], env[1], env[2] = p2, v2, t
     return n, updates
+
+
+@njit(cache=True)
+def _drop_oldest(S, A, R, S2, T, n, max_samples):
+    drop = n - max_samples
+    for k in range(max_samples):
+        S[k] = S[k + drop]
+        A[k] = A[k + drop]
+        R[k] = R[k + drop]
+        S2[k] = S2[k + drop]
+        T[k] = T[k + drop]
+
+
+@njit(cache=True)
+def _greedy_packed(WT, sizes, P, wt_off, yoff, out_off, U, Y, q, s):
+    """Index of the first action with the largest Q(s, a) on the packed network (3 actions)."""
+    for k in range(3):
+        Y[k * U] = s[0]
+        Y[k * U + 1] = s[1]
+        Y[k * U + 2] = ACTS[k]
+    forward_packed(WT, sizes, P, wt_off, yoff, out_off, U, Y, 3, q)
+    best = 0
+    for k in range(1, 3):
+        if q[k] > q[best]:
+            best = k
+    return best
+
+
+@njit(cache=True)
+def sonql_run(
+    params, sizes, woff, aoff, S, A, R, S2, T, n, env, n_iter,
+    alpha, gamma, epsilon, density, max_samples, order_mode,
+):  # fmt: skip
+    """Run ``n_iter`` SONQL iterations: step, database update, full sweep, ε-greedy action.
+
+    ``env`` = [p, v, steps in episode, pending action index] (−1: none yet), updated in place.
+    Returns ``(n samples, network updates done)``. Arrays need capacity > n + 1. The network
+    is packed once per call (:mod:`..simd`) and unpacked into ``params`` at the end.
+    """
+    acts = np.empty((3, 1))
+    for k in range(3):
+        acts[k, 0] = ACTS[k]
+    s = np.empty(2)
+    s2 = np.empty(2)
+    a = np.empty(1)
+    P, wt_off, w_off, yoff, out_off, n_wt, n_w, U = packed_layout(sizes)
+    WT = np.empty(n_wt)
+    W = np.empty(n_w)
+    pack(params, sizes, woff, P, wt_off, w_off, out_off, WT, W)
+    Y = np.zeros(4 * U)
+    delta = np.zeros(U)
+    g = np.zeros(U)
+    q = np.zeros(4)
+    order = np.arange(S.shape[0])
+    updates = 0
+    for _ in range(n_iter):
+        p, v, t = env[0], env[1], env[2]
+        _norm(p, v, s)
+        # phase 4 of the previous iteration (or the episode's first action)
+        if np.random.random() < epsilon:
+            ai = np.random.randint(3)
+        else:
+            ai = _greedy_packed(WT, sizes, P, wt_off, yoff, out_off, U, Y, q, s)
+        p2, v2, goal = step(p, v, ACTS[ai])
+        _norm(p2, v2, s2)
+        r = 1.0 if goal else -1.0
+        a[0] = ACTS[ai]
+        # phase 1-2
+        n, _c = db_insert(S, A, R, S2, T, n, s, a, r, s2, goal, density, 0)
+        if max_samples > 0 and n > max_samples:
+            _drop_oldest(S, A, R, S2, T, n, max_samples)
+            n = max_samples
+        # phase 3
+        if order_mode == ORDER_SHUFFLED:
+            order[:n] = np.random.permutation(n)
+        elif order_mode == ORDER_NEWEST_FIRST:
+            for k in range(n):
+                order[k] = n - 1 - k
+        else:
+            for k in range(n):
+                order[k] = k
+        for k in range(n):
+            idx = order[k]
+            update_packed(WT, W, sizes, P, wt_off, w_off, yoff, out_off, U, Y, S[idx], A[idx],
+                          R[idx], S2[idx], T[idx], acts, alpha, gamma, delta, g, q)  # fmt: skip
+        updates += n
+        t += 1
+        if goal or t >= MAX_STEPS:
+            p2, v2 = _random_start()
+            t = 0
+        env[0], env[1], env[2] = p2, v2, t
+    unpack(WT, sizes, woff, P, wt_off, out_off, params)
+    return n, updates
+
+
+@njit(cache=True)
+def sonql_greedy_steps_packed(params, sizes, woff, starts):
+    """:func:`sonql_greedy_steps` on the packed network (φ of :mod:`..simd`; a few ulp from
+    ``tanh``, so a greedy choice can differ only where two Q values tie to ~10⁻¹⁵)."""
+    P, wt_off, w_off, yoff, out_off, n_wt, n_w, U = packed_layout(sizes)
+    WT = np.empty(n_wt)
+    W = np.empty(n_w)
+    pack(params, sizes, woff, P, wt_off, w_off, out_off, WT, W)
+    Y = np.zeros(4 * U)
+    q = np.zeros(4)
+    s = np.empty(2)
+    out = np.empty(starts.shape[0])
+    for e in range(starts.shape[0]):
+        p, v = starts[e, 0], starts[e, 1]
+        t = 0
+        while t < MAX_STEPS:
+            _norm(p, v, s)
+            ai = _greedy_packed(WT, sizes, P, wt_off, yoff, out_off, U, Y, q, s)
+            p, v, goal = step(p, v, ACTS[ai])
+            t += 1
+            if goal:
+                break
+        out[e] = t
+    return out
 
 
 @njit(cache=True)

@@ -1,0 +1,151 @@
+"""The SIMD sweep (packed network, φ without libm) is the same sequential rule as the others."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+import torch
+
+from objects.controllers.sonql import SONQL, SONQLConfig
+from objects.controllers.sonql.envs import mountain_car_jit as J
+from objects.controllers.sonql.envs.mountain_car import random_starts
+from objects.controllers.sonql.kernels import PHI_A, PHI_B, sweep_plain
+from objects.controllers.sonql.network import Layout, QNetwork, init_params
+from objects.controllers.sonql.simd import (
+    exp_nonpos,
+    pack,
+    packed_layout,
+    phi_simd,
+    sweep_simd,
+    unpack,
+)
+
+
+def test_exp_within_two_ulp_of_libm() -> None:
+    near = -np.random.default_rng(0).uniform(0, 60, 20_000)
+    wide = -np.random.default_rng(1).uniform(0, 700, 5_000)
+    x = np.concatenate([near, wide, [0.0, -1e-300]])
+    got = np.array([exp_nonpos(v) for v in x])
+    ref = np.exp(x)
+    assert np.all(np.abs(got - ref) <= 2 * np.spacing(ref))
+    assert exp_nonpos(0.0) == 1.0
+
+
+def test_phi_matches_tanh_to_rounding() -> None:
+    v = np.random.default_rng(2).uniform(-40, 40, 20_000)
+    got = np.array([phi_simd(x) for x in v])
+    np.testing.assert_allclose(got, PHI_A * np.tanh(PHI_B * v), rtol=0, atol=5e-16)
+    assert phi_simd(0.0) == 0.0
+    assert phi_simd(1e3) == PHI_A and phi_simd(-1e3) == -PHI_A
+
+
+@pytest.mark.parametrize("hidden", [(15, 15), (7, 5, 6), (4,), (1, 8)])
+def test_pack_unpack_round_trip(hidden: tuple[int, ...]) -> None:
+    lay = Layout(3, hidden)
+    params = init_params(lay, "lecun", np.random.default_rng(4))
+    P, wt_off, w_off, _yoff, out_off, n_wt, n_w, _u = packed_layout(lay.sizes)
+    WT, W = np.full(n_wt, np.nan), np.full(n_w, np.nan)
+    pack(params, lay.sizes, lay.woff, P, wt_off, w_off, out_off, WT, W)
+    back = np.zeros_like(params)
+    unpack(WT, lay.sizes, lay.woff, P, wt_off, out_off, back)
+    np.testing.assert_array_equal(back, params)
+    assert np.all(P[1:-1] % 4 == 0) and np.all(P[1:-1] >= lay.sizes[1:-1])
+
+
+@pytest.mark.parametrize(
+    ("hidden", "n_actions"), [((15, 15), 3), ((15, 15), 2), ((7, 5, 6), 5), ((4,), 3), ((1, 8), 3)]
+)
+def test_simd_sweep_equals_plain_kernel(hidden: tuple[int, ...], n_actions: int) -> None:
+    """Same sequential rule as the straightforward kernel, to float rounding (φ differs by ulp)."""
+    rng = np.random.default_rng(11)
+    lay = Layout(3, hidden)
+    params = init_params(lay, "lecun", rng)
+    plain = params.copy()
+    start = params.copy()
+    n = 80
+    S = rng.uniform(-1, 1, (n, 2))
+    A = rng.uniform(-1, 1, (n, 1))
+    R = rng.choice([-1.0, 1.0], n)
+    S2 = rng.uniform(-1, 1, (n, 2))
+    T = rng.random(n) < 0.2
+    acts = np.linspace(-1.0, 1.0, n_actions)[:, None]
+    order = rng.permutation(n)
+    args = (lay.sizes, lay.woff, lay.aoff, S, A, R, S2, T, order, 0, n, acts, 0.05, 0.95)
+    sse = sweep_simd(params, *args)
+    sse_plain = sweep_plain(plain, *args)
+    assert np.abs(params - start).max() > 1e-3  # the network did learn...
+    np.testing.assert_allclose(params, plain, rtol=0, atol=1e-13)  # ...the same way
+    assert sse == pytest.approx(sse_plain, rel=1e-12)
+
+
+def test_simd_sweep_matches_torch_autograd() -> None:
+    rng = np.random.default_rng(3)
+    lay = Layout(3, (15, 15))
+    params = init_params(lay, "lecun", rng)
+    net = QNetwork(3, (15, 15))
+    net.load_flat(params)
+    n = 40
+    S = rng.uniform(-1, 1, (n, 2))
+    A = rng.choice([-1.0, 0.0, 1.0], (n, 1))
+    R = rng.choice([-1.0, 1.0], n)
+    S2 = rng.uniform(-1, 1, (n, 2))
+    T = rng.random(n) < 0.2
+    acts = np.array([[-1.0], [0.0], [1.0]])
+    alpha, gamma = 0.01, 0.95
+    sweep_simd(params, lay.sizes, lay.woff, lay.aoff, S, A, R, S2, T, np.arange(n), 0, n, acts,
+               alpha, gamma)  # fmt: skip
+    opt = torch.optim.SGD(net.parameters(), lr=alpha)
+    ta = torch.tensor(acts)
+    for k in range(n):
+        with torch.no_grad():
+            if T[k]:
+                d = torch.tensor(R[k])
+            else:
+                xs = torch.cat([torch.tensor(S2[k]).repeat(3, 1), ta], dim=1)
+                d = R[k] + gamma * net(xs).max()
+        q = net(torch.tensor(np.concatenate([S[k], A[k]]))[None])[0]
+        opt.zero_grad()
+        (0.5 * (d - q) ** 2).backward()
+        opt.step()
+    np.testing.assert_allclose(net.to_flat(), params, rtol=0, atol=1e-12)
+
+
+def test_agent_simd_kernel_option() -> None:
+    """``kernel="simd"`` learns like the default kernel; a bad kernel name is rejected."""
+    base = dict(state_low=(-1.2, -0.07), state_high=(0.5, 0.07), actions=(-1.0, 0.0, 1.0), seed=1)
+    a = SONQL(SONQLConfig(**base))  # type: ignore[arg-type]
+    b = SONQL(SONQLConfig(**base, kernel="simd"))  # type: ignore[arg-type]
+    rng = np.random.default_rng(0)
+    for _ in range(60):
+        s = (float(rng.uniform(-1.2, 0.5)), float(rng.uniform(-0.07, 0.07)))
+        a.step(s, -1.0)
+        b.step(s, -1.0)
+    assert a.updates == b.updates > 0
+    np.testing.assert_allclose(a.params, b.params, rtol=0, atol=1e-12)
+    with pytest.raises(ValueError, match="kernel"):
+        SONQLConfig(**base, kernel="cuda")  # type: ignore[arg-type]
+
+
+def test_mountain_car_loop_simd_equals_fused_kernel() -> None:
+    """The benchmark's compiled loop on the packed network retraces the fused one."""
+    lay = Layout(3, (15, 15))
+    out = []
+    for run, greedy in ((J.sonql_run_fused, None), (J.sonql_run, J.sonql_greedy_steps_packed)):
+        params = init_params(lay, "lecun", np.random.default_rng(5))
+        cap = 4096
+        S, A, R = np.zeros((cap, 2)), np.zeros((cap, 1)), np.zeros(cap)
+        S2, T = np.zeros((cap, 2)), np.zeros(cap, dtype=np.bool_)
+        J.seed(5)
+        env = np.array([-0.5, 0.0, 0.0])
+        n, upd = run(params, lay.sizes, lay.woff, lay.aoff, S, A, R, S2, T, 0, env, 300,
+                     1e-2, 0.95, 0.3, 0.075, 0, J.ORDER_INSERTION)  # fmt: skip
+        starts = random_starts(30, np.random.default_rng(1))
+        if greedy is None:
+            steps = J.sonql_greedy_steps(params, lay.sizes, lay.woff, lay.aoff, starts)
+        else:
+            steps = greedy(params, lay.sizes, lay.woff, starts)
+        out.append((n, upd, params, steps))
+    (n0, u0, p0, st0), (n1, u1, p1, st1) = out
+    assert (n0, u0) == (n1, u1) and u0 > 1000
+    np.testing.assert_allclose(p1, p0, rtol=0, atol=1e-10)
+    np.testing.assert_array_equal(st1, st0)
