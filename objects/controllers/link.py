@@ -143,10 +143,10 @@ class Feed(Generic[T]):
     each of their steps) takes the newest sample it has, and judges it by its own time stamp.
     ``target`` is the peer's name; ``stub`` (class or ``"module:Class"``) gives the interface
     that decodes the samples; ``owner`` is the object holding the feed (the subscription is
-    made on the system it is served on). The subscription is declared on the first
-    :meth:`latest` (so the owner may be constructed before it is served) and again ``retry_s``
-    [s] after a failure. ``keep`` > 1 also keeps the last ``keep`` samples for :meth:`drain`
-    (a consumer that must see every sample, e.g. every camera frame).
+    made on the system it is served on, or on ``system`` when given). The subscription is
+    declared on the first :meth:`latest` (so the owner may be constructed before it is served)
+    and again ``retry_s`` [s] after a failure. ``keep`` > 1 also keeps the last ``keep``
+    samples for :meth:`drain` (a consumer that must see every sample, e.g. every camera frame).
 
     A ready client (a stub or a test double) cannot be watched: :attr:`watching` is False and
     the caller reads it with :class:`Link` calls instead.
@@ -162,8 +162,10 @@ class Feed(Generic[T]):
         keep: int = 1,
         retry_s: float = 1.0,
         now: Callable[[], float] = time.monotonic,
+        system: o2ca2.System | None = None,
     ) -> None:
         self.watching = isinstance(target, str)
+        self._system = system
         self._name = target if isinstance(target, str) else getattr(target, "object_name", "")
         self._attribute = attribute
         self._stub = stub
@@ -196,7 +198,7 @@ class Feed(Generic[T]):
                 self._attribute,
                 self._on_sample,
                 interface=stub.interface,
-                system=getattr(servant, "system", None),
+                system=self._system or getattr(servant, "system", None),
             )
         except Exception as exc:  # any failure: try again later
             self.last_error = f"cannot watch {self.name}.{self._attribute}: {exc}"
