@@ -1,0 +1,76 @@
+"""Vision objects given a camera *by name* take its published frames: each frame once, in order.
+
+A camera double publishes a numbered frame every 20 ms; target tracking, stepping every 50 ms
+(never in phase with the camera), must process every published frame exactly once.
+"""
+
+from __future__ import annotations
+
+import time
+
+import numpy as np
+import pytest
+
+import o2ca2
+from idl.devices.camera import CameraInfo, CameraSkeleton, Frame
+from idl.sensors.target_tracking import TargetTrackingStub
+from o2ca2.testing import memory_system
+from objects.sensors.target_tracking.service import TargetTrackingObject
+
+WIDTH, HEIGHT = 384, 288
+
+
+class PublishingCamera(CameraSkeleton):
+    """Publishes a new numbered frame every step; counts the grabs it is asked for."""
+
+    def __init__(self, frames: int) -> None:
+        self.total = frames
+        self.published = 0
+        self.grabs = 0
+        self._frame = Frame()
+        self._image = np.zeros((HEIGHT, WIDTH, 3), np.uint8).tobytes()
+
+    def step(self, tick: o2ca2.Tick) -> None:
+        if self.published >= self.total:
+            return
+        self._frame = Frame(
+            data=self._image,
+            width_px=WIDTH,
+            height_px=HEIGHT,
+            channels=3,
+            encoding="bgr8",
+            stamp_s=self.clock.now(),
+            number=self.published,
+        )
+        self.published += 1
+        self.publish("frame")
+
+    def grab(self) -> Frame:
+        self.grabs += 1
+        return self._frame
+
+    def info(self) -> CameraInfo:
+        return CameraInfo(name="forward", width_px=WIDTH, height_px=HEIGHT, channels=3)
+
+    def frame(self) -> Frame:
+        return self._frame
+
+
+@pytest.mark.timeout(60)
+def test_target_tracking_processes_every_published_frame_once() -> None:
+    camera = PublishingCamera(frames=40)
+    with memory_system() as h:
+        onboard = h.system()
+        tracking = TargetTrackingObject("camera_forward")
+        stub = h.serve_and_connect(tracking, "target_tracking", TargetTrackingStub, period_s=0.05)
+        time.sleep(0.2)  # subscribed before the first frame
+        onboard.serve(camera, "camera_forward", period_s=0.02)
+        deadline = time.monotonic() + 10.0
+        while time.monotonic() < deadline and camera.published < camera.total:
+            time.sleep(0.05)
+        assert camera.published == camera.total
+        deadline = time.monotonic() + 5.0
+        while time.monotonic() < deadline and stub.target().frames < camera.total:
+            time.sleep(0.05)
+        assert stub.target().frames == camera.total  # none skipped, none twice
+        assert camera.grabs == 0  # watched, never grabbed
