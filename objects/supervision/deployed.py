@@ -58,9 +58,10 @@ def _descendants(pid: int) -> list[int]:
     return out
 
 
-def tree_cpu_s(pid: int, seen: dict[int, float]) -> float:
+def tree_cpu_s(pid: int, seen: dict[int, float], labels: dict[int, str] | None = None) -> float:
     """CPU time [s] (user + system) of ``pid`` and its descendants; ``seen`` keeps each
-    process's last value so that processes that have ended still count."""
+    process's last value so that processes that have ended still count; ``labels`` gets each
+    new process's label (:func:`process_label`)."""
     tick = os.sysconf("SC_CLK_TCK")
     for p in _descendants(pid):
         try:
@@ -68,7 +69,25 @@ def tree_cpu_s(pid: int, seen: dict[int, float]) -> float:
         except OSError:
             continue
         seen[p] = (int(fields[11]) + int(fields[12])) / tick
+        if labels is not None and p not in labels:
+            labels[p] = process_label(p)
     return sum(seen.values())
+
+
+def process_label(pid: int) -> str:
+    """``host/group`` of an object process, ``host/router`` of a router, else the program."""
+    try:
+        argv = Path(f"/proc/{pid}/cmdline").read_bytes().decode(errors="replace").split("\0")
+    except OSError:
+        return str(pid)
+    for arg in argv:
+        path = Path(arg)
+        if path.suffix in (".json", ".json5") and path.parent.name:
+            name = "router" if path.suffix == ".json5" else path.stem
+            return f"{path.parent.name}/{name}"
+    if "o2ca2.cli" in argv:
+        return "launcher"
+    return Path(argv[0]).name if argv and argv[0] else str(pid)
 
 
 def count_overruns(log_text: str) -> dict[str, int]:
@@ -113,13 +132,16 @@ def run_deployed(
         str(work / "logs"),
     ]
     seen: dict[int, float] = {}
+    labels: dict[int, str] = {}
     samples: list[tuple[float, float]] = []
+    per_process: list[dict[int, float]] = []
     t0 = time.monotonic()
     with log.open("w") as sink:
         proc = subprocess.Popen(cmd, stdout=sink, stderr=subprocess.STDOUT)
         try:
             while proc.poll() is None:
-                samples.append((time.monotonic() - t0, tree_cpu_s(proc.pid, seen)))
+                samples.append((time.monotonic() - t0, tree_cpu_s(proc.pid, seen, labels)))
+                per_process.append(dict(seen))
                 time.sleep(1.0)
         finally:
             if proc.poll() is None:
@@ -131,6 +153,7 @@ def run_deployed(
     summary_path = report / "summary.json"
     summary = yaml.safe_load(summary_path.read_text()) if summary_path.exists() else {}
     cpu = _steady_cpu(samples, text)
+    cpu_by_process = _steady_cpu_by_process(samples, per_process, labels)
     out.mkdir(parents=True, exist_ok=True)
     tag = f"deployed-x{time_scale:g}{'-quick' if quick else ''}"
     for name in ("run.png", "policy.png", "summary.md"):
@@ -143,6 +166,7 @@ def run_deployed(
         "exit_status": proc.returncode,
         "wall_s": round(wall, 1),
         "cpu_cores_mean": cpu,
+        "cpu_cores_by_process": cpu_by_process,
         "overruns_total": sum(overruns.values()),
         "overruns": overruns,
         "scenario_started": up is not None,
@@ -159,3 +183,21 @@ def _steady_cpu(samples: list[tuple[float, float]], text: str) -> float | None:
     k = len(samples) // 3
     (ta, ca), (tb, cb) = samples[k], samples[-1]
     return round((cb - ca) / (tb - ta), 2) if tb > ta else None
+
+
+def _steady_cpu_by_process(
+    samples: list[tuple[float, float]], per_process: list[dict[int, float]], labels: dict[int, str]
+) -> dict[str, float]:
+    """Mean CPU cores of each process over the same window as :func:`_steady_cpu`."""
+    if len(samples) < 6:
+        return {}
+    k = len(samples) // 3
+    (ta, _), (tb, _) = samples[k], samples[-1]
+    if tb <= ta:
+        return {}
+    first, last = per_process[k], per_process[-1]
+    out: dict[str, float] = {}
+    for pid, cpu in last.items():
+        label = labels.get(pid, str(pid))
+        out[label] = out.get(label, 0.0) + (cpu - first.get(pid, 0.0)) / (tb - ta)
+    return {k: round(v, 3) for k, v in sorted(out.items(), key=lambda kv: -kv[1]) if v >= 0.001}
