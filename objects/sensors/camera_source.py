@@ -154,19 +154,24 @@ class FrameGaps:
         self._last_s: float | None = None
         self._frames = 0
         self._gaps = 0
+        self._largest_s = 0.0
 
     def add(self, stamp_s: float, owner: Any) -> None:
-        if self._last_s is not None and stamp_s - self._last_s > 1.5 * self._period_s:
-            self._gaps += 1
+        if self._last_s is not None:
+            step = stamp_s - self._last_s
+            self._gaps += step > 1.5 * self._period_s
+            self._largest_s = max(self._largest_s, step)
         self._last_s = stamp_s
         self._frames += 1
         if self._every and self._frames >= self._every:
             log = getattr(owner, "log", None)
             if log is not None:
                 log.info(
-                    "%s: last %d frames: %d gaps (a frame missed)",
+                    "%s: last %d frames: %d gaps (a frame missed), largest step %.0f ms",
                     getattr(owner, "object_name", "?"),
                     self._frames,
                     self._gaps,
+                    1e3 * self._largest_s,
                 )
             self._frames = self._gaps = 0
+            self._largest_s = 0.0
