@@ -12,8 +12,9 @@ client. Every call echoes its payload (64 B and 64 KiB). Prints a table of media
 transport configuration: peer or client mode, ``tcp/`` or ``unixsock-stream/`` endpoints,
 ``transport/unicast/lowlatency`` (with QoS off, as Zenoh requires), tx batching on or off; and per
 request shape: a plain ``get`` answered by a callback queryable (the floor), the same with an
-attachment, with a selector parameter, on a wildcard queryable, with all three (o2ca2's message
-shape), a ``get`` answered from a channel by a Python thread, and a pub/sub request-reply pair.
+attachment, with a selector parameter, on a wildcard queryable (``x/**`` and ``x/*``), with the
+first three at once (o2ca2's message shape), a ``get`` answered from a channel by a Python thread,
+and a pub/sub request-reply pair. ``--variants`` picks configurations (comma-separated).
 """
 
 from __future__ import annotations
@@ -223,6 +224,7 @@ def floor_server(variant: str, listen: str, router: str, pyro_port: int) -> None
         s.declare_queryable("floor/attachment", shaped)
         s.declare_queryable("floor/parameter", plain)
         s.declare_queryable("floor/wild/**", plain)
+        s.declare_queryable("floor/chunk/*", plain)
         s.declare_queryable("floor/o2ca2/**", shaped)
         channel = s.declare_queryable("floor/channel")  # FIFO channel, served by a thread
 
@@ -255,13 +257,16 @@ def _floor_cases(s, data: bytes, pyro) -> dict[str, Callable[[], object]]:
         querier("floor/parameter"),
     )
     wild, o2, chan = (
-        querier("floor/wild/x"),
+        querier("floor/wild/call/x"),
         querier("floor/o2ca2/call/echo"),
         querier("floor/channel"),
     )
+    chunk = querier("floor/chunk/x")
     pub, sub = s.declare_publisher("floor/request"), s.declare_subscriber("floor/response")
     deadline = time.monotonic() + 10.0  # peers: until the direct link carries every route
-    while not all(e.matching_status.matching for e in (plain, att, par, wild, o2, chan, pub)):
+    while not all(
+        e.matching_status.matching for e in (plain, att, par, wild, chunk, o2, chan, pub)
+    ):
         if time.monotonic() > deadline:
             raise RuntimeError("the floor server's entities are not visible")
         time.sleep(0.05)
@@ -281,7 +286,12 @@ def _floor_cases(s, data: bytes, pyro) -> dict[str, Callable[[], object]]:
         "get + selector parameter": lambda: (
             par.get(payload=data, parameters=V_PARAM).recv().ok.payload.to_bytes()
         ),
-        "get, wildcard queryable": lambda: wild.get(payload=data).recv().ok.payload.to_bytes(),
+        "get, wildcard queryable (x/**)": lambda: (
+            wild.get(payload=data).recv().ok.payload.to_bytes()
+        ),
+        "get, one-chunk wildcard queryable (x/*)": lambda: (
+            chunk.get(payload=data).recv().ok.payload.to_bytes()
+        ),
         "get, o2ca2 shape (all three)": lambda: with_attachment(o2, parameters=V_PARAM),
         "get, channel queryable + thread": lambda: (
             chan.get(payload=data).recv().ok.payload.to_bytes()
@@ -301,7 +311,7 @@ def floor_main(variants: list[str], sizes: list[tuple[int, int]]) -> int:
 
     print(f"raw zenoh floor, loopback, {os.cpu_count()} CPUs")
     print(
-        f"{'variant':24} {'request':36} {'payload':>7} {'median µs':>10} {'p99 µs':>9}"
+        f"{'variant':24} {'request':40} {'payload':>7} {'median µs':>10} {'p99 µs':>9}"
         f" {'n':>5} load"
     )
     for variant in variants:
@@ -342,12 +352,12 @@ def floor_main(variants: list[str], sizes: list[tuple[int, int]]) -> int:
                     if "lowlatency" in variant and size > 60000:
                         # lowlatency mode does not fragment: a get of 60 000 bytes ended without
                         # a reply (30 000 passed), so a 64 KiB pub/sub echo would hang
-                        print(f"{variant:24} {'(not possible: message > one batch)':36} {label:>7}")
+                        print(f"{variant:24} {'(not possible: message > one batch)':40} {label:>7}")
                         continue
                     results = _measure(_floor_cases(s, os.urandom(size), pyro), n)
                     for name, (med, p99) in results.items():
                         print(
-                            f"{variant:24} {name:36} {label:>7} {med:10.1f} {p99:9.1f} {n:5d}"
+                            f"{variant:24} {name:40} {label:>7} {med:10.1f} {p99:9.1f} {n:5d}"
                             f" {os.getloadavg()[0]:.1f}",
                             flush=True,
                         )
