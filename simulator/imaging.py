@@ -2,6 +2,9 @@
 
 from __future__ import annotations
 
+import threading
+from typing import ClassVar
+
 import cv2
 import numpy as np
 from numpy.typing import NDArray
@@ -15,13 +18,38 @@ class NoiseBank:
     """Pre-drawn Gaussian noise, sliced at a random offset per frame (deterministic per seed).
 
     Drawing ``standard_normal`` for every frame costs ~20× more than slicing a bank twice the
-    frame's size; consecutive frames still get different noise.
+    frame's size; consecutive frames still get different noise. The bank itself depends only on
+    the frame shape and σ (drawn once per process from a fixed stream and shared); the seeded
+    ``rng`` chooses the offsets, so two seeds give different noise sequences and building a
+    bank for a new seed (a simulator reset) costs nothing.
     """
+
+    CHUNK = 1 << 15
+    """Values drawn per numpy call when a bank is first made (each call holds the GIL ~0.5 ms,
+    so it never delays another thread of the process by more than the switch interval)."""
+    _banks: ClassVar[dict[tuple[tuple[int, ...], float], NDArray[np.float32]]] = {}
+    _lock: ClassVar[threading.Lock] = threading.Lock()
 
     def __init__(self, shape: tuple[int, ...], sigma: float, rng: np.random.Generator) -> None:
         self.shape, self.size = shape, int(np.prod(shape))
         self._rng = rng
-        self._bank = (rng.standard_normal(2 * self.size) * sigma).astype(np.float32)
+        self._bank = self._shared(shape, float(sigma))
+
+    @classmethod
+    def _shared(cls, shape: tuple[int, ...], sigma: float) -> NDArray[np.float32]:
+        key = (tuple(int(n) for n in shape), sigma)
+        with cls._lock:
+            bank = cls._banks.get(key)
+            if bank is None:
+                n = 2 * int(np.prod(shape))
+                stream = np.random.default_rng(np.random.SeedSequence([0x0B5E, *key[0]]))
+                bank = np.empty(n, np.float32)
+                for start in range(0, n, cls.CHUNK):
+                    stop = min(n, start + cls.CHUNK)
+                    bank[start:stop] = stream.standard_normal(stop - start) * sigma
+                bank.setflags(write=False)
+                cls._banks[key] = bank
+            return bank
 
     def sample(self) -> NDArray[np.float32]:
         """A noise image of ``shape`` (a read-only view into the bank)."""

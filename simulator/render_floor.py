@@ -21,6 +21,7 @@ separates the dots from the background any more.
 
 from __future__ import annotations
 
+import copy
 import math
 from functools import cache
 
@@ -124,6 +125,14 @@ class DownwardRenderer:
             if render.noise_sigma_dn > 0
             else None
         )
+
+    def reseeded(self, rng: np.random.Generator) -> DownwardRenderer:
+        """A renderer of the same camera and scene whose sensor noise comes from ``rng`` (what a
+        new one built with ``rng`` would render, without recomputing the camera geometry)."""
+        other = copy.copy(self)
+        if self._noise is not None:
+            other._noise = NoiseBank(self._noise.shape, self.render_params.noise_sigma_dn, rng)
+        return other
 
     def floor_homography(self, eta: NDArray) -> NDArray:
         """3×3 map from a pixel's ray slopes ``(X/Z, Y/Z, 1)`` to texture ``(col, row, 1)``."""

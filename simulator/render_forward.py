@@ -17,6 +17,7 @@ Method (≈ 2–3 ms at 384×288), output ``uint8`` BGR (OpenCV order), (H, W, 3
 
 from __future__ import annotations
 
+import copy
 import math
 
 import cv2
@@ -89,6 +90,14 @@ class ForwardRenderer:
             if render.noise_sigma_dn > 0
             else None
         )
+
+    def reseeded(self, rng: np.random.Generator) -> ForwardRenderer:
+        """A renderer of the same camera and scene whose sensor noise comes from ``rng`` (what a
+        new one built with ``rng`` would render, without recomputing the camera geometry)."""
+        other = copy.copy(self)
+        if self._noise is not None:
+            other._noise = NoiseBank(self._noise.shape, self.render_params.noise_sigma_dn, rng)
+        return other
 
     # ------------------------------------------------------------------ background
     def _background(self, r_tc: NDArray, c: NDArray) -> NDArray:

@@ -106,12 +106,19 @@ class Simulator:
         self.target = Target(p.target, p.tank)
         self.leaks = LeakSensors()
         self.contacts = ContactCounter()
-        self._forward = ForwardRenderer(
-            self.forward_camera, p.cameras, p.water, p.tank, p.target, rngs["forward"]
-        )
-        self._downward = DownwardRenderer(
-            self.downward_camera, p.cameras, p.water, p.tank, rngs["downward"]
-        )
+        previous = getattr(self, "_renderers_for", None)
+        scene = (p.cameras, p.water, p.tank, p.target)
+        if previous is not None and previous == scene:  # same scene: only the noise is new
+            self._forward = self._forward.reseeded(rngs["forward"])
+            self._downward = self._downward.reseeded(rngs["downward"])
+        else:
+            self._forward = ForwardRenderer(
+                self.forward_camera, p.cameras, p.water, p.tank, p.target, rngs["forward"]
+            )
+            self._downward = DownwardRenderer(
+                self.downward_camera, p.cameras, p.water, p.tank, rngs["downward"]
+            )
+        self._renderers_for = scene
         self._frame_numbers = {"forward": 0, "downward": 0}
         self._umbilical_rng = rngs["umbilical"]
         self.umbilical_force_n = np.zeros(2)  # horizontal pull in {T} [N]
