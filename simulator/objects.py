@@ -21,6 +21,7 @@ with the IDL exceptions and never change the simulation.
 from __future__ import annotations
 
 import math
+import sys
 
 import o2ca2
 from idl.common.types import Pose, Velocity
@@ -46,6 +47,9 @@ __all__ = [
     "SimulatorObject",
     "WaterSensorsDevice",
 ]
+
+SWITCH_INTERVAL_S = 0.001
+"""Interpreter switch interval set by the simulator object for its process [s]."""
 
 _FAULTS = {
     PropellerFault.PROPELLER_OK: "none",
@@ -83,6 +87,10 @@ class SimulatorObject(SimulationSkeleton):
             p = p.model_copy(update={"seed": int(seed)})
         self._world = world(world_name)
         self._world.configure(p)
+        # The 10 ms physics thread shares its process (and interpreter) with the device objects:
+        # a thread that wants the GIL waits up to the switch interval (default 5 ms, half the
+        # period) before the holder is asked to drop it; 1 ms bounds that wait.
+        sys.setswitchinterval(min(sys.getswitchinterval(), SWITCH_INTERVAL_S))
 
     def step(self, tick: o2ca2.Tick) -> None:
         self._world.advance_to(self.clock.now())
