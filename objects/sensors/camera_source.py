@@ -155,8 +155,12 @@ class FrameGaps:
         self._frames = 0
         self._gaps = 0
         self._largest_s = 0.0
+        self._age_sum_s = 0.0
 
     def add(self, stamp_s: float, owner: Any) -> None:
+        clock = getattr(owner, "clock", None)
+        if clock is not None:
+            self._age_sum_s += clock.now() - stamp_s
         if self._last_s is not None:
             step = stamp_s - self._last_s
             self._gaps += step > 1.5 * self._period_s
@@ -167,11 +171,13 @@ class FrameGaps:
             log = getattr(owner, "log", None)
             if log is not None:
                 log.info(
-                    "%s: last %d frames: %d gaps (a frame missed), largest step %.0f ms",
+                    "%s: last %d frames: %d gaps (a frame missed), largest step %.0f ms,"
+                    " mean age when processed %.0f ms",
                     getattr(owner, "object_name", "?"),
                     self._frames,
                     self._gaps,
                     1e3 * self._largest_s,
+                    1e3 * self._age_sum_s / self._frames,
                 )
             self._frames = self._gaps = 0
-            self._largest_s = 0.0
+            self._largest_s = self._age_sum_s = 0.0
