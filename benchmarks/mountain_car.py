@@ -458,6 +458,13 @@ def main(argv: list[str] | None = None) -> int:
         "sized_a5_anneal_v250": dict(
             density=DENSITY_470, alpha=5e-4, alpha_end=0.0, valid_every=250
         ),
+        # the improved configuration (beyond the thesis; docs/results/mountain-car.md): the thesis
+        # network, γ, ε, sweep order and t = 0.075, with α 5·10⁻⁴ decayed linearly to 0 over the
+        # second half, and the network kept that scores best on 200 validation starts (checked
+        # every 250 iterations; the 500 test starts are never used to choose)
+        "improved_anneal_select": dict(
+            density=DENSITY_470, alpha=5e-4, alpha_end=0.0, valid_every=250
+        ),
     }
     if "sonql" in only:
         res["sonql"] = {}

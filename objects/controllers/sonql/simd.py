@@ -14,8 +14,9 @@ both. The layout:
   equal. ``P_l`` is the layer width rounded up to a multiple of 4; the padding units have zero
   weights, output φ(0) = 0, zero local gradient, and stay exactly zero;
 - the output layer: ``w_out`` (bias first).
-- Activations: one row of ``U`` values per batch column (column 0 = (s, a), column ``1 + k`` =
-  (s′, a_k)).
+- Activations, layer-major: layer ``l``'s block holds ``nb`` columns of ``P_l`` values (column
+  0 = (s, a), column ``1 + k`` = (s′, a_k)), so φ runs over a whole block in one loop (16
+  independent vectors for 4 columns of 16 units: their latencies overlap).
 
 Every weight, output and local gradient is computed by the same floating-point operations in the
 same order as :func:`.kernels.nql_update` (forward sums in input order starting from the bias,
@@ -31,6 +32,7 @@ from __future__ import annotations
 import numpy as np
 from llvmlite import ir
 from numba import njit, types
+from numba.core import cgutils
 from numba.extending import intrinsic
 
 from .kernels import PHI_A, PHI_B
@@ -98,12 +100,13 @@ def phi_simd(v):
 
 
 @njit(cache=True)
-def packed_layout(sizes):
-    """Offsets of the packed layout: ``(P, wt_off, w_off, yoff, out_off, n_wt, n_w, U)``.
+def packed_layout(sizes, nb):
+    """Offsets of the packed layout: ``(P, wt_off, w_off, yoff, out_off, n_wt, n_w, n_y)``.
 
     ``P[l]``: padded width of layer ``l`` (inputs unpadded, output 1); ``wt_off[l]``/``w_off[l]``:
-    start of ``WT_l``/``W_l`` in the packed vectors; ``yoff[l]``: start of layer ``l``'s outputs
-    in an activation row of ``U`` values.
+    start of ``WT_l``/``W_l`` in the packed vectors; ``yoff[l]``: start of layer ``l``'s block
+    of ``nb`` columns in the activation vector of ``n_y`` values (column ``b`` at
+    ``yoff[l] + b·P[l]``).
     """
     n_layers = sizes.shape[0] - 1
     P = np.empty(n_layers + 1, dtype=np.int64)
@@ -123,7 +126,7 @@ def packed_layout(sizes):
         if layer >= 2:
             n_w += sizes[layer] * P[layer - 1]
     for layer in range(1, n_layers + 2):
-        yoff[layer] = yoff[layer - 1] + P[layer - 1]
+        yoff[layer] = yoff[layer - 1] + nb * P[layer - 1]
     out_off = n_wt
     n_wt += 1 + P[n_layers - 1]
     return P, wt_off, w_off, yoff, out_off, n_wt, max(n_w, 1), yoff[n_layers + 1]
@@ -244,62 +247,88 @@ def _dphi_inplace(D, Y, o, n):
         D[k] = PHI_A * PHI_B * (1.0 - yk * yk) * D[k]
 
 
-@njit(cache=True, inline="always")
-def _matvec4(Y, o, WT, w0, stride, X, xo, n_in):
-    """Y[o + k] = WT[w0 + k] + Σ_i WT[w0 + (1 + i)·stride + k]·X[xo + i], k = 0..3, summed in
-    input order; the four sums stay in registers (the inner loop only loads, so it vectorizes).
+def _matvec4_intrinsic(bias: bool):
+    """An intrinsic ``f(Y, o, M, m0, stride, X, xo, n)`` computing 4 sums at once:
+    ``Y[o + k] = b_k + Σ_{i<n} M[m0 + (1 + i)·stride + k]·X[xo + i]`` with ``b_k = M[m0 + k]``
+    (``bias``) or ``Y[o + k] = 0 + Σ_{i<n} M[m0 + i·stride + k]·X[xo + i]``, k = 0..3, summed
+    in order of i in one vector register (as the scalar sums of :func:`.kernels.nql_update`).
     """
-    u = np.uint64
-    a0 = WT[u(w0)]
-    a1 = WT[u(w0 + 1)]
-    a2 = WT[u(w0 + 2)]
-    a3 = WT[u(w0 + 3)]
-    for i in range(n_in):
-        xi = X[u(xo + i)]
-        w = w0 + (1 + i) * stride
-        a0 += WT[u(w)] * xi
-        a1 += WT[u(w + 1)] * xi
-        a2 += WT[u(w + 2)] * xi
-        a3 += WT[u(w + 3)] * xi
-    Y[u(o)] = a0
-    Y[u(o + 1)] = a1
-    Y[u(o + 2)] = a2
-    Y[u(o + 3)] = a3
+
+    @intrinsic
+    def matvec4(typingctx, Y, o, M, m0, stride, X, xo, n):
+        def codegen(context, builder, signature, args):
+            ya = context.make_array(signature.args[0])(context, builder, args[0])
+            ma = context.make_array(signature.args[2])(context, builder, args[2])
+            xa = context.make_array(signature.args[5])(context, builder, args[5])
+            o_, m0_, stride_, xo_, n_ = args[1], args[3], args[4], args[6], args[7]
+            vty = ir.VectorType(ir.DoubleType(), LANES)
+            undef = ir.Constant(vty, ir.Undefined)
+            zeros = ir.Constant(ir.VectorType(ir.IntType(32), LANES), [0] * LANES)
+
+            def vptr(arr, idx):
+                return builder.bitcast(builder.gep(arr.data, [idx]), vty.as_pointer())
+
+            acc = cgutils.alloca_once(builder, vty)
+            if bias:
+                builder.store(builder.load(vptr(ma, m0_), align=8), acc)
+                first = builder.add(m0_, stride_)
+            else:
+                builder.store(ir.Constant(vty, [0.0] * LANES), acc)
+                first = m0_
+            with cgutils.for_range(builder, n_) as loop:
+                i = loop.index
+                wv = builder.load(vptr(ma, builder.add(first, builder.mul(i, stride_))), align=8)
+                x = builder.load(builder.gep(xa.data, [builder.add(xo_, i)]))
+                x0 = builder.insert_element(undef, x, ir.Constant(ir.IntType(32), 0))
+                xv = builder.shuffle_vector(x0, undef, zeros)
+                builder.store(builder.fadd(builder.load(acc), builder.fmul(wv, xv)), acc)
+            builder.store(builder.load(acc), vptr(ya, o_), align=8)
+            return context.get_dummy_value()
+
+        return types.void(Y, o, M, m0, stride, X, xo, n), codegen
+
+    return matvec4
+
+
+_matvec4 = _matvec4_intrinsic(bias=True)
+_sum4 = _matvec4_intrinsic(bias=False)
 
 
 @njit(cache=True, error_model="numpy")
-def forward_packed(WT, sizes, P, wt_off, yoff, out_off, U, Y, nb, q):
-    """Forward pass of batch columns ``0 .. nb−1``; row ``b`` of ``Y`` (flat, ``U`` per row)
-    holds column ``b``'s input in its first ``sizes[0]`` values. Writes Q of each column to ``q``.
-    Each unit's local field is summed in input order from the bias, as in :func:`.kernels.forward`.
+def forward_packed(WT, sizes, P, wt_off, yoff, out_off, Y, nb, q):
+    """Forward pass of batch columns ``0 .. nb−1`` (inputs: column ``b`` at ``yoff[0] + b·P[0]``
+    of ``Y``); writes Q of each column to ``q``. Each unit's local field is summed in input order
+    from the bias, as in :func:`.kernels.forward`.
     """
     n_layers = sizes.shape[0] - 1
-    for b in range(nb):
-        rb = b * U
-        for layer in range(1, n_layers):
-            Pl = P[layer]
-            o = rb + yoff[layer]
-            src = rb + yoff[layer - 1]
-            w0 = wt_off[layer]
+    for layer in range(1, n_layers):
+        Pl = P[layer]
+        Pp = P[layer - 1]
+        w0 = wt_off[layer]
+        for b in range(nb):
+            o = yoff[layer] + b * Pl
+            src = yoff[layer - 1] + b * Pp
             for c in range(0, Pl, LANES):
                 _matvec4(Y, o + c, WT, w0 + c, Pl, Y, src, sizes[layer - 1])
-            _phi_inplace(Y, o, Pl)
-        src = rb + yoff[n_layers - 1]
+        _phi_inplace(Y, yoff[layer], nb * Pl)
+    last = n_layers - 1
+    for b in range(nb):
+        src = yoff[last] + b * P[last]
         v = WT[out_off]
-        for i in range(sizes[n_layers - 1]):
+        for i in range(sizes[last]):
             v += WT[out_off + 1 + i] * Y[src + i]
         q[b] = v
 
 
 @njit(cache=True, error_model="numpy")
 def update_packed(
-    WT, W, sizes, P, wt_off, w_off, yoff, out_off, U, Y, s, a, r, s2, terminal, actions,
+    WT, W, sizes, P, wt_off, w_off, yoff, out_off, Y, s, a, r, s2, terminal, actions,
     alpha, gamma, delta, g, q,
 ):  # fmt: skip
     """One NQL update (Algorithm 3) on the packed network; returns the error e(k).
 
-    ``Y``: ``(n_actions + 1)·U`` work values; ``delta``, ``g``: ``U`` work values; ``q``:
-    ``n_actions + 1`` work values.
+    ``Y``, ``delta``, ``g``: work vectors of the ``n_y`` of :func:`packed_layout` with
+    ``nb = n_actions + 1``; ``q``: ``n_actions + 1`` work values.
     """
     n_layers = sizes.shape[0] - 1
     n_s = s.shape[0]
@@ -313,12 +342,12 @@ def update_packed(
     if not terminal:
         nb = n_act + 1
         for k in range(n_act):
-            rb = (1 + k) * U
+            rb = (1 + k) * P[0]
             for i in range(n_s):
                 Y[rb + i] = s2[i]
             for i in range(m):
                 Y[rb + n_s + i] = actions[k, i]
-    forward_packed(WT, sizes, P, wt_off, yoff, out_off, U, Y, nb, q)
+    forward_packed(WT, sizes, P, wt_off, yoff, out_off, Y, nb, q)
     if terminal:
         d = r
     else:
@@ -335,9 +364,8 @@ def update_packed(
     for layer in range(last, 1, -1):
         Pp = P[layer - 1]
         dp = yoff[layer - 1]
-        delta[dp : dp + Pp] = 0.0
-        for j in range(sizes[layer]):
-            _axpy(delta, dp, W, w_off[layer] + j * Pp, delta[yoff[layer] + j], Pp)
+        for c in range(0, Pp, LANES):
+            _sum4(delta, dp + c, W, w_off[layer] + c, Pp, delta, yoff[layer], sizes[layer])
         _dphi_inplace(delta, Y, dp, Pp)
     # weight correction w ← w + (α·δ)·y, y_0 = 1 for the bias
     ge = alpha * e
@@ -366,19 +394,19 @@ def sweep_simd(params, sizes, woff, aoff, S, A, R, S2, T, order, start, stop, ac
     Updates ``params`` with samples ``order[start:stop]`` in sequence; returns the sum of
     squared errors.
     """
-    P, wt_off, w_off, yoff, out_off, n_wt, n_w, U = packed_layout(sizes)
+    n_act = actions.shape[0]
+    P, wt_off, w_off, yoff, out_off, n_wt, n_w, n_y = packed_layout(sizes, n_act + 1)
     WT = np.empty(n_wt)
     W = np.empty(n_w)
     pack(params, sizes, woff, P, wt_off, w_off, out_off, WT, W)
-    n_act = actions.shape[0]
-    Y = np.zeros((n_act + 1) * U)
-    delta = np.zeros(U)
-    g = np.zeros(U)
+    Y = np.zeros(n_y)
+    delta = np.zeros(n_y)
+    g = np.zeros(n_y)
     q = np.zeros(n_act + 1)
     sse = 0.0
     for k in range(start, stop):
         idx = order[k]
-        e = update_packed(WT, W, sizes, P, wt_off, w_off, yoff, out_off, U, Y, S[idx], A[idx],
+        e = update_packed(WT, W, sizes, P, wt_off, w_off, yoff, out_off, Y, S[idx], A[idx],
                           R[idx], S2[idx], T[idx], actions, alpha, gamma, delta, g, q)  # fmt: skip
         sse += e * e
     unpack(WT, sizes, woff, P, wt_off, out_off, params)

@@ -123,13 +123,13 @@ def _drop_oldest(S, A, R, S2, T, n, max_samples):
 
 
 @njit(cache=True)
-def _greedy_packed(WT, sizes, P, wt_off, yoff, out_off, U, Y, q, s):
+def _greedy_packed(WT, sizes, P, wt_off, yoff, out_off, Y, q, s):
     """Index of the first action with the largest Q(s, a) on the packed network (3 actions)."""
     for k in range(3):
-        Y[k * U] = s[0]
-        Y[k * U + 1] = s[1]
-        Y[k * U + 2] = ACTS[k]
-    forward_packed(WT, sizes, P, wt_off, yoff, out_off, U, Y, 3, q)
+        Y[k * 3] = s[0]
+        Y[k * 3 + 1] = s[1]
+        Y[k * 3 + 2] = ACTS[k]
+    forward_packed(WT, sizes, P, wt_off, yoff, out_off, Y, 3, q)
     best = 0
     for k in range(1, 3):
         if q[k] > q[best]:
@@ -154,13 +154,13 @@ def sonql_run(
     s = np.empty(2)
     s2 = np.empty(2)
     a = np.empty(1)
-    P, wt_off, w_off, yoff, out_off, n_wt, n_w, U = packed_layout(sizes)
+    P, wt_off, w_off, yoff, out_off, n_wt, n_w, n_y = packed_layout(sizes, 4)
     WT = np.empty(n_wt)
     W = np.empty(n_w)
     pack(params, sizes, woff, P, wt_off, w_off, out_off, WT, W)
-    Y = np.zeros(4 * U)
-    delta = np.zeros(U)
-    g = np.zeros(U)
+    Y = np.zeros(n_y)
+    delta = np.zeros(n_y)
+    g = np.zeros(n_y)
     q = np.zeros(4)
     order = np.arange(S.shape[0])
     updates = 0
@@ -171,7 +171,7 @@ def sonql_run(
         if np.random.random() < epsilon:
             ai = np.random.randint(3)
         else:
-            ai = _greedy_packed(WT, sizes, P, wt_off, yoff, out_off, U, Y, q, s)
+            ai = _greedy_packed(WT, sizes, P, wt_off, yoff, out_off, Y, q, s)
         p2, v2, goal = step(p, v, ACTS[ai])
         _norm(p2, v2, s2)
         r = 1.0 if goal else -1.0
@@ -192,7 +192,7 @@ def sonql_run(
                 order[k] = k
         for k in range(n):
             idx = order[k]
-            update_packed(WT, W, sizes, P, wt_off, w_off, yoff, out_off, U, Y, S[idx], A[idx],
+            update_packed(WT, W, sizes, P, wt_off, w_off, yoff, out_off, Y, S[idx], A[idx],
                           R[idx], S2[idx], T[idx], acts, alpha, gamma, delta, g, q)  # fmt: skip
         updates += n
         t += 1
@@ -208,11 +208,11 @@ def sonql_run(
 def sonql_greedy_steps_packed(params, sizes, woff, starts):
     """:func:`sonql_greedy_steps` on the packed network (φ of :mod:`..simd`; a few ulp from
     ``tanh``, so a greedy choice can differ only where two Q values tie to ~10⁻¹⁵)."""
-    P, wt_off, w_off, yoff, out_off, n_wt, n_w, U = packed_layout(sizes)
+    P, wt_off, w_off, yoff, out_off, n_wt, n_w, n_y = packed_layout(sizes, 4)
     WT = np.empty(n_wt)
     W = np.empty(n_w)
     pack(params, sizes, woff, P, wt_off, w_off, out_off, WT, W)
-    Y = np.zeros(4 * U)
+    Y = np.zeros(n_y)
     q = np.zeros(4)
     s = np.empty(2)
     out = np.empty(starts.shape[0])
@@ -221,7 +221,7 @@ def sonql_greedy_steps_packed(params, sizes, woff, starts):
         t = 0
         while t < MAX_STEPS:
             _norm(p, v, s)
-            ai = _greedy_packed(WT, sizes, P, wt_off, yoff, out_off, U, Y, q, s)
+            ai = _greedy_packed(WT, sizes, P, wt_off, yoff, out_off, Y, q, s)
             p, v, goal = step(p, v, ACTS[ai])
             t += 1
             if goal:

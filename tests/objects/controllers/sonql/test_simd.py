@@ -43,7 +43,7 @@ def test_phi_matches_tanh_to_rounding() -> None:
 def test_pack_unpack_round_trip(hidden: tuple[int, ...]) -> None:
     lay = Layout(3, hidden)
     params = init_params(lay, "lecun", np.random.default_rng(4))
-    P, wt_off, w_off, _yoff, out_off, n_wt, n_w, _u = packed_layout(lay.sizes)
+    P, wt_off, w_off, _yoff, out_off, n_wt, n_w, _n_y = packed_layout(lay.sizes, 4)
     WT, W = np.full(n_wt, np.nan), np.full(n_w, np.nan)
     pack(params, lay.sizes, lay.woff, P, wt_off, w_off, out_off, WT, W)
     back = np.zeros_like(params)
