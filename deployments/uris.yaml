@@ -39,12 +39,12 @@ hosts:
          parameters: {thruster: z2}}
       - {name: water_sensors, class: "simulator.objects:WaterSensorsDevice", group: simulator}
       - {name: ground_truth, class: "simulator.objects:GroundTruthDevice", group: simulator}
-      # the 10 ms physics thread starts once its process has served the other devices
-      - {name: simulator, class: "simulator.objects:SimulatorObject", group: simulator}
       - {name: camera_forward, class: "simulator.objects:CameraDevice", group: simulator,
          parameters: {camera: forward}}
       - {name: camera_downward, class: "simulator.objects:CameraDevice", group: simulator,
          parameters: {camera: downward}}
+      # last of its group: the 10 ms physics thread starts once its process has served the rest
+      - {name: simulator, class: "simulator.objects:SimulatorObject", group: simulator}
 
       - {name: thruster_x1, class: "objects.actuators.thruster:Thruster",
          parameters: {motor: motor_x1}, depends_on: [motor_x1]}
