@@ -28,19 +28,11 @@ class Stats:
     latency: DurationStats = field(default_factory=DurationStats)
 
 
-class Request:
-    """One queued request (a slotted class: built on the transport thread for every call)."""
-
-    __slots__ = ("args", "enqueued", "op", "query")
-
-    def __init__(
-        self,
-        op: OperationSpec,
-        query: IncomingQuery | None,  # None: an in-process oneway call
-        args: BaseModel | None,  # already validated (in-process) or None (decode from query)
-        enqueued: float,  # perf_counter [s]
-    ) -> None:
-        self.op, self.query, self.args, self.enqueued = op, query, args, enqueued
+# One queued request, built on the transport thread for every call: a plain tuple (no Python
+# frame to build it) of the operation, the query (None: an in-process oneway call), the arguments
+# (already validated in-process, or None: decode them from the query) and the enqueue time
+# (perf_counter [s]).
+Request = tuple[OperationSpec, IncomingQuery | None, BaseModel | None, float]
 
 
 class BoundedQueue(queue.SimpleQueue):  # type: ignore[type-arg]

@@ -153,9 +153,9 @@ class Servant:
                 break
             if isinstance(item, _Hook):
                 hooks.append(item)
-            elif item is not None and item.query is not None:
+            elif item is not None and item[1] is not None:
                 self._reply_error(
-                    item.query, errors.Stopped(self.name, item.op.name, "object stopped")
+                    item[1], errors.Stopped(self.name, item[0].name, "object stopped")
                 )
         for hook in hooks:
             self._queue.put(hook)
@@ -324,7 +324,7 @@ class Servant:
                 and self.lock.acquire(blocking=False)
             ):
                 try:  # idle object: run it here, saving the hand-off to the requests thread
-                    self._serve_one(Request(op, q, None, time.perf_counter()))
+                    self._serve_one((op, q, None, time.perf_counter()))
                 finally:
                     self.lock.release()
                 return
@@ -332,7 +332,7 @@ class Servant:
             if pending.qsize() >= pending.maxsize:  # (BoundedQueue.put_nowait, inlined)
                 self.stats.busy += 1
                 raise errors.Busy(self.name, op.name, f"request queue full ({pending.maxsize})")
-            pending.put(Request(op, q, None, time.perf_counter()))
+            pending.put((op, q, None, time.perf_counter()))
         except Exception as exc:
             self._reply_error(q, exc, traceback.format_exc())
 
@@ -359,21 +359,27 @@ class Servant:
             self.priority, self.name, self.system.config.priorities
         )
         while (item := self._queue.get()) is not None:
-            if item.__class__ is Request:
+            if item.__class__ is tuple:  # a Request
                 self._serve_one(item)
             else:  # a lifecycle hook
                 item.run()
 
     def _serve_one(self, req: Request) -> None:
-        op, q = req.op, req.query
+        op, q, args, enqueued = req
         stats = self.stats
         stats.requests += 1
         replied = False  # (a reply, ok or error, also finalizes the query)
         try:
-            args = req.args
             if args is None:
                 assert q is not None
-                args = self._decode(op, q)
+                try:  # (_decode, inlined)
+                    args = decode_model(op.args_model, q.payload, q.attachment)
+                except ValidationError as exc:
+                    raise invalid_argument(exc, self.name, op.name) from None
+                except (ValueError, UnicodeDecodeError) as exc:
+                    raise errors.InvalidArgument(
+                        self.name, op.name, f"malformed request: {exc}"
+                    ) from None
             if not self.enabled:
                 self._check_enabled(op)
             with self.lock:
@@ -390,19 +396,11 @@ class Servant:
                 replied = True
                 self._reply_error(q, exc, traceback.format_exc())
         finally:
-            stats.latency.add(time.perf_counter() - req.enqueued)
+            stats.latency.add(time.perf_counter() - enqueued)
             if not replied:
                 drop = getattr(q, "drop", None)
                 if drop is not None:
                     drop()
-
-    def _decode(self, op: OperationSpec, q: IncomingQuery) -> BaseModel:
-        try:
-            return decode_model(op.args_model, q.payload, q.attachment)
-        except ValidationError as exc:
-            raise invalid_argument(exc, self.name, op.name) from None
-        except (ValueError, UnicodeDecodeError) as exc:
-            raise errors.InvalidArgument(self.name, op.name, f"malformed request: {exc}") from None
 
     def _check_enabled(self, op: OperationSpec) -> None:
         if not self.enabled and not (op.allowed_when_disabled or op.kind == "getter"):
@@ -414,7 +412,7 @@ class Servant:
             raise errors.Stopped(self.name, op.name, "object stopped")
         if op.oneway:
             try:
-                self._queue.put_nowait(Request(op, None, args, time.perf_counter()))
+                self._queue.put_nowait((op, None, args, time.perf_counter()))
             except queue.Full:
                 self.stats.busy += 1
                 raise errors.Busy(self.name, op.name, "request queue full") from None

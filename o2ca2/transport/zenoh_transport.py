@@ -39,6 +39,7 @@ __all__ = ["ZenohTransport"]
 _log = logging.getLogger("o2ca2.transport.zenoh")
 _NONE = zenoh.ConsolidationMode.NONE
 _QUERIER_CACHE = 512
+_new_tuple = tuple.__new__  # Reply(...) without the named tuple's Python-level __new__
 
 
 class _ZQuery:
@@ -212,7 +213,7 @@ class ZenohTransport:
             if ok is not None:  # (the common case of _convert, inlined)
                 att = ok.attachment
                 blob = att.to_bytes() if att is not None else None
-                return Reply(True, ok.payload.to_bytes(), blob, key)
+                return _new_tuple(Reply, (True, ok.payload.to_bytes(), blob, key))
             return self._convert(reply, key)
         raise NoRoute(key)
 
