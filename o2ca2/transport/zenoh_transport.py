@@ -64,7 +64,10 @@ class _ZQuery:
             try:
                 q.reply(self._key_expr, payload, attachment=attachment)
             finally:
-                _finalize(q)
+                try:  # (_finalize, inlined: the common path of every call)  # noqa: SIM105
+                    q.drop()
+                except zenoh.ZError:
+                    pass
 
     def reply_err(self, payload: bytes) -> None:
         q = self._q
