@@ -79,6 +79,8 @@ class LiveWorld:
         sim = Simulator(params)
         sim.render_forward()  # warm-up: floor texture, compiled kernels (~1 s, once)
         sim.render_downward()
+        sim.step()  # warm-up of the physics kernels (the first step loads them: ~20 ms)
+        sim.reset()  # back to the initial state (same seed, same random streams)
         with self.lock:
             self.sim = sim
             self._restart()
