@@ -91,8 +91,9 @@ def fast(args: argparse.Namespace, out: Path) -> dict[str, object]:
     sim_s = 0.0
     print("seed | yaw it | yaw greedy | yaw back | X it | X greedy | X back | contacts", flush=True)
     for seed in seeds:
-        y = learn_dof("yaw", seed, iterations=n_yaw, greedy_steps=20 if quick else 60)
-        x = learn_dof("x", seed, iterations=n_x, greedy_steps=20 if quick else 60)
+        greedy = 20 if quick else 60
+        y = learn_dof("yaw", seed, iterations=n_yaw, greedy_steps=greedy, sonql=args.sonql)
+        x = learn_dof("x", seed, iterations=n_x, greedy_steps=greedy, sonql=args.sonql)
         c = x.loop.records[-1].contacts + y.loop.records[-1].contacts
         contacts += c
         sim_s += x.loop.sim.time_s + y.loop.sim.time_s
@@ -126,7 +127,7 @@ def fast(args: argparse.Namespace, out: Path) -> dict[str, object]:
             ),
             flush=True,
         )
-    result: dict[str, object] = {"mode": "fast", "quick": quick, "runs": rows}
+    result: dict[str, object] = {"mode": "fast", "quick": quick, "sonql": args.sonql, "runs": rows}
     for dof in ("yaw", "x"):
         its = [r[f"{dof}_iterations"] for r in rows]
         reached = [int(i) for i in its if i is not None]  # type: ignore[call-overload]
@@ -199,6 +200,12 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--seeds", type=int, default=10)
     parser.add_argument("--yaw-iterations", type=int, default=300)
     parser.add_argument("--x-iterations", type=int, default=500)
+    parser.add_argument(
+        "--sonql",
+        type=json.loads,
+        default={},
+        help="fast mode: SonqlBehaviour keyword overrides as JSON (docs/controllers.md variants)",
+    )
     parser.add_argument("--time-scale", type=float, default=1.0, help="deployed mode")
     parser.add_argument("--deployment", type=Path, default=Path("deployments/uris.yaml"))
     parser.add_argument("--out", type=Path, default=None, help="default docs/results")

@@ -11,8 +11,18 @@ Two instances run on the onboard computer: ``sonql_x`` (state f_x, fv_x; action 
 3. the learning sample is assembled and added to the database (density rule);
 4. the ε-greedy action for the new state is returned.
 
-A step without the target closes the episode with a terminal sample of reward -1 (the target was
-lost from the last state) and returns 0.
+Steps without the target (not detected) return 0 and give r = -1 (Fig. 7.3). The task is
+continuing, "without a final state" (§7.1.1, γ), so they do not end an episode: by default
+(``lost_sample="bridge"``) the gap becomes one learning sample (s_last, a, -1, s_next), s_next
+being the first state observed again (target recovery brings the target back). The earlier
+``"terminal"`` rule (a terminal sample of reward -1, no bootstrap) made losing the target worth
+more than staying at the image edge, whose bootstrapped value is far below -1, and the greedy
+policy learnt to turn the target out of the image (docs/controllers.md, "what was tried").
+Options for the investigation: ``reacquire_skip`` (detected steps after a loss that are not
+learnt from, while the tracker's velocity filter restarts), ``saturation_unobserved`` (a state at
+the end of the f range, |f| = 1, where f no longer changes with the distance, counts as not
+observed: the learner acts but bridges over it), ``sweeps_per_sample`` (cap on database sweeps per
+new sample; 0 = continuous, as §5.7).
 
 *Periodic thread* — every ``step`` runs at most ``sweep_budget`` network updates with the database,
 resuming the sweep where the previous step stopped, so learning is continuous and requests are
@@ -66,6 +76,10 @@ class SonqlBehaviour(SonqlBehaviourSkeleton):
         velocity_limit: float = 1.0,
         reward_inner: float | None = None,
         reward_outer: float | None = None,
+        lost_sample: str = "bridge",
+        reacquire_skip: int = 0,
+        sweeps_per_sample: float = 0.0,
+        saturation_unobserved: bool = False,
         seed: int | None = None,
     ) -> None:
         if dof not in _REWARDS:
@@ -79,7 +93,15 @@ class SonqlBehaviour(SonqlBehaviourSkeleton):
             inner=base.inner if reward_inner is None else reward_inner,
             outer=base.outer if reward_outer is None else reward_outer,
         )
+        if lost_sample not in ("terminal", "bridge"):
+            raise ValueError(
+                f"SonqlBehaviour.lost_sample: 'terminal' or 'bridge', got {lost_sample!r}"
+            )
         self._velocity_limit = float(velocity_limit)
+        self._lost_sample = lost_sample
+        self._reacquire_skip = int(reacquire_skip)
+        self._sweeps_per_sample = float(sweeps_per_sample)
+        self._saturation_unobserved = bool(saturation_unobserved)
         self._seed = seed
         self._parameters = SonqlParameters(
             hidden=hidden,
@@ -98,7 +120,11 @@ class SonqlBehaviour(SonqlBehaviourSkeleton):
     # ------------------------------------------------------------------ periodic thread
 
     def step(self, tick: o2ca2.Tick) -> None:
-        self._agent.learn_step(self._parameters.sweep_budget)
+        agent = self._agent
+        cap = self._sweeps_per_sample
+        if cap > 0.0 and agent.sweeps - self._sweeps_at_sample >= cap:
+            return
+        agent.learn_step(self._parameters.sweep_budget)
 
     # ------------------------------------------------------------------ requests thread
 
@@ -108,25 +134,63 @@ class SonqlBehaviour(SonqlBehaviourSkeleton):
         agent = self._agent
         usable = detected and math.isfinite(position) and math.isfinite(velocity)
         state = self._state(position, velocity) if usable else None
-        if math.isfinite(executed_action):
-            agent.record_action([max(-1.0, min(1.0, executed_action))])
         reward = self._reward(position if usable else None, usable)
         self._samples += 1
         self._rewards.append(reward)
         self._last_reward = reward
-        if state is None:
-            if self._last_state is not None:
-                agent.update_database(agent.assemble_sample(self._last_state, -1.0, terminal=True))
-            agent.reset_episode()
-            self._last_state = None
-            self._last_action = 0.0
-            return 0.0
-        agent.update_database(agent.assemble_sample(state, reward))
+        self._sweeps_at_sample = agent.sweeps
+        executed = max(-1.0, min(1.0, executed_action)) if math.isfinite(executed_action) else None
+        saturated = (
+            state is not None and self._saturation_unobserved and abs(float(state[0])) >= 0.999
+        )
+        if state is None or saturated:
+            self._enter_gap(executed)
+            if state is None:
+                self._since_lost = 0  # the tracker's velocity filter restarts with the target
+                self._last_state = None
+                self._last_action = 0.0
+                return 0.0
+            action = float(agent.select_action(state)[0])  # acts, but learns nothing from it
+            self._last_action = action
+            return action
+        if self._lost:
+            self._since_lost += 1
+            if self._since_lost <= self._reacquire_skip:
+                # the velocity filter restarted with the detection: fv is not yet reliable
+                action = float(agent.select_action(state)[0])
+                self._last_action = action
+                return action
+            self._lost = False
+            if not (self._lost_sample == "bridge" and self._has_episode):
+                agent.reset_episode()
+            if executed is not None:
+                agent.record_action([executed])
+            # bridge: (s_last, a, -1, s_observed_again); terminal: a new episode starts here
+            agent.update_database(agent.assemble_sample(state, -1.0))
+        else:
+            if executed is not None:
+                agent.record_action([executed])
+            agent.update_database(agent.assemble_sample(state, reward))
+        self._has_episode = True
         action = float(agent.select_action(state)[0])
         self._last_state = state
         self._last_action = action
         self._last_position, self._last_velocity = float(state[0]), float(state[1])
         return action
+
+    def _enter_gap(self, executed: float | None) -> None:
+        """A step whose state is not observed (target lost, or at the end of the f range)."""
+        if self._lost:
+            return
+        self._lost = True
+        self._since_lost = self._reacquire_skip  # no skip unless the target was not detected
+        agent = self._agent
+        if executed is not None:
+            agent.record_action([executed])
+        if self._lost_sample == "terminal":
+            if self._last_state is not None:
+                agent.update_database(agent.assemble_sample(self._last_state, -1.0, terminal=True))
+            agent.reset_episode()
 
     def get_parameters(self) -> SonqlParameters:
         return self._parameters
@@ -170,7 +234,15 @@ class SonqlBehaviour(SonqlBehaviourSkeleton):
         if not np.array_equal(agent.layout.sizes, SONQL(expected).layout.sizes):
             raise PersistenceError(reason=f"load {path}: network shape differs from this object's")
         self._agent = agent
+        self.forget_episode()
+
+    def forget_episode(self) -> None:
+        """Start a new episode at the next sample: no learning sample links to the last state
+        (used when a learner is moved to another run)."""
+        self._agent.reset_episode()
         self._last_state = None
+        self._lost = False
+        self._has_episode = False
 
     def policy_map(
         self,
@@ -241,6 +313,10 @@ class SonqlBehaviour(SonqlBehaviourSkeleton):
         self._last_position = 0.0
         self._last_velocity = 0.0
         self._last_state: np.ndarray | None = None
+        self._lost = False  # the target was not detected at the last step(s)
+        self._since_lost = 0  # detected steps since the last loss
+        self._has_episode = False  # a detected state is stored in the agent (bridge mode)
+        self._sweeps_at_sample = 0
 
 
 _warmed = False

@@ -98,7 +98,7 @@ def learn_dof(
     loop = ClosedLoop(config)
     if yaw_from is not None:
         loop.learners["yaw"] = yaw_from.loop.learners["yaw"]
-        loop.learners["yaw"]._last_state = None
+        loop.learners["yaw"].forget_episode()
     x, y, z = TARGET_NEAR_WALL
     loop.sim.set_scenario("static", x=x, y=y, z=z)
     records = loop.run_steps(iterations)
@@ -142,7 +142,7 @@ def follow_circle(
     loop.learners["x"] = x_run.loop.learners["x"]
     loop.learners["yaw"] = yaw_run.loop.learners["yaw"]
     for learner in loop.learners.values():
-        learner._last_state = None
+        learner.forget_episode()
     loop.sim.set_scenario("circle", radius=radius_m, depth=0.6, speed=speed_m_s)
     loop.run_steps(round(duration_s / 0.3))
     return loop
@@ -157,7 +157,7 @@ def push_to_wall(
     loop.learners["x"] = x_run.loop.learners["x"]
     loop.learners["yaw"] = yaw_run.loop.learners["yaw"]
     for learner in loop.learners.values():
-        learner._last_state = None
+        learner.forget_episode()
     loop.sim.set_scenario("static", x=-0.05, y=0.0, z=0.6)
     loop.run_steps(round(10.0 / 0.3))  # settle at the learnt distance
     loop.sim.set_scenario("moved", x=-1.45, y=0.0, z=0.6, speed=speed_m_s)

@@ -90,3 +90,38 @@ def test_save_load_and_policy_map(stub: SonqlBehaviourStub, tmp_path: Path) -> N
     assert stub.statistics().database_size >= 1
     with pytest.raises(PersistenceError):
         stub.load(str(tmp_path / "missing.npz"))
+
+
+def _db(learner: SonqlBehaviour) -> Any:
+    return learner._agent.database
+
+
+def test_lost_target_bridges_to_the_next_detected_state() -> None:
+    """§7.1.1: a continuing task without a final state; r = -1 while the target is not detected.
+    The steps without the target become one sample (s_last, a, -1, s_detected_again), never a
+    terminal one (a terminal -1 is worth more than the bootstrapped value of an edge state, so
+    the greedy policy learnt to lose the target on purpose)."""
+    learner = SonqlBehaviour("yaw", seed=1)
+    for k, position in enumerate((0.7, 0.6, 0.5)):
+        learner.new_sample(position, -0.3, True, 0.2 * k)
+    stored = len(_db(learner))
+    assert learner.new_sample(0.0, 0.0, False, 0.5) == 0.0
+    assert learner.new_sample(0.0, 0.0, False, 0.8) == 0.0
+    assert len(_db(learner)) == stored  # nothing learnt from the steps without a state
+    learner.new_sample(0.8, 0.0, True, 0.8)
+    db = _db(learner)
+    assert not db.T[: len(db)].any()
+    newest = db.sample(len(db) - 1)
+    assert newest.reward == -1.0
+    assert newest.state[0] == pytest.approx(0.5) and newest.next_state[0] == pytest.approx(0.8)
+
+
+def test_terminal_lost_sample_is_still_available() -> None:
+    learner = SonqlBehaviour("yaw", seed=1, lost_sample="terminal")
+    for k, position in enumerate((0.7, 0.6, 0.5)):
+        learner.new_sample(position, -0.3, True, 0.2 * k)
+    learner.new_sample(0.0, 0.0, False, 0.5)
+    db = _db(learner)
+    assert db.T[len(db) - 1] and db.R[len(db) - 1] == -1.0
+    with pytest.raises(ValueError, match="lost_sample"):
+        SonqlBehaviour("yaw", lost_sample="absorbing")
