@@ -23,11 +23,22 @@ __all__ = ["client_config", "redact", "router_config", "write_config"]
 _SECRET_KEYS = {"password"}
 
 
+TELEMETRY_QUEUE_BATCHES = 16
+"""Batches (64 KB each) of every link's low-priority transmit queue. Telemetry is published on
+it with drop-if-congested; Zenoh's default of 2 batches (128 KB) cannot hold the two camera
+frames of one camera tick (331 KB colour + 110 KB mono), so a frame was dropped now and then
+(a missed localization frame restarts its velocity filter). 16 (1 MB) is Zenoh's maximum."""
+
+
 def _base(mode: str, lease_s: float) -> dict[str, Any]:
+    tx = {
+        "lease": int(lease_s * 1000),
+        "queue": {"size": {"data_low": TELEMETRY_QUEUE_BATCHES}},
+    }
     return {
         "mode": mode,
         "scouting": {"multicast": {"enabled": False}},
-        "transport": {"link": {"tx": {"lease": int(lease_s * 1000)}}},
+        "transport": {"link": {"tx": tx}},
     }
 
 
