@@ -34,7 +34,7 @@ from collections.abc import Callable
 PYRO_PORT_ENV = "O2CA2_BENCH_PYRO_PORT"
 RAW_KEY = "bench/raw/echo"
 SHAPED_KEY = "bench/shaped"  # a raw queryable on <key>/** answering o2ca2-shaped messages
-V_PARAM = "v=" + "0" * 64  # a selector parameter as long as o2ca2's version parameter
+V_PARAM = "v=" + "0" * 16  # a selector parameter as long as o2ca2's (a 16-hex version hash)
 
 
 def _zenoh_client_config(endpoint: str, mode: str = "client"):
