@@ -98,7 +98,6 @@ class PoseReading:
 
 def read_pose(peer: Peer, now_s: float, max_age_s: float, details: list[str]) -> PoseReading | None:
     """The robot pose from localization, or None (unreachable / garbage)."""
-    link = peer
     raw = peer.read(details)
     if raw is None:
         return None
@@ -108,12 +107,12 @@ def read_pose(peer: Peer, now_s: float, max_age_s: float, details: list[str]) ->
         valid = bool(raw.valid) and age <= max_age_s
         values = [float(v) for v in (p.x, p.y, p.z, p.roll, p.pitch, p.yaw)]
     except (AttributeError, TypeError, ValueError) as exc:
-        details.append(f"{link.name}: unexpected odometry ({exc})")
+        details.append(f"{peer.name}: unexpected odometry ({exc})")
         return None
     if not raw.valid:
-        details.append(f"{link.name}: invalid estimate")
+        details.append(f"{peer.name}: invalid estimate")
     elif not valid:
-        details.append(f"{link.name}: estimate {age:.2f} s old")
+        details.append(f"{peer.name}: estimate {age:.2f} s old")
     x, y, z, roll, pitch, yaw = values
     return PoseReading(Pose2D(x, y, yaw, valid=valid), z, roll, pitch, age)
 
@@ -128,7 +127,6 @@ def read_target(
     """The target as seen by target tracking, or None (unreachable / stale / garbage).
 
     ``ages["target"]`` is set to the measurement's age [s] when one was read."""
-    link = peer
     raw = peer.read(details)
     if raw is None:
         return None
@@ -142,12 +140,12 @@ def read_target(
             fv_y=float(raw.velocity.f_y),
         )
     except (AttributeError, TypeError, ValueError) as exc:
-        details.append(f"{link.name}: unexpected target ({exc})")
+        details.append(f"{peer.name}: unexpected target ({exc})")
         return None
     if ages is not None:
         ages["target"] = age
     if age > max_age_s or not math.isfinite(age):
-        details.append(f"{link.name}: measurement {age:.2f} s old")
+        details.append(f"{peer.name}: measurement {age:.2f} s old")
         return None
     return observation
 
