@@ -28,7 +28,9 @@ high-level controller's services, as the console's would.
 
 from __future__ import annotations
 
+import contextlib
 import math
+import os
 import sys
 import threading
 import time
@@ -232,6 +234,7 @@ class TargetFollowingScenario(TargetFollowingScenarioSkeleton):
             self._errors.append(f"teleoperation: {exc}")
 
     def _finish(self) -> None:
+        _lowest_cpu_priority()  # the plots take ~2 s of CPU; the system is still running
         try:
             self._hlc.call("release_teleoperation")
             maps = {dof: self._policy_map(dof) for dof in ("x", "yaw")}
@@ -308,3 +311,10 @@ class TargetFollowingScenario(TargetFollowingScenarioSkeleton):
 
     def _say(self, text: str) -> None:
         print(f"[scenario] {text}", file=sys.stdout, flush=True)
+
+
+def _lowest_cpu_priority() -> None:
+    """Give the calling thread nice 19 (Linux: per thread), so that writing the report does not
+    take CPU from the transport threads the running objects' calls go through."""
+    with contextlib.suppress(AttributeError, OSError):  # not Linux / not permitted: run as is
+        os.setpriority(os.PRIO_PROCESS, threading.get_native_id(), 19)
