@@ -201,3 +201,109 @@ def _steady_cpu_by_process(
         label = labels.get(pid, str(pid))
         out[label] = out.get(label, 0.0) + (cpu - first.get(pid, 0.0)) / (tb - ta)
     return {k: round(v, 3) for k, v in sorted(out.items(), key=lambda kv: -kv[1]) if v >= 0.001}
+
+
+# ---------------------------------------------------------------------- what the learner sees
+
+STEP_S = 0.3  # high-level period [s]
+
+
+def state_quality(rows: list[dict[str, Any]]) -> dict[str, Any]:
+    """Quality of the target state the learners got, from recorded high-level steps.
+
+    ``rows``: dicts with ``f_x``, ``f_y``, ``fv_x``, ``fv_y``, ``detected`` (the scenario's
+    ``samples.json`` rows, or the fast mode's records). Returns the detected fraction, σ of f and
+    fv over the detected steps, and for each axis the lag (in steps) and correlation with which
+    fv best matches the change of f over one step (Δf / 0.3 s).
+    """
+    import numpy as np
+
+    f = np.array([[r["f_x"], r["f_y"], r.get("fv_x", 0.0), r.get("fv_y", 0.0)] for r in rows])
+    det = np.array([bool(r["detected"]) for r in rows])
+    out: dict[str, Any] = {"steps": len(rows), "detected": round(float(det.mean()), 3)}
+    if det.sum() > 3:
+        sigma = f[det].std(axis=0)
+        out.update(
+            {
+                k: round(float(v), 4)
+                for k, v in zip(("sd_fx", "sd_fy", "sd_fvx", "sd_fvy"), sigma, strict=True)
+            }
+        )
+    for i, axis in ((0, "x"), (1, "y")):
+        rate = (f[1:, i] - f[:-1, i]) / STEP_S
+        ok = det[1:] & det[:-1]
+        best: tuple[int, float] | None = None
+        for lag in range(-3, 4):  # fv at step k against the change over steps k+lag → k+lag+1
+            pairs = [
+                (f[k, 2 + i], rate[k + lag])
+                for k in range(len(rate))
+                if 0 <= k + lag < len(rate) and ok[k + lag] and det[k]
+            ]
+            if len(pairs) > 10:
+                a, b = np.array(pairs).T
+                if a.std() > 0 and b.std() > 0:
+                    c = float(np.corrcoef(a, b)[0, 1])
+                    if best is None or c > best[1]:
+                        best = (lag, round(c, 3))
+        out[f"fv_{axis}_lag_corr"] = best
+    return out
+
+
+def _phases(samples: list[dict[str, Any]], settle_steps: int = 8) -> dict[str, dict[str, Any]]:
+    out = {}
+    for phase in dict.fromkeys(s["phase"] for s in samples):
+        rows = [s for s in samples if s["phase"] == phase]
+        if phase == "starting":
+            rows = rows[settle_steps:]  # after the reset's transient
+        if rows:
+            out[phase] = state_quality(rows)
+    return out
+
+
+def _fast(vision: bool, seed: int, still: int = 20, learn: int = 333) -> dict[str, Any]:
+    """The fast mode's view of the main job's first two phases: robot still, then X learning."""
+    from objects.supervision.closed_loop import ClosedLoop, LoopConfig
+
+    loop = ClosedLoop(LoopConfig(seed=seed, vision=vision, dofs=("x",)))
+    loop.sim.set_scenario("static", x=2.1, y=0.0, z=0.6)
+    loop.layer.set_enabled("target_following", False)
+    quiet = loop.run_steps(still)[8:]
+    loop.layer.set_enabled("target_following", True)
+    learning = loop.run_steps(learn)
+
+    def rows(records: list[Any]) -> list[dict[str, Any]]:
+        keys = ("f_x", "f_y", "fv_x", "fv_y", "detected")
+        return [{k: getattr(r, k) for k in keys} for r in records]
+
+    rewards = [r.reward_x for r in learning]
+    return {
+        "starting": state_quality(rows(quiet)),
+        "learning_x": state_quality(rows(learning)),
+        "learning_x_reward": {
+            "mean": round(sum(rewards) / len(rewards), 3),
+            "last20": round(sum(rewards[-20:]) / 20, 3),
+        },
+    }
+
+
+def main(argv: list[str] | None = None) -> int:
+    """``python -m objects.supervision.deployed quality SAMPLES.json`` (a deployed run's
+    samples) or ``... fast vision|proj SEED`` (the fast mode, same start and target)."""
+    import json
+    import sys
+
+    args = list(sys.argv[1:] if argv is None else argv)
+    if len(args) >= 2 and args[0] == "quality":
+        result: Any = _phases(json.loads(Path(args[1]).read_text()))
+    elif len(args) >= 2 and args[0] == "fast":
+        seed = int(args[2]) if len(args) > 2 else 1
+        result = _fast(args[1] == "vision", seed)
+    else:
+        print(main.__doc__)
+        return 2
+    print(json.dumps(result, indent=2))
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
