@@ -21,8 +21,9 @@ policy learnt to turn the target out of the image (docs/controllers.md, "what wa
 Options for the investigation: ``reacquire_skip`` (detected steps after a loss that are not
 learnt from, while the tracker's velocity filter restarts), ``saturation_unobserved`` (a state at
 the end of the f range, |f| = 1, where f no longer changes with the distance, counts as not
-observed: the learner acts but bridges over it), ``sweeps_per_sample`` (cap on database sweeps per
-new sample; 0 = continuous, as §5.7).
+observed: the learner acts but bridges over it; on by default), ``sweeps_per_sample`` (cap on
+database sweeps per new sample; 0 = continuous, as §5.7), ``fill_budget`` (do ``sweep_budget``
+updates per periodic step across sweep ends, instead of stopping at the end of a sweep).
 
 *Periodic thread* — every ``step`` runs at most ``sweep_budget`` network updates with the database,
 resuming the sweep where the previous step stopped, so learning is continuous and requests are
@@ -79,7 +80,8 @@ class SonqlBehaviour(SonqlBehaviourSkeleton):
         lost_sample: str = "bridge",
         reacquire_skip: int = 0,
         sweeps_per_sample: float = 0.0,
-        saturation_unobserved: bool = False,
+        saturation_unobserved: bool = True,
+        fill_budget: bool = False,
         seed: int | None = None,
     ) -> None:
         if dof not in _REWARDS:
@@ -102,6 +104,7 @@ class SonqlBehaviour(SonqlBehaviourSkeleton):
         self._reacquire_skip = int(reacquire_skip)
         self._sweeps_per_sample = float(sweeps_per_sample)
         self._saturation_unobserved = bool(saturation_unobserved)
+        self._fill_budget = bool(fill_budget)
         self._seed = seed
         self._parameters = SonqlParameters(
             hidden=hidden,
@@ -124,7 +127,15 @@ class SonqlBehaviour(SonqlBehaviourSkeleton):
         cap = self._sweeps_per_sample
         if cap > 0.0 and agent.sweeps - self._sweeps_at_sample >= cap:
             return
-        agent.learn_step(self._parameters.sweep_budget)
+        budget = int(self._parameters.sweep_budget)
+        if not self._fill_budget:
+            agent.learn_step(budget)
+            return
+        while budget > 0:  # sweep_budget updates, across sweep ends (§5.7: all available time)
+            done = agent.learn_step(budget)
+            if done == 0:
+                return
+            budget -= done
 
     # ------------------------------------------------------------------ requests thread
 

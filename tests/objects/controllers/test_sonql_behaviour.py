@@ -125,3 +125,23 @@ def test_terminal_lost_sample_is_still_available() -> None:
     assert db.T[len(db) - 1] and db.R[len(db) - 1] == -1.0
     with pytest.raises(ValueError, match="lost_sample"):
         SonqlBehaviour("yaw", lost_sample="absorbing")
+
+
+def test_a_saturated_position_is_not_learnt_from_but_acted_on() -> None:
+    """Beyond 3 m f_x stays at +1 whatever the robot does: that state is not observed (the
+    learner still acts there), and the samples bridge over it."""
+    learner = SonqlBehaviour("x", seed=2)
+    for k, position in enumerate((0.8, 0.9, 0.95)):
+        learner.new_sample(position, 0.1, True, -0.5 * k / 2)
+    stored = len(_db(learner))
+    for _ in range(3):
+        assert -1.0 <= learner.new_sample(1.0, 0.0, True, -0.5) <= 1.0
+    assert len(_db(learner)) == stored
+    learner.new_sample(0.97, -0.1, True, 0.5)
+    newest = _db(learner).sample(len(_db(learner)) - 1)
+    assert newest.reward == -1.0 and not newest.terminal
+    assert newest.state[0] == pytest.approx(0.95) and newest.next_state[0] == pytest.approx(0.97)
+    plain = SonqlBehaviour("x", seed=2, saturation_unobserved=False)
+    for position in (0.8, 0.9, 0.95, 1.0, 1.0):
+        plain.new_sample(position, 0.1, True, 0.0)
+    assert _db(plain).sample(len(_db(plain)) - 1).next_state[0] == pytest.approx(1.0)
