@@ -13,8 +13,12 @@ Each step:
 Localization and target tracking are read from what they publish after each of their steps
 (:class:`~objects.controllers.peer_readers.Peer`: the newest sample, judged by its time stamp),
 so a step waits only for the calls that must be answered: the two SONQL objects and the
-set-point. Every ``report_every`` steps the log gets the ages of the sensor data the steps used
-and the steps' durations (the deployed system's timing, docs/results/target-following-deployed.md).
+set-point. Those calls are bounded so that a step ends within its period even when a peer hangs:
+the SONQL calls must be answered by ``sonql_budget`` of the period after the step's release
+(else that DOF's action is missing and target following is inactive this step), the set-point
+by ``setpoint_budget``. Every ``report_every`` steps the log gets the ages of the sensor data
+the steps used and the steps' durations (the deployed system's timing,
+docs/results/target-following-deployed.md).
 
 Missing or invalid data makes the affected behaviours inactive and is listed in
 ``state.detail``; the controller itself never stops stepping. When disabled it sends zero
@@ -52,6 +56,11 @@ from objects.controllers.rewards import X_REWARD, YAW_REWARD
 
 __all__ = ["LOCALIZATION_STUB", "TARGET_TRACKING_STUB", "HighLevelController"]
 
+MIN_CALL_S = 0.005
+"""A call is not started with less time than this left in the step [s]."""
+MAX_CALL_S = 0.2
+"""Longest wait for one reply [s] (the IDL timeout of the SONQL and set-point operations)."""
+
 LOCALIZATION_STUB = "idl.sensors.localization:LocalizationStub"
 TARGET_TRACKING_STUB = "idl.sensors.target_tracking:TargetTrackingStub"
 
@@ -77,6 +86,8 @@ class HighLevelController(HighLevelControllerSkeleton):
         layer: Mapping[str, float] | None = None,
         sensor_max_age_s: float = 0.5,
         report_every: int = 100,
+        sonql_budget: float = 0.5,
+        setpoint_budget: float = 0.8,
         localization_stub: str = LOCALIZATION_STUB,
         target_tracking_stub: str = TARGET_TRACKING_STUB,
     ) -> None:
@@ -89,6 +100,13 @@ class HighLevelController(HighLevelControllerSkeleton):
             "yaw": Link(sonql_yaw, SonqlBehaviourStub, owner=self),
         }
         self._max_age_s = sensor_max_age_s
+        if not 0.0 < sonql_budget <= setpoint_budget < 1.0:
+            raise ValueError(
+                "HighLevelController: need 0 < sonql_budget <= setpoint_budget < 1,"
+                f" got {sonql_budget}, {setpoint_budget}"
+            )
+        self._budgets = (sonql_budget, setpoint_budget)
+        self._deadlines = (math.inf, math.inf)  # this step's, on the o2ca2 clock [s]
         self._enabled = True
         self._zero_pending = False
         self._steps = 0
@@ -100,6 +118,11 @@ class HighLevelController(HighLevelControllerSkeleton):
     def step(self, tick: o2ca2.Tick) -> None:
         t0 = time.perf_counter()
         now = self.clock.now()
+        start = tick.scheduled_s if math.isfinite(tick.scheduled_s) else now
+        self._deadlines = (
+            start + self._budgets[0] * tick.period_s,
+            start + self._budgets[1] * tick.period_s,
+        )
         details: list[str] = []
         ages: dict[str, float] = {}
         pose = read_pose(self._localization, now, self._max_age_s, details)
@@ -154,6 +177,7 @@ class HighLevelController(HighLevelControllerSkeleton):
             wall_distance=result.wall_distance_m or 0.0,
             detail="; ".join(details),
         )
+        self._deadlines = (math.inf, math.inf)  # calls outside a step are not bounded
         if pose is not None:
             ages["pose"] = pose.age_s
         ages["step"] = time.perf_counter() - t0
@@ -220,9 +244,15 @@ class HighLevelController(HighLevelControllerSkeleton):
         for dof, (position, velocity, executed) in samples.items():
             if not detected:
                 position, velocity = 0.0, 0.0
+            timeout = self._time_left(self._deadlines[0], self._sonql[dof])
+            if timeout is None:
+                details.append(f"sonql {dof}: no time left in this step")
+                continue
             try:
                 value = float(
-                    self._sonql[dof].call("new_sample", position, velocity, detected, executed)
+                    self._sonql[dof].call(
+                        "new_sample", position, velocity, detected, executed, timeout_s=timeout
+                    )
                 )
             except (LinkDown, o2ca2.IdlException) as exc:
                 details.append(f"sonql {dof}: {exc}")
@@ -233,9 +263,23 @@ class HighLevelController(HighLevelControllerSkeleton):
             return None
         return actions["x"], actions["yaw"]
 
+    def _time_left(self, deadline_s: float, link: Link[Any]) -> float | None:
+        """The timeout [s] for a call on ``link`` that must end by ``deadline_s`` (None: no time
+        left). A test double (not a stub) takes no timeout and is always called."""
+        if not link.timed:
+            return MAX_CALL_S
+        left = deadline_s - self.clock.now()
+        return None if left < MIN_CALL_S else min(left, MAX_CALL_S)
+
     def _send(self, setpoint: VelocitySetpoint, details: list[str]) -> None:
+        timeout = self._time_left(self._deadlines[1], self._low_level)
+        if timeout is None:
+            details.append("low-level controller: no time left in this step for the set-point")
+            return
         try:
-            self._low_level.call("set_setpoint", setpoint.surge, setpoint.heave, setpoint.yaw)
+            self._low_level.call(
+                "set_setpoint", setpoint.surge, setpoint.heave, setpoint.yaw, timeout_s=timeout
+            )
         except (LinkDown, InvalidSetpoint) as exc:
             details.append(f"low-level controller: {exc}")
 

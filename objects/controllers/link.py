@@ -84,6 +84,12 @@ class Link(Generic[T]):
     def connected(self) -> bool:
         return self._client is not None
 
+    @property
+    def timed(self) -> bool:
+        """True when calls go through a stub (a peer by name, or a stub given as the client):
+        only those take a ``timeout_s``."""
+        return self._client is None or isinstance(self._client, o2ca2.Stub)
+
     def get(self) -> T:
         """The client, connecting if needed; raises :class:`LinkDown` while unreachable."""
         if self._client is not None:
@@ -117,12 +123,16 @@ class Link(Generic[T]):
         except LinkDown:
             return None
 
-    def call(self, method: str, *args: Any, **kwargs: Any) -> Any:
+    def call(self, method: str, *args: Any, timeout_s: float | None = None, **kwargs: Any) -> Any:
         """Call ``method`` on the peer; any failure becomes :class:`LinkDown`.
 
-        Declared IDL exceptions of the peer are *not* converted: they are answers, not failures.
+        ``timeout_s`` [s, o2ca2 clock] bounds the wait for the reply when the client is a stub
+        (a test double is called as is). Declared IDL exceptions of the peer are *not*
+        converted: they are answers, not failures.
         """
         client = self.get()
+        if timeout_s is not None and isinstance(client, o2ca2.Stub):
+            kwargs["timeout"] = timeout_s
         try:
             return getattr(client, method)(*args, **kwargs)
         except o2ca2.IdlException:

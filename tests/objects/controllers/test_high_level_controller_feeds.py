@@ -19,6 +19,11 @@ import o2ca2
 from idl.common.types import Odometry, Pose, TimeStamp, Velocity
 from idl.controllers.high_level_controller import HighLevelControllerStub
 from idl.controllers.low_level_controller import LowLevelControllerStub, StopReason
+from idl.controllers.sonql_behaviour import (
+    SonqlBehaviourSkeleton,
+    SonqlParameters,
+    SonqlStatistics,
+)
 from idl.sensors.localization import LocalizationSkeleton, LocalizationState
 from idl.sensors.target_tracking import TargetState, TargetTrackingSkeleton, TargetVector
 from o2ca2.testing import memory_system
@@ -196,3 +201,67 @@ def test_feed_keeps_every_sample_in_order_and_ignores_ready_clients() -> None:
         time.sleep(5 * PERIOD_S)
         assert feed.received == count  # closed: no more samples
     assert not Feed(target, "state", "idl.sensors.target_tracking:TargetTrackingStub").watching
+
+
+class HangingSonql(SonqlBehaviourSkeleton):
+    """A SONQL object whose ``new_sample`` answers only after ``hang_s``."""
+
+    def __init__(self, hang_s: float) -> None:
+        self.hang_s = hang_s
+        self.samples = 0
+
+    def step(self, tick: o2ca2.Tick) -> None:
+        pass
+
+    def new_sample(
+        self, position: float, velocity: float, detected: bool, executed: float
+    ) -> float:
+        self.samples += 1
+        time.sleep(self.hang_s)
+        return 0.0
+
+    def get_parameters(self) -> SonqlParameters:
+        return SonqlParameters()
+
+    def set_parameters(self, parameters: SonqlParameters) -> None:
+        pass
+
+    def reset(self) -> None:
+        pass
+
+    def save(self, path: str) -> None:
+        pass
+
+    def load(self, path: str) -> None:
+        pass
+
+    def policy_map(self, *args: Any) -> Any:
+        raise NotImplementedError
+
+    def statistics(self) -> SonqlStatistics:
+        return SonqlStatistics()
+
+
+@pytest.mark.timeout(60)
+def test_a_hanging_learner_costs_at_most_the_steps_budget() -> None:
+    """With a 0.2 s period the SONQL calls must end by 0.1 s after the release: the X learner's
+    call times out, the yaw learner is then not called at all, and the set-point still goes."""
+    low = FakeLowLevel()
+    loc, target = PublishingLocalization(), PublishingTarget()
+    with memory_system() as h:
+        peers = h.system()
+        peers.serve(loc, "localization", period_s=PERIOD_S)
+        peers.serve(target, "target_tracking", period_s=PERIOD_S)
+        peers.serve(HangingSonql(2.0), "sonql_x")
+        yaw = HangingSonql(0.0)
+        peers.serve(yaw, "sonql_yaw")
+        hlc = HighLevelController("localization", "target_tracking", low, "sonql_x", "sonql_yaw")
+        stub = h.serve_and_connect(hlc, "high_level", HighLevelControllerStub, period_s=0.2)
+        state = wait_for(
+            lambda: (s := stub.state()).target_detected and "sonql yaw" in s.detail and s,
+            timeout_s=15.0,
+        )
+        assert "sonql x" in state.detail and "no time left" in state.detail
+        assert state.target_following.activation == 0.0  # no action from the learners
+        assert low.setpoints  # the set-point was still sent
+        assert yaw.samples == 0
