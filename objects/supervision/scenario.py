@@ -37,6 +37,8 @@ import time
 from pathlib import Path
 from typing import Any
 
+import numpy as np
+
 import o2ca2
 from idl.controllers.high_level_controller import HighLevelControllerStub
 from idl.controllers.sonql_behaviour import SonqlBehaviourStub
@@ -270,9 +272,19 @@ class TargetFollowingScenario(TargetFollowingScenarioSkeleton):
                 self._errors.append(f"status of {name}: {type(exc).__name__}: {exc}")
         return out
 
-    def _policy_map(self, dof: str) -> tuple[list[float], list[float]]:
+    def _policy_map(self, dof: str, n: int = 41) -> tuple[list[float], list[float]]:
+        """The learner's greedy action and V(s) on an n × n grid of (f, fv) in [-1, 1]², asked
+        one position row at a time: the whole grid takes the object ~35 ms, under its lock, and
+        would hold its learning step and its host's other threads as long."""
         lo, hi = -1.0, 1.0
-        return self._sonql[dof].call("policy_map", lo, hi, 41, lo, hi, 41)
+        actions: list[float] = []
+        values: list[float] = []
+        for position in np.linspace(lo, hi, n):  # rows in the order one call would give them
+            p = float(position)
+            row_actions, row_values = self._sonql[dof].call("policy_map", p, p, 1, lo, hi, n)
+            actions += row_actions
+            values += row_values
+        return actions, values
 
     # ------------------------------------------------------------------ recording
 
