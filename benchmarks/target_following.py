@@ -145,7 +145,7 @@ def fast(args: argparse.Namespace, out: Path) -> dict[str, object]:
     plot_convergence(attempts, out / "target-following-convergence-x.png", "X DOF attempts")
     maps = {
         "x": x0.loop.learners["x"].policy_map(-1, 1, 41, -1, 1, 41),
-        "yaw": x0.loop.learners["yaw"].policy_map(-1, 1, 41, -1, 1, 41),
+        "yaw": y0.loop.learners["yaw"].policy_map(-1, 1, 41, -1, 1, 41),
     }
     plot_policy_maps(maps, out / "target-following-policy.png")
     circle = follow_circle(x0, y0, seed=100, duration_s=20.0 if quick else 150.0)
@@ -187,7 +187,12 @@ def _push_numbers(loop: ClosedLoop) -> dict[str, float]:
         "min_wall_distance_m": round(2.25 - max(radius), 3),
         "max_wall_activation": round(max(r.responses["wall_avoidance"][0] for r in recs), 3),
         "final_robot_target_m": round(
-            float(np.hypot(recs[-1].target[0] - recs[-1].robot[0], recs[-1].target[1])), 3
+            float(
+                np.hypot(
+                    recs[-1].target[0] - recs[-1].robot[0], recs[-1].target[1] - recs[-1].robot[1]
+                )
+            ),
+            3,
         ),
         "contacts": recs[-1].contacts,
     }
