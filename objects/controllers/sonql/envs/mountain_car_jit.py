@@ -43,6 +43,19 @@ def _random_start():
 
 
 @njit(cache=True)
+def _sweep_order(order, n, order_mode):
+    """Phase 3's sample order in ``order[:n]``: insertion, newest first or shuffled."""
+    if order_mode == ORDER_SHUFFLED:
+        order[:n] = np.random.permutation(n)
+    elif order_mode == ORDER_NEWEST_FIRST:
+        for k in range(n):
+            order[k] = n - 1 - k
+    else:
+        for k in range(n):
+            order[k] = k
+
+
+@njit(cache=True)
 def sonql_run_fused(
     params, sizes, woff, aoff, S, A, R, S2, T, n, env, n_iter,
     alpha, gamma, epsilon, density, max_samples, order_mode,
@@ -90,14 +103,7 @@ def sonql_run_fused(
                 T[k] = T[k + drop]
             n = max_samples
         # phase 3
-        if order_mode == ORDER_SHUFFLED:
-            order[:n] = np.random.permutation(n)
-        elif order_mode == ORDER_NEWEST_FIRST:
-            for k in range(n):
-                order[k] = n - 1 - k
-        else:
-            for k in range(n):
-                order[k] = k
+        _sweep_order(order, n, order_mode)
         for k in range(n):
             idx = order[k]
             nql_update_fused(params, sizes, woff, aoff, S[idx], A[idx], R[idx], S2[idx], T[idx],
@@ -182,14 +188,7 @@ def sonql_run(
             _drop_oldest(S, A, R, S2, T, n, max_samples)
             n = max_samples
         # phase 3
-        if order_mode == ORDER_SHUFFLED:
-            order[:n] = np.random.permutation(n)
-        elif order_mode == ORDER_NEWEST_FIRST:
-            for k in range(n):
-                order[k] = n - 1 - k
-        else:
-            for k in range(n):
-                order[k] = k
+        _sweep_order(order, n, order_mode)
         for k in range(n):
             idx = order[k]
             update_packed(WT, W, sizes, P, wt_off, w_off, yoff, out_off, Y, S[idx], A[idx],
