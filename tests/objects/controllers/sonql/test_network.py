@@ -17,6 +17,19 @@ from objects.controllers.sonql.kernels import (
     sweep_plain,
 )
 from objects.controllers.sonql.network import Layout, QNetwork, init_params
+from objects.controllers.sonql.simd import sweep_simd
+
+SWEEPS = pytest.mark.parametrize("kernel", [sweep, sweep_simd], ids=["fused", "simd"])
+
+
+def random_samples(rng: np.random.Generator, n: int, discrete_actions: bool) -> tuple:
+    """``n`` random database samples (S, A, R, S2, T) in the normalized space, 20 % terminal."""
+    S = rng.uniform(-1, 1, (n, 2))
+    A = rng.choice([-1.0, 0.0, 1.0], (n, 1)) if discrete_actions else rng.uniform(-1, 1, (n, 1))
+    R = rng.choice([-1.0, 1.0], n)
+    S2 = rng.uniform(-1, 1, (n, 2))
+    T = rng.random(n) < 0.2
+    return S, A, R, S2, T
 
 
 def tiny() -> tuple[Layout, np.ndarray]:
@@ -52,7 +65,8 @@ def test_backward_hand_computed() -> None:
     np.testing.assert_allclose(params, expect, rtol=1e-13, atol=1e-15)
 
 
-def test_compiled_sweep_matches_torch_autograd() -> None:
+@SWEEPS
+def test_compiled_sweep_matches_torch_autograd(kernel) -> None:
     """The per-sample sequential sweep equals SGD on ½e² through torch, to float rounding."""
     rng = np.random.default_rng(3)
     lay = Layout(3, (15, 15))
@@ -61,15 +75,11 @@ def test_compiled_sweep_matches_torch_autograd() -> None:
     net.load_flat(params)
     np.testing.assert_array_equal(net.to_flat(), params)
     n = 40
-    S = rng.uniform(-1, 1, (n, 2))
-    A = rng.choice([-1.0, 0.0, 1.0], (n, 1))
-    R = rng.choice([-1.0, 1.0], n)
-    S2 = rng.uniform(-1, 1, (n, 2))
-    T = rng.random(n) < 0.2
+    S, A, R, S2, T = random_samples(rng, n, discrete_actions=True)
     acts = np.array([[-1.0], [0.0], [1.0]])
     alpha, gamma = 0.01, 0.95
-    sweep(params, lay.sizes, lay.woff, lay.aoff, S, A, R, S2, T, np.arange(n), 0, n, acts,
-          alpha, gamma)  # fmt: skip
+    kernel(params, lay.sizes, lay.woff, lay.aoff, S, A, R, S2, T, np.arange(n), 0, n, acts,
+           alpha, gamma)  # fmt: skip
     opt = torch.optim.SGD(net.parameters(), lr=alpha)
     ta = torch.tensor(acts)
     for k in range(n):
@@ -109,22 +119,25 @@ def test_bounded_init_keeps_hidden_fields_in_linear_range() -> None:
         assert np.all(np.abs(hidden) <= PHI_A * math.tanh(PHI_B) + 1e-12)
 
 
-@pytest.mark.parametrize("n_actions", [3, 2, 5])
-def test_fused_sweep_equals_plain_kernel(n_actions: int) -> None:
-    """The batched/fused sweep is the same sequential rule as the straightforward kernel."""
+@SWEEPS
+@pytest.mark.parametrize(
+    ("hidden", "n_actions"), [((15, 15), 3), ((15, 15), 2), ((15, 15), 5), ((7, 5, 6), 5),
+                              ((4,), 3), ((1, 8), 3)]
+)  # fmt: skip
+def test_fast_sweeps_equal_plain_kernel(kernel, hidden: tuple[int, ...], n_actions: int) -> None:
+    """The fused and SIMD sweeps are the same sequential rule as the straightforward kernel."""
     rng = np.random.default_rng(11)
-    lay = Layout(3, (15, 15))
+    lay = Layout(3, hidden)
     params = init_params(lay, "lecun", rng)
     plain = params.copy()
-    n = 60
-    S = rng.uniform(-1, 1, (n, 2))
-    A = rng.uniform(-1, 1, (n, 1))
-    R = rng.choice([-1.0, 1.0], n)
-    S2 = rng.uniform(-1, 1, (n, 2))
-    T = rng.random(n) < 0.2
+    start = params.copy()
+    n = 80
+    S, A, R, S2, T = random_samples(rng, n, discrete_actions=False)
     acts = np.linspace(-1.0, 1.0, n_actions)[:, None]
     order = rng.permutation(n)
     args = (lay.sizes, lay.woff, lay.aoff, S, A, R, S2, T, order, 0, n, acts, 0.05, 0.95)
-    sweep(params, *args)
-    sweep_plain(plain, *args)
-    np.testing.assert_allclose(params, plain, rtol=0, atol=1e-13)
+    sse = kernel(params, *args)
+    sse_plain = sweep_plain(plain, *args)
+    assert np.abs(params - start).max() > 1e-3  # the network did learn...
+    np.testing.assert_allclose(params, plain, rtol=0, atol=1e-13)  # ...the same way
+    assert sse == pytest.approx(sse_plain, rel=1e-12)

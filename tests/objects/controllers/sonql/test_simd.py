@@ -1,22 +1,23 @@
-"""The SIMD sweep (packed network, φ without libm) is the same sequential rule as the others."""
+"""The SIMD kernel's parts: exp and φ without libm, weight packing, agent option, mountain-car loop.
+
+Its sweep against the plain kernel and torch autograd: test_network.py (parametrized by kernel).
+"""
 
 from __future__ import annotations
 
 import numpy as np
 import pytest
-import torch
 
 from objects.controllers.sonql import SONQL, SONQLConfig
 from objects.controllers.sonql.envs import mountain_car_jit as J
 from objects.controllers.sonql.envs.mountain_car import random_starts
-from objects.controllers.sonql.kernels import PHI_A, PHI_B, sweep_plain
-from objects.controllers.sonql.network import Layout, QNetwork, init_params
+from objects.controllers.sonql.kernels import PHI_A, PHI_B
+from objects.controllers.sonql.network import Layout, init_params
 from objects.controllers.sonql.simd import (
     exp_nonpos,
     pack,
     packed_layout,
     phi_simd,
-    sweep_simd,
     unpack,
 )
 
@@ -50,64 +51,6 @@ def test_pack_unpack_round_trip(hidden: tuple[int, ...]) -> None:
     unpack(WT, lay.sizes, lay.woff, P, wt_off, out_off, back)
     np.testing.assert_array_equal(back, params)
     assert np.all(P[1:-1] % 4 == 0) and np.all(P[1:-1] >= lay.sizes[1:-1])
-
-
-@pytest.mark.parametrize(
-    ("hidden", "n_actions"), [((15, 15), 3), ((15, 15), 2), ((7, 5, 6), 5), ((4,), 3), ((1, 8), 3)]
-)
-def test_simd_sweep_equals_plain_kernel(hidden: tuple[int, ...], n_actions: int) -> None:
-    """Same sequential rule as the straightforward kernel, to float rounding (φ differs by ulp)."""
-    rng = np.random.default_rng(11)
-    lay = Layout(3, hidden)
-    params = init_params(lay, "lecun", rng)
-    plain = params.copy()
-    start = params.copy()
-    n = 80
-    S = rng.uniform(-1, 1, (n, 2))
-    A = rng.uniform(-1, 1, (n, 1))
-    R = rng.choice([-1.0, 1.0], n)
-    S2 = rng.uniform(-1, 1, (n, 2))
-    T = rng.random(n) < 0.2
-    acts = np.linspace(-1.0, 1.0, n_actions)[:, None]
-    order = rng.permutation(n)
-    args = (lay.sizes, lay.woff, lay.aoff, S, A, R, S2, T, order, 0, n, acts, 0.05, 0.95)
-    sse = sweep_simd(params, *args)
-    sse_plain = sweep_plain(plain, *args)
-    assert np.abs(params - start).max() > 1e-3  # the network did learn...
-    np.testing.assert_allclose(params, plain, rtol=0, atol=1e-13)  # ...the same way
-    assert sse == pytest.approx(sse_plain, rel=1e-12)
-
-
-def test_simd_sweep_matches_torch_autograd() -> None:
-    rng = np.random.default_rng(3)
-    lay = Layout(3, (15, 15))
-    params = init_params(lay, "lecun", rng)
-    net = QNetwork(3, (15, 15))
-    net.load_flat(params)
-    n = 40
-    S = rng.uniform(-1, 1, (n, 2))
-    A = rng.choice([-1.0, 0.0, 1.0], (n, 1))
-    R = rng.choice([-1.0, 1.0], n)
-    S2 = rng.uniform(-1, 1, (n, 2))
-    T = rng.random(n) < 0.2
-    acts = np.array([[-1.0], [0.0], [1.0]])
-    alpha, gamma = 0.01, 0.95
-    sweep_simd(params, lay.sizes, lay.woff, lay.aoff, S, A, R, S2, T, np.arange(n), 0, n, acts,
-               alpha, gamma)  # fmt: skip
-    opt = torch.optim.SGD(net.parameters(), lr=alpha)
-    ta = torch.tensor(acts)
-    for k in range(n):
-        with torch.no_grad():
-            if T[k]:
-                d = torch.tensor(R[k])
-            else:
-                xs = torch.cat([torch.tensor(S2[k]).repeat(3, 1), ta], dim=1)
-                d = R[k] + gamma * net(xs).max()
-        q = net(torch.tensor(np.concatenate([S[k], A[k]]))[None])[0]
-        opt.zero_grad()
-        (0.5 * (d - q) ** 2).backward()
-        opt.step()
-    np.testing.assert_allclose(net.to_flat(), params, rtol=0, atol=1e-12)
 
 
 def test_agent_simd_kernel_option() -> None:
