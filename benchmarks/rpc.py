@@ -59,18 +59,13 @@ def _o2ca2_config(endpoint: str, mode: str, **overrides: object):
     )
 
 
-def serve(endpoint: str, pyro_port: int, mode: str) -> None:
-    """The server process: raw queryable + o2ca2 object + Pyro5 daemon, until SIGTERM."""
+def start_pyro_echo(pyro_port: int):
+    """A Pyro5 daemon (marshal serializer) serving ``echo`` on 127.0.0.1, on a daemon thread.
+
+    Returns the daemon (``shutdown()`` it at the end)."""
     import threading
 
     import Pyro5.api
-    import zenoh
-
-    import o2ca2
-    from o2ca2.testing.demo import Counter
-
-    stop = threading.Event()
-    signal.signal(signal.SIGTERM, lambda *_: stop.set())
 
     @Pyro5.api.expose
     class PyroEcho:
@@ -81,6 +76,22 @@ def serve(endpoint: str, pyro_port: int, mode: str) -> None:
     daemon = Pyro5.api.Daemon(host="127.0.0.1", port=pyro_port)
     daemon.register(PyroEcho(), "echo")
     threading.Thread(target=daemon.requestLoop, daemon=True).start()
+    return daemon
+
+
+def serve(endpoint: str, pyro_port: int, mode: str) -> None:
+    """The server process: raw queryable + o2ca2 object + Pyro5 daemon, until SIGTERM."""
+    import threading
+
+    import zenoh
+
+    import o2ca2
+    from o2ca2.testing.demo import Counter
+
+    stop = threading.Event()
+    signal.signal(signal.SIGTERM, lambda *_: stop.set())
+
+    daemon = start_pyro_echo(pyro_port)
 
     with zenoh.open(_zenoh_client_config(endpoint, mode)) as raw:
 
@@ -190,21 +201,12 @@ def floor_server(variant: str, listen: str, router: str, pyro_port: int) -> None
     """Raw queryables of every request shape, a pub/sub echo and a Pyro5 daemon."""
     import threading
 
-    import Pyro5.api
     import zenoh
 
     stop = threading.Event()
     signal.signal(signal.SIGTERM, lambda *_: stop.set())
 
-    @Pyro5.api.expose
-    class PyroEcho:
-        def echo(self, data):
-            return data
-
-    Pyro5.config.SERIALIZER = "marshal"
-    daemon = Pyro5.api.Daemon(host="127.0.0.1", port=pyro_port)
-    daemon.register(PyroEcho(), "echo")
-    threading.Thread(target=daemon.requestLoop, daemon=True).start()
+    daemon = start_pyro_echo(pyro_port)
     with zenoh.open(_floor_config(variant, [listen] if listen else [], [router])) as s:
 
         def plain(q: zenoh.Query) -> None:
