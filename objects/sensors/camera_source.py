@@ -90,11 +90,29 @@ class CameraSource:
     ) -> None:
         self._link: Link[Any] = Link(camera, stub, owner=owner)
         self._feed: Feed[Any] = Feed(camera, "frame", stub, owner=owner, keep=keep)
+        self._owner = owner
         self._operation = operation
+        self._last_key: tuple[int, float] | None = None  # (number, stamp) of the last new frame
+        self._gaps = FrameGaps()
         self._stale_s = stale_s
         self._last_frame_at: float | None = None
         self._started_at: float | None = None
         self.last_error = ""
+
+    def new_frames(self) -> list[Grab] | None:
+        """:meth:`frames` without any frame already returned (a grabbed device repeats its latest
+        frame until the next); each new frame is counted by the owner's frame-gap log."""
+        grabs = self.frames()
+        if grabs is None:
+            return None
+        fresh: list[Grab] = []
+        for grab in grabs:
+            key = (grab.number, grab.stamp_s)
+            if key != self._last_key:
+                self._last_key = key
+                self._gaps.add(grab.stamp_s, self._owner)
+                fresh.append(grab)
+        return fresh
 
     def frames(self) -> list[Grab] | None:
         """The frames received since the last call, oldest first ([] if none is new yet); None

@@ -21,7 +21,7 @@ from typing import Any
 import o2ca2
 from idl.common.types import Odometry, Pose, TimeStamp, Velocity
 from idl.sensors.localization import LocalizationSkeleton, LocalizationState, PositionSource
-from objects.sensors.camera_source import CAMERA_STUB, CameraSource, FrameGaps
+from objects.sensors.camera_source import CAMERA_STUB, CameraSource
 from objects.sensors.localization.localizer import LocalizationEstimate, Localizer, LocalizerConfig
 from simulator.camera_model import CameraModel
 
@@ -49,10 +49,7 @@ class LocalizationObject(LocalizationSkeleton):
     ) -> None:
         self._camera = CameraSource(camera, camera_stub, camera_operation, owner=self)
         self._localizer = Localizer(CameraModel.load(camera_file), config)
-        self._last_number: int | None = None
-        self._last_stamp: float | None = None
         self._frames = 0
-        self._gaps = FrameGaps()
         self._valid = 0
         self._state = LocalizationState(
             odometry=Odometry(
@@ -71,16 +68,12 @@ class LocalizationObject(LocalizationSkeleton):
         )
 
     def step(self, tick: o2ca2.Tick) -> None:
-        grabs = self._camera.frames()
+        grabs = self._camera.new_frames()
         if grabs is None:
             self._invalidate(f"camera {self._camera.name}: {self._camera.last_error}")
             return
-        for grab in grabs:  # every frame since the last step, oldest first
-            if grab.number == self._last_number and grab.stamp_s == self._last_stamp:
-                continue  # no new frame since the last step
-            self._last_number, self._last_stamp = grab.number, grab.stamp_s
+        for grab in grabs:  # every new frame since the last step, oldest first
             self._frames += 1
-            self._gaps.add(grab.stamp_s, self)
             estimate = self._localizer.process(grab.image, grab.stamp_s)
             self._valid += estimate.valid
             self._state = self._to_state(estimate)

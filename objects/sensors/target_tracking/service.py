@@ -15,7 +15,7 @@ from typing import Any
 import o2ca2
 from idl.common.types import TimeStamp
 from idl.sensors.target_tracking import TargetState, TargetTrackingSkeleton, TargetVector
-from objects.sensors.camera_source import CAMERA_STUB, CameraSource, FrameGaps
+from objects.sensors.camera_source import CAMERA_STUB, CameraSource
 from objects.sensors.target_tracking.tracker import (
     TargetMeasurement,
     TargetTracker,
@@ -43,16 +43,14 @@ class TargetTrackingObject(TargetTrackingSkeleton):
     ) -> None:
         self._camera = CameraSource(camera, camera_stub, camera_operation, owner=self)
         self._tracker = TargetTracker(width_px, height_px, config)
-        self._last: tuple[int, float] | None = None
         self._frames = 0
-        self._gaps = FrameGaps()
         self._detections = 0
         self._state = self._to_state(
             TargetMeasurement(0.0, False, [0.0] * 3, [0.0] * 3)  # type: ignore[arg-type]
         )
 
     def step(self, tick: o2ca2.Tick) -> None:
-        grabs = self._camera.frames()
+        grabs = self._camera.new_frames()
         if grabs is None:
             self._tracker.reset()
             self._state = self._state.model_copy(
@@ -63,12 +61,8 @@ class TargetTrackingObject(TargetTrackingSkeleton):
                 }
             )
             return
-        for grab in grabs:  # every frame since the last step, oldest first
-            if self._last == (grab.number, grab.stamp_s):
-                continue  # no new frame since the last step
-            self._last = (grab.number, grab.stamp_s)
+        for grab in grabs:  # every new frame since the last step, oldest first
             self._frames += 1
-            self._gaps.add(grab.stamp_s, self)
             m = self._tracker.process(grab.image, grab.stamp_s)
             self._detections += m.detected
             self._state = self._to_state(m)

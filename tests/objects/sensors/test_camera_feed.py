@@ -74,3 +74,23 @@ def test_target_tracking_processes_every_published_frame_once() -> None:
             time.sleep(0.05)
         assert stub.target().frames == camera.total  # none skipped, none twice
         assert camera.grabs == 0  # watched, never grabbed
+
+
+def test_grabbed_camera_gives_each_frame_once() -> None:
+    """A device that is called repeats its latest frame until the next; new_frames() drops it."""
+    from objects.sensors.camera_source import CameraSource
+
+    class Device:
+        def __init__(self) -> None:
+            self.number = 0
+
+        def grab(self) -> dict:
+            return {"data": bytes(4), "width_px": 2, "height_px": 2, "stamp_s": 0.08 * self.number,
+                    "number": self.number}  # fmt: skip
+
+    device = Device()
+    source = CameraSource(device)
+    assert [g.number for g in source.new_frames()] == [0]
+    assert source.new_frames() == []  # the same frame again
+    device.number = 1
+    assert [g.number for g in source.new_frames()] == [1]
