@@ -99,32 +99,28 @@ class RemoteCaller:
     ) -> Any:
         """Run ``attempt(remaining_wall_s)`` until it does not raise :class:`NoRoute` or the
         timeout passes; ``failed_at``: monotonic start of a first attempt that already failed."""
-        clock = self.system.clock
-        wall_timeout = clock.wall_duration(timeout_s)
+        wall_timeout = self.system.clock.wall_duration(timeout_s)
+        failed = failed_at is not None
+        deadline = (failed_at if failed_at is not None else time.monotonic()) + wall_timeout
         backoff = 0.002
-        skip = failed_at is not None  # that first attempt already found no route
-        deadline = (time.monotonic() if failed_at is None else failed_at) + wall_timeout
-        remaining = wall_timeout  # the first attempt gets exactly the call's timeout
         while True:
-            if not skip:
-                try:
-                    return attempt(max(remaining, 0.001))
-                except NoRoute:
-                    pass
-                except TransportTimeout:
-                    raise errors.CallTimeout(
-                        self.name, operation, f"no reply within {timeout_s:g} s"
-                    ) from None
-            else:
-                skip = False
-                remaining = deadline - time.monotonic()
-            if remaining <= backoff:
-                raise errors.Unavailable(
-                    self.name, operation, f"not reachable within {timeout_s:g} s"
-                ) from None
-            time.sleep(backoff)
-            backoff = min(backoff * 2, 0.05)
             remaining = deadline - time.monotonic()
+            if failed:  # no route yet: wait a little longer each time, until the deadline
+                if remaining <= backoff:
+                    raise errors.Unavailable(
+                        self.name, operation, f"not reachable within {timeout_s:g} s"
+                    ) from None
+                time.sleep(backoff)
+                backoff = min(backoff * 2, 0.05)
+                remaining = deadline - time.monotonic()
+            try:
+                return attempt(max(remaining, 0.001))
+            except NoRoute:
+                failed = True
+            except TransportTimeout:
+                raise errors.CallTimeout(
+                    self.name, operation, f"no reply within {timeout_s:g} s"
+                ) from None
 
 
 def _no_route() -> bool:
