@@ -188,14 +188,6 @@ def decode_model(
         for name, _ in binary:
             ref = data.get(name)
             if type(ref) is dict:
-                loc = ref.get(_BIN) if len(ref) == 1 else None
-                if type(loc) is list and len(loc) == 2:  # (_paste's common case, inlined)
-                    start, length = loc
-                    if type(start) is int and type(length) is int:
-                        if not (start >= 0 and length >= 0 and start + length <= len(blob)):
-                            raise ValueError(f"binary reference {loc} outside the attachment")
-                        data[name] = blob[start : start + length]
-                        continue
                 data[name] = _paste(ref, blob)
         return plan.validator.validate_python(data)  # type: ignore[no-any-return]
     return plan.validator.validate_python(_paste(data, attachment or b""))  # type: ignore[no-any-return]
