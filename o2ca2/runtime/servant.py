@@ -328,11 +328,13 @@ class Servant:
                 finally:
                     self.lock.release()
                 return
-            pending = self._queue
-            if pending.qsize() >= pending.maxsize:  # (BoundedQueue.put_nowait, inlined)
+            try:
+                self._queue.put_nowait((op, q, None, time.perf_counter()))
+            except queue.Full:
                 self.stats.busy += 1
-                raise errors.Busy(self.name, op.name, f"request queue full ({pending.maxsize})")
-            pending.put((op, q, None, time.perf_counter()))
+                raise errors.Busy(
+                    self.name, op.name, f"request queue full ({self._queue.maxsize})"
+                ) from None
         except Exception as exc:
             self._reply_error(q, exc, traceback.format_exc())
 
