@@ -21,13 +21,13 @@ from dataclasses import dataclass
 import numpy as np
 
 from objects.supervision.closed_loop import ClosedLoop, LoopConfig, StepRecord
+from objects.supervision.plots import running_mean_20
 
 __all__ = [
     "DofRun",
     "follow_circle",
     "iterations_to_learn",
     "learn_dof",
-    "mean_last_20",
     "push_to_wall",
 ]
 
@@ -50,18 +50,9 @@ class DofRun:
     loop: ClosedLoop
 
 
-def mean_last_20(rewards: list[float]) -> np.ndarray:
-    """The running mean of the last (up to) 20 rewards, one value per iteration."""
-    r = np.asarray(rewards, dtype=float)
-    c = np.concatenate([[0.0], np.cumsum(r)])
-    n = np.arange(1, len(r) + 1)
-    lo = np.maximum(0, n - 20)
-    return (c[n] - c[lo]) / (n - lo)
-
-
 def iterations_to_learn(rewards: list[float], threshold: float = 0.9) -> int | None:
     """First iteration (1-based) whose mean of the last 20 rewards (20 full) is ≥ threshold."""
-    m = mean_last_20(rewards)
+    m = running_mean_20(rewards)
     for i in range(19, len(m)):
         if m[i] >= threshold:
             return i + 1
