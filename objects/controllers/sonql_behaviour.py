@@ -161,16 +161,12 @@ class SonqlBehaviour(SonqlBehaviourSkeleton):
                 self._last_state = None
                 self._last_action = 0.0
                 return 0.0
-            action = float(agent.select_action(state)[0])  # acts, but learns nothing from it
-            self._last_action = action
-            return action
+            return self._act(state)  # acts, but learns nothing from it
         if self._lost:
             self._since_lost += 1
             if self._since_lost <= self._reacquire_skip:
                 # the velocity filter restarted with the detection: fv is not yet reliable
-                action = float(agent.select_action(state)[0])
-                self._last_action = action
-                return action
+                return self._act(state)
             self._lost = False
             if not (self._lost_sample == "bridge" and self._has_episode):
                 agent.reset_episode()
@@ -183,11 +179,14 @@ class SonqlBehaviour(SonqlBehaviourSkeleton):
                 agent.record_action([executed])
             agent.update_database(agent.assemble_sample(state, reward))
         self._has_episode = True
-        action = float(agent.select_action(state)[0])
         self._last_state = state
-        self._last_action = action
         self._last_position, self._last_velocity = float(state[0]), float(state[1])
-        return action
+        return self._act(state)
+
+    def _act(self, state: np.ndarray) -> float:
+        """The ε-greedy action for ``state``, remembered as the last action."""
+        self._last_action = float(self._agent.select_action(state)[0])
+        return self._last_action
 
     def _enter_gap(self, executed: float | None) -> None:
         """A step whose state is not observed (target lost, or at the end of the f range)."""
