@@ -147,6 +147,8 @@ def sonql_trial(
     kernel: str = "simd",
     epsilon: float = 0.3,
     valid_every: int | None = None,
+    epsilon_end: float | None = None,
+    valid_n: int | None = None,
 ) -> dict[str, Any]:
     """One SONQL trial on mountain car with the thesis network (2 × 15) and γ 0.95, ε 0.3.
 
@@ -160,8 +162,13 @@ def sonql_trial(
     ``valid_every``: validation checks more often than test checkpoints (default: at every
     checkpoint); "selected" is the test score of the network with the best validation score
     (the later one on ties), measured once at the end.
+    ``epsilon_end``: if given, ε follows the same schedule as α (constant, then linear to
+    ``epsilon_end``). ``valid_n``: validation on this many starts (seed ``VALID_SEED``)
+    instead of ``valid``.
     """
     valid_every = eval_every if valid_every is None else valid_every
+    if valid_n is not None:
+        valid = random_starts(valid_n, np.random.default_rng(VALID_SEED))
     chunk = math.gcd(chunk, valid_every, eval_every)
     run = J.sonql_run if kernel == "simd" else J.sonql_run_fused
 
@@ -186,11 +193,10 @@ def sonql_trial(
     t0 = time.time()
     while done < iters:
         k = min(chunk, iters - done)
-        a = alpha
-        if alpha_end is not None and done >= decay_from * iters:
-            a += (alpha_end - alpha) * (done - decay_from * iters) / ((1 - decay_from) * iters)
+        a = _scheduled(alpha, alpha_end, done, decay_from, iters)
+        eps = _scheduled(epsilon, epsilon_end, done, decay_from, iters)
         n, u = run(params, lay.sizes, lay.woff, lay.aoff, S, A, R, S2, T, n, env, k,
-                   a, 0.95, epsilon, density, max_samples, ORDERS[order])  # fmt: skip
+                   a, 0.95, eps, density, max_samples, ORDERS[order])  # fmt: skip
         updates += u
         done += k
         val = np.nan
@@ -208,6 +214,7 @@ def sonql_trial(
     ens = J.ensemble_greedy_steps(stack, lay.sizes, lay.woff, lay.aoff, starts).mean()
     best_test = greedy(best_params, starts).mean()
     return {
+        "seed": int(seed),
         "rows": rows,
         "final": rows[-1][3],
         "ensemble": float(ens),
@@ -218,6 +225,13 @@ def sonql_trial(
         "params": params.tolist(),
         "snaps": snaps,
     }
+
+
+def _scheduled(start: float, end: float | None, done: int, decay_from: float, iters: int) -> float:
+    """``start`` until ``decay_from``·``iters`` iterations, then linear to ``end`` at ``iters``."""
+    if end is None or done < decay_from * iters:
+        return start
+    return start + (end - start) * (done - decay_from * iters) / ((1 - decay_from) * iters)
 
 
 def _trial_job(job: tuple[int, np.ndarray, np.ndarray, dict[str, Any]]) -> dict[str, Any]:
@@ -233,15 +247,19 @@ def run_sonql_config(
     seed0: int,
     jobs: int = 1,
     on_trial: Any = None,
+    seeds: list[int] | None = None,
     **kw: Any,
 ) -> dict[str, Any]:
     """Several trials of one SONQL configuration; keeps trial 0's network snapshots.
 
+    Trial k uses seed ``seed0 + k``, or ``seeds[k]`` when ``seeds`` is given (then ``trials``
+    and ``seed0`` are ignored).
     ``jobs`` > 1 runs trials in that many worker processes (one trial per core at a time);
     ``on_trial(partial summary)`` is called after every finished trial (for incremental saves).
     """
     out: list[dict[str, Any]] = []
-    jobs_list = [(seed0 + t, starts, valid, kw) for t in range(trials)]
+    seeds = [seed0 + t for t in range(trials)] if seeds is None else seeds
+    jobs_list = [(s, starts, valid, kw) for s in seeds]
     if jobs > 1:
         import multiprocessing as mp
 
@@ -404,6 +422,9 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--out", type=Path, default=Path("docs/results"), help="output directory")
     ap.add_argument("--tag", default="", help="suffix of the JSON results file")
     ap.add_argument("--seed0", type=int, default=None, help="first SONQL trial seed (default 100)")
+    ap.add_argument(
+        "--seeds", default=None, help="comma list of SONQL seeds (overrides --trials, --seed0)"
+    )
     ap.add_argument("--sizes", default="1,85,150,280", help="ablation database sizes to run")
     ap.add_argument("--jobs", type=int, default=1, help="worker processes for SONQL trials")
     args = ap.parse_args(argv)
@@ -465,14 +486,29 @@ def main(argv: list[str] | None = None) -> int:
         "improved_anneal_select": dict(
             density=DENSITY_470, alpha=5e-4, alpha_end=0.0, valid_every=250
         ),
+        # screening for "≤ 53 in every trial" (changes to improved_anneal_select, one each)
+        "sel_a10": dict(density=DENSITY_470, alpha=1e-3, alpha_end=0.0, valid_every=250),
+        "sel_eps_decay": dict(
+            density=DENSITY_470, alpha=5e-4, alpha_end=0.0, valid_every=250, epsilon_end=0.05
+        ),
+        "sel_v1000x100": dict(
+            density=DENSITY_470, alpha=5e-4, alpha_end=0.0, valid_every=100, valid_n=1000
+        ),
+        "sel_bounded": dict(
+            density=DENSITY_470, alpha=5e-4, alpha_end=0.0, valid_every=250, init="bounded"
+        ),
+        "sel_late_decay": dict(
+            density=DENSITY_470, alpha=5e-4, alpha_end=0.0, valid_every=250, decay_from=0.75
+        ),
     }
+    seeds = None if args.seeds is None else [int(x) for x in args.seeds.split(",")]
     if "sonql" in only:
         res["sonql"] = {}
         for i, name in enumerate(args.configs.split(",")):
             # with --seed0 every configuration uses the same seeds (paired comparisons)
             seed0 = 100 * (i + 1) if args.seed0 is None else args.seed0
             res["sonql"][name] = run_sonql_config(
-                name, starts, valid, trials, seed0, jobs=args.jobs,
+                name, starts, valid, trials, seed0, jobs=args.jobs, seeds=seeds,
                 on_trial=save_partial("sonql", name), iters=iters, eval_every=every,
                 snaps_at=snaps, **configs[name],
             )  # fmt: skip
@@ -480,16 +516,16 @@ def main(argv: list[str] | None = None) -> int:
         budget = 10_000 if quick else 8_000_000
         res["ablation"] = {}
         sizes = {int(x) for x in args.sizes.split(",")}
-        for size, density in ABLATION_DENSITIES.items():
+        for size, (density, full_iters) in ABLATION.items():
             if size not in sizes:
                 continue
-            d_iters = budget if size == 1 else int(budget / size)
+            d_iters = full_iters if not quick else (budget if size == 1 else int(budget / size))
             ev = max(d_iters // (8 if quick else 20), 1)
-            ev = max(100, ev // 100 * 100)
+            ev = max(50, ev // 50 * 50)
             d_iters = max(ev, d_iters // ev * ev)
             res["ablation"][str(size)] = run_sonql_config(
-                f"D={size}", starts, valid, trials, (args.seed0 or 5000) + size,
-                iters=d_iters, eval_every=ev,
+                f"D={size}", starts, valid, trials, (args.seed0 or 5000) + size, jobs=args.jobs,
+                on_trial=save_partial("ablation", str(size)), iters=d_iters, eval_every=ev,
                 density=density, max_samples=1 if size == 1 else 0,
                 chunk=100 if size > 1 else ev,
             )  # fmt: skip
@@ -503,7 +539,12 @@ def main(argv: list[str] | None = None) -> int:
 
 OUT = Path("docs/results")
 DENSITY_470 = 0.075  # gives ≈ 470–510 samples (measured; the literal t = 0.09 gives ≈ 330)
-ABLATION_DENSITIES = {1: 0.0, 85: 0.17, 150: 0.13, 280: 0.095}
+# database-size ablation at ≈ 8·10⁶ network updates: size → (t, learning iterations). The
+# iterations of D = 85 / 150 / 280 are 8·10⁶ / D (the database fills within a few thousand
+# iterations); D = 470 is t = 0.075, whose database is still growing: 19 000 iterations give
+# ≈ 8·10⁶ updates (the 20 000-iteration runs give 8.6–8.8·10⁶).
+ABLATION = {1: (0.0, 8_000_000), 85: (0.17, 94_000), 150: (0.13, 52_000), 280: (0.095, 28_000),
+            470: (DENSITY_470, 19_000)}  # fmt: skip
 
 if __name__ == "__main__":
     raise SystemExit(main())

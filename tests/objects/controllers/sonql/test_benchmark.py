@@ -8,6 +8,7 @@ import sys
 from pathlib import Path
 
 import numpy as np
+import pytest
 import torch
 
 from objects.controllers.sonql.kernels import sweep
@@ -91,3 +92,48 @@ def test_parallel_trials_equal_sequential() -> None:
     assert seen == [1, 2]
     assert [t["final"] for t in par["trials"]] == [t["final"] for t in seq["trials"]]
     assert par["updates"] == seq["updates"]
+
+
+def _load_report():  # type: ignore[no-untyped-def]
+    spec = importlib.util.spec_from_file_location(
+        "mc_report", ROOT / "benchmarks/mountain_car_report.py"
+    )
+    assert spec is not None and spec.loader is not None
+    mod = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(mod)
+    return mod
+
+
+def _result_file(path: Path, seeds: list[int], finals: list[float], argv: list[str]) -> str:
+    trials = [{"seed": s, "final": f, "selected": f - 1, "ensemble": f, "db_final": 500,
+               "updates": 8e6, "seconds": 1.0, "rows": []}
+              for s, f in zip(seeds, finals, strict=True)]  # fmt: skip
+    cfg = {"config": {"density": 0.075}, "trials": trials}
+    path.write_text(json.dumps({"argv": argv, "sonql": {"c": cfg}}))
+    return str(path)
+
+
+def test_report_merge_pools_trials_by_seed(tmp_path: Path) -> None:
+    report = _load_report()
+    a = _result_file(tmp_path / "a.json", [102, 100], [55.0, 53.0], [])
+    b = _result_file(tmp_path / "b.json", [101], [51.0], [])
+    out = tmp_path / "m.json"
+    report.merge(str(out), [a, b])
+    cfg = json.loads(out.read_text())["sonql"]["c"]
+    assert [t["seed"] for t in cfg["trials"]] == [100, 101, 102]
+    assert cfg["final"]["n"] == 3 and cfg["final"]["mean"] == 53.0
+    assert cfg["selected"]["max"] == 54.0
+
+
+def test_report_rejects_a_seed_twice_and_infers_old_seeds(tmp_path: Path) -> None:
+    report = _load_report()
+    a = _result_file(tmp_path / "a.json", [100], [55.0], [])
+    b = _result_file(tmp_path / "b.json", [100], [51.0], [])
+    with pytest.raises(ValueError, match="seed 100 twice"):
+        report.pooled([a, b])
+    old = tmp_path / "old.json"  # written before trials recorded their seed
+    res = json.loads(Path(a).read_text())
+    del res["sonql"]["c"]["trials"][0]["seed"]
+    res["argv"] = ["--seed0", "134"]
+    old.write_text(json.dumps(res))
+    assert report.pooled([str(old)])["sonql"]["c"]["trials"][0]["seed"] == 134
