@@ -17,8 +17,10 @@ set-point. Those calls are bounded so that a step ends within its period even wh
 the SONQL calls must be answered by ``sonql_budget`` of the period after the step's release
 (else that DOF's action is missing and target following is inactive this step), the set-point
 by ``setpoint_budget``. Every ``report_every`` steps the log gets the ages of the sensor data
-the steps used and the steps' durations (the deployed system's timing,
-docs/results/target-following-deployed.md).
+the steps used (``target``, ``pose``: since the frame's exposure), how old they were when they
+reached this object (``target_received``, ``pose_received``), how old the target measurement
+was when the set-point left (``setpoint``), and the steps' durations (the deployed system's
+timing, docs/results/target-following-deployed.md).
 
 Missing or invalid data makes the affected behaviours inactive and is listed in
 ``state.detail``; the controller itself never stops stepping. When disabled it sends zero
@@ -45,6 +47,7 @@ from idl.controllers.low_level_controller import InvalidSetpoint, LowLevelContro
 from idl.controllers.sonql_behaviour import SonqlBehaviourStub
 from objects.controllers.behaviour_layer import BehaviourLayer, LayerConfig, TargetObservation
 from objects.controllers.coordination import Response
+from objects.controllers.latency import LatencyLog
 from objects.controllers.link import Link, LinkDown
 from objects.controllers.peer_readers import (
     localization_peer,
@@ -111,7 +114,8 @@ class HighLevelController(HighLevelControllerSkeleton):
         self._zero_pending = False
         self._steps = 0
         self._state = HighLevelState(controller_enabled=True)
-        self._timing = _Timing(report_every)
+        self._timing = LatencyLog(report_every)
+        self._sent_at = math.nan  # when this step's set-point left [s, o2ca2 clock]
 
     # ------------------------------------------------------------------ periodic thread
 
@@ -125,6 +129,7 @@ class HighLevelController(HighLevelControllerSkeleton):
         )
         details: list[str] = []
         ages: dict[str, float] = {}
+        self._sent_at = math.nan
         pose = read_pose(self._localization, now, self._max_age_s, details)
         target = read_target(self._target, now, self._max_age_s, details, ages)
         actions = self._sonql_actions(target, details)
@@ -180,6 +185,10 @@ class HighLevelController(HighLevelControllerSkeleton):
         self._deadlines = (math.inf, math.inf)  # calls outside a step are not bounded
         if pose is not None:
             ages["pose"] = pose.age_s
+            ages["pose_received"] = pose.age_s - (now - self._localization.arrived_s)
+        if "target" in ages:
+            ages["target_received"] = ages["target"] - (now - self._target.arrived_s)
+            ages["setpoint"] = ages["target"] + (self._sent_at - now)
         ages["step"] = time.perf_counter() - t0
         line = self._timing.add(ages)
         if line:
@@ -276,36 +285,13 @@ class HighLevelController(HighLevelControllerSkeleton):
         if timeout is None:
             details.append("low-level controller: no time left in this step for the set-point")
             return
+        self._sent_at = self.clock.now()
         try:
             self._low_level.call(
                 "set_setpoint", setpoint.surge, setpoint.heave, setpoint.yaw, timeout_s=timeout
             )
         except (LinkDown, InvalidSetpoint) as exc:
             details.append(f"low-level controller: {exc}")
-
-
-class _Timing:
-    """Means and maxima of the sensor ages and step durations [s] over ``every`` steps."""
-
-    def __init__(self, every: int) -> None:
-        self._every = every
-        self._values: dict[str, list[float]] = {}
-        self._steps = 0
-
-    def add(self, values: Mapping[str, float]) -> str:
-        """Record one step; every ``every`` steps, the summary line (else "")."""
-        for key, value in values.items():
-            if math.isfinite(value):
-                self._values.setdefault(key, []).append(value)
-        self._steps += 1
-        if self._every <= 0 or self._steps < self._every:
-            return ""
-        parts = [
-            f"{key} mean {1e3 * sum(v) / len(v):.0f} ms max {1e3 * max(v):.0f} ms (n {len(v)})"
-            for key, v in sorted(self._values.items())
-        ]
-        self._values, self._steps = {}, 0
-        return f"last {self._every} steps: " + ", ".join(parts)
 
 
 def _report(response: Response, enabled: bool) -> ResponseReport:

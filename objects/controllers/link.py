@@ -12,13 +12,15 @@ message that names the peer, so callers handle one exception type.
 
 A :class:`Feed` is the other way to hear from a peer: it subscribes to one of its published
 attributes and keeps the newest sample, so a periodic thread reads a measurement without waiting
-for a reply.
+for a reply; a thread that must act on every sample as it comes (a vision object on each camera
+frame) waits for one with :meth:`Feed.wait`.
 """
 
 from __future__ import annotations
 
 import contextlib
 import importlib
+import math
 import threading
 import time
 from collections import deque
@@ -26,6 +28,7 @@ from collections.abc import Callable
 from typing import Any, Generic, TypeVar
 
 import o2ca2
+from o2ca2.clock import clock as o2ca2_clock
 
 __all__ = ["Feed", "Link", "LinkDown", "import_stub"]
 
@@ -157,6 +160,8 @@ class Feed(Generic[T]):
     declared on the first :meth:`latest` (so the owner may be constructed before it is served)
     and again ``retry_s`` [s] after a failure. ``keep`` > 1 also keeps the last ``keep``
     samples for :meth:`drain` (a consumer that must see every sample, e.g. every camera frame).
+    Each sample's arrival time on the o2ca2 clock [s] is kept with it (:meth:`latest_timed`,
+    :meth:`drain_timed`): how long a sample took to get here is measured from it.
 
     A ready client (a stub or a test double) cannot be watched: :attr:`watching` is False and
     the caller reads it with :class:`Link` calls instead.
@@ -185,8 +190,10 @@ class Feed(Generic[T]):
         self._next_attempt = 0.0
         self._handle: Any = None
         self._lock = threading.Lock()
+        self._arrived = threading.Condition(self._lock)
         self._latest: Any = None
-        self._queue: deque[Any] = deque(maxlen=max(1, keep))
+        self._latest_at = math.nan
+        self._queue: deque[tuple[Any, float]] = deque(maxlen=max(1, keep))
         self.received = 0
         self.last_error = ""
 
@@ -217,29 +224,50 @@ class Feed(Generic[T]):
         return True
 
     def _on_sample(self, value: Any) -> None:  # transport thread
+        arrived_s = o2ca2_clock.now()
         with self._lock:
-            self._latest = value
-            self._queue.append(value)
+            self._latest, self._latest_at = value, arrived_s
+            self._queue.append((value, arrived_s))
             self.received += 1
+            self._arrived.notify_all()
 
     def latest(self) -> Any:
         """The newest sample, or None (nothing received yet; reason in :attr:`last_error`)."""
+        return self.latest_timed()[0]
+
+    def latest_timed(self) -> tuple[Any, float]:
+        """The newest sample and its arrival time [s, o2ca2 clock]; (None, NaN) before the
+        first (reason in :attr:`last_error`)."""
         if not self._subscribe():
-            return None
+            return None, math.nan
         with self._lock:
-            value = self._latest
+            value, arrived_s = self._latest, self._latest_at
         if value is None:
             self.last_error = f"{self.name}: no {self._attribute} received yet"
-        return value
+        return value, arrived_s
 
     def drain(self) -> list[Any]:
         """Every sample received since the last drain (at most ``keep``), oldest first."""
+        return [value for value, _ in self.drain_timed()]
+
+    def drain_timed(self) -> list[tuple[Any, float]]:
+        """:meth:`drain` with each sample's arrival time [s, o2ca2 clock]."""
         if not self._subscribe():
             return []
         with self._lock:
             values = list(self._queue)
             self._queue.clear()
         return values
+
+    def wait(self, timeout_s: float) -> bool:
+        """Block until a sample not yet drained is queued, at most ``timeout_s`` [s, wall];
+        True if there is one. Subscribes first if needed (while it cannot: sleeps ``timeout_s``,
+        False)."""
+        if not self._subscribe():
+            time.sleep(timeout_s)
+            return False
+        with self._lock:
+            return self._arrived.wait_for(lambda: bool(self._queue), timeout_s)
 
     def close(self) -> None:
         """Stop watching (the owner's ``on_stop``)."""

@@ -52,6 +52,7 @@ class Peer:
         self.feed: Feed[Any] = Feed(target, attribute, stub, owner=owner)
         self._method = method
         self._unwrap = unwrap
+        self.arrived_s = math.nan  # when the last value read reached us [s, o2ca2 clock]
 
     @property
     def name(self) -> str:
@@ -61,7 +62,7 @@ class Peer:
         """The newest value, or None with a reason appended to ``details`` (never raises)."""
         if not self.feed.watching:
             return _call(self.link, self._method, details)
-        value = self.feed.latest()
+        value, self.arrived_s = self.feed.latest_timed()
         if value is None:
             details.append(self.feed.last_error)
             return None
