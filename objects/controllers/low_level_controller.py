@@ -5,6 +5,15 @@ of :mod:`objects.controllers.low_level_law` (four velocity PIDs, superposition, 
 safety) and sends the four thruster speeds. Set-points come from the high-level controller through
 :meth:`LowLevelController.set_setpoint`; the pitch set-point is always 0.
 
+A new set-point is applied at once (``step_on_setpoint``): the call runs a control step before
+it returns, so the thrusters get it without waiting up to a period for the next periodic step
+(the in-process loop of the learning experiments applies it in the same tick). The PIDs
+integrate over the time really elapsed since the previous control step, and a periodic step
+that comes less than half a period after one is skipped, so the high-level controller's 0.3 s
+set-points re-phase the 0.1 s control steps instead of adding to them. Every ``report_every``
+set-points the log gets how long each waited before it was applied and how long the thruster
+commands took (docs/results/target-following-deployed.md).
+
 Safety, as reported in ``state.stop_reason`` (and by a ``control_stopped`` / ``control_resumed``
 notification whenever it changes):
 
@@ -45,6 +54,7 @@ from idl.controllers.low_level_controller import (
 )
 from idl.sensors.water_leakage import LeakSensorsUnavailable, WaterLeakageStub
 from objects.controllers.allocation import THRUSTERS
+from objects.controllers.latency import LatencyLog
 from objects.controllers.link import Link, LinkDown
 from objects.controllers.low_level_law import BodyVelocity, LowLevelLaw, LowLevelStep
 from objects.controllers.low_level_law import StopReason as LawStop
@@ -87,6 +97,8 @@ class LowLevelController(LowLevelControllerSkeleton):
         max_heave_mps: float = 1.0,
         max_yaw_radps: float = 2.0,
         localization_stub: str = LOCALIZATION_STUB,
+        step_on_setpoint: bool = True,
+        report_every: int = 100,
     ) -> None:
         custom = {dof: PidGains(**values) for dof, values in (gains or {}).items()}
         self._law = LowLevelLaw(setpoint_max_age_s=setpoint_max_age_s)  # dt set by each tick
@@ -106,6 +118,11 @@ class LowLevelController(LowLevelControllerSkeleton):
         self._zero_pending = False
         self._last_reason = StopReason.STOP_NONE
         self._state = LowLevelState(control_enabled=True)
+        self._step_on_setpoint = step_on_setpoint
+        self._period_s = self._law.dt_s  # the periodic thread's, once it has ticked [s]
+        self._last_control_s: float | None = None  # o2ca2 clock of the last control step [s]
+        self._setpoint_at: float | None = None  # arrival of a set-point not yet applied [s]
+        self._latency = LatencyLog(report_every, "set-points")
 
     # ------------------------------------------------------------------ lifecycle
 
@@ -130,20 +147,38 @@ class LowLevelController(LowLevelControllerSkeleton):
     # ------------------------------------------------------------------ periodic thread
 
     def step(self, tick: o2ca2.Tick) -> None:
-        self._law.set_period(tick.period_s)
+        self._period_s = tick.period_s
         now = self.clock.now()
-        details: list[str] = []
         if not self._enabled:
+            details: list[str] = []
             result = self._law.stopped(LawStop.DISABLED, now)
             if self._zero_pending:
                 details += self._send(result.rpm)
                 self._zero_pending = False
+            self._last_control_s = None
             self._finish(result, None, details)
             return
+        if self._last_control_s is not None and now - self._last_control_s < 0.5 * tick.period_s:
+            return  # a set-point's control step ran just now
+        self._control(now)
+
+    def _control(self, now: float) -> None:
+        """One control step at ``now`` [s]: the PIDs over the time since the previous one."""
+        last, self._last_control_s = self._last_control_s, now
+        dt = self._period_s if last is None else now - last
+        self._law.set_period(min(max(dt, 0.1 * self._period_s), 2.0 * self._period_s))
+        details: list[str] = []
         leak = self._read_leak(details)
         velocity = self._read_velocity(now, details)
         result = self._law.step(now, velocity, leak)
         details += self._send(result.rpm)
+        if self._setpoint_at is not None:
+            line = self._latency.add(
+                {"wait": now - self._setpoint_at, "thrusters": self.clock.now() - now}
+            )
+            self._setpoint_at = None
+            if line:
+                self.log.info("%s: %s", self.object_name, line)
         self._finish(result, velocity, details)
 
     # ------------------------------------------------------------------ requests thread
@@ -153,7 +188,16 @@ class LowLevelController(LowLevelControllerSkeleton):
             limit = self._limits[name]
             if not math.isfinite(value) or abs(value) > limit:
                 raise InvalidSetpoint(field=name, value=value, limit=limit)
-        self._law.set_setpoints(surge, heave, yaw, self.clock.now())
+        now = self.clock.now()
+        self._law.set_setpoints(surge, heave, yaw, now)
+        self._setpoint_at = now
+        if self._step_on_setpoint and self._enabled and self._o2ca2_served():
+            self._control(now)
+
+    def _o2ca2_served(self) -> bool:
+        """True when the object is served (its periodic thread runs): only then does a
+        set-point run a control step (an object driven by hand steps when told)."""
+        return getattr(self, "_o2ca2_servant", None) is not None
 
     def get_gains(self, dof: ControlDof) -> PidSettings:
         g = self._law.pids[_DOFS[ControlDof(dof)]].gains

@@ -265,3 +265,50 @@ def test_a_hanging_learner_costs_at_most_the_steps_budget() -> None:
         assert state.target_following.activation == 0.0  # no action from the learners
         assert low.setpoints  # the set-point was still sent
         assert yaw.samples == 0
+
+
+@pytest.mark.timeout(60)
+def test_feed_wait_wakes_on_a_sample_and_keeps_its_arrival_time() -> None:
+    target = PublishingTarget()
+    with memory_system() as h:
+        h.serve(target, "target_tracking", period_s=PERIOD_S)
+        stub = "idl.sensors.target_tracking:TargetTrackingStub"
+        feed: Feed[Any] = Feed("target_tracking", "state", stub, keep=50, system=h.client)
+        assert feed.wait(5.0)  # returns as soon as a sample is queued
+        wait_for(lambda: feed.received >= 3)
+        samples = feed.drain_timed()
+        assert samples and all(arrived >= s.stamp.time_s for s, arrived in samples)
+        value, arrived = feed.latest_timed()
+        assert value is not None and arrived >= value.stamp.time_s
+        feed.close()
+
+
+@pytest.mark.timeout(60)
+def test_low_level_controller_applies_a_set_point_when_it_arrives() -> None:
+    """A period of 30 s: only the set-point's own control step can drive the thrusters."""
+    loc = PublishingLocalization()
+    thrusters = {name: FakeThruster() for name in ("x1", "x2", "z1", "z2")}
+    with memory_system() as h:
+        vision = h.system()
+        vision.serve(loc, "localization", period_s=PERIOD_S)
+        llc = LowLevelController("localization", DryLeak(), thrusters)
+        stub = h.serve_and_connect(llc, "low_level", LowLevelControllerStub, period_s=30.0)
+        wait_for(lambda: llc._localization.feed.received > 0)  # feedback known
+        sent = len(thrusters["x1"].rpm)
+        stub.set_setpoint(0.3, 0.0, 0.0)  # surge
+        assert len(thrusters["x1"].rpm) == sent + 1  # sent before the call returned
+        assert thrusters["x1"].rpm[-1] > 0 and thrusters["x2"].rpm[-1] > 0
+        state = stub.state()
+        assert state.setpoint.surge == pytest.approx(0.3) and state.surge.setpoint == 0.3
+
+
+@pytest.mark.timeout(60)
+def test_low_level_controller_waits_for_its_step_when_told_to() -> None:
+    thrusters = {name: FakeThruster() for name in ("x1", "x2", "z1", "z2")}
+    with memory_system() as h:
+        llc = LowLevelController(PublishingLocalization(), DryLeak(), thrusters,
+                                 step_on_setpoint=False)  # fmt: skip
+        stub = h.serve_and_connect(llc, "low_level", LowLevelControllerStub, period_s=30.0)
+        sent = len(thrusters["x1"].rpm)
+        stub.set_setpoint(0.3, 0.0, 0.0)
+        assert len(thrusters["x1"].rpm) == sent
