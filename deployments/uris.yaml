@@ -75,13 +75,14 @@ hosts:
     address: 10.0.0.2
     port: 7447
     security: {allow: []}
-    objects:                  # both process every camera frame (12.5 Hz) once; they look for
-      # new frames every 0.04 s rather than the IDL's 0.08 s so that a frame waits ≤ 40 ms
-      # (the thesis's grabber woke the thread per frame): docs/results/target-following-deployed.md
+    objects:                  # both process every camera frame (12.5 Hz) once, as soon as it
+      # arrives (the thesis's grabber woke the thread per frame); their periodic step only takes
+      # a frame the frame thread missed and notices a silent camera, so it runs every 0.2 s
+      # rather than the IDL's 0.08 s: docs/results/target-following-deployed.md
       - {name: target_tracking, class: "objects.sensors.target_tracking.service:TargetTrackingObject",
-         parameters: {camera: camera_forward}, depends_on: [camera_forward], period: 0.04}
+         parameters: {camera: camera_forward}, depends_on: [camera_forward], period: 0.2}
       - {name: localization, class: "objects.sensors.localization.service:LocalizationObject",
-         parameters: {camera: camera_downward}, depends_on: [camera_downward], period: 0.04}
+         parameters: {camera: camera_downward}, depends_on: [camera_downward], period: 0.2}
 
   supervision:                # the operator's computer: architecture control and teleoperation
     address: 10.0.0.3

@@ -13,15 +13,18 @@ numpy ``image`` is used as is.
 
 A camera given by *name* is watched instead: the device publishes every new frame on its
 ``frame`` attribute and :meth:`CameraSource.frames` returns every frame received since the last
-call, oldest first, so a vision object whose 0.08 s step is not in phase with the camera still
-processes each frame once (its Savitzky–Golay filters assume one sample per frame period), and
-no step waits for an image to cross the network. A ready client (stub or test double) is called.
+call, oldest first (each with the time it arrived), so a vision object processes each frame once
+(its Savitzky–Golay filters assume one sample per frame period) whenever it looks, and no step
+waits for an image to cross the network; :meth:`CameraSource.wait` blocks until a frame arrives
+(:class:`~objects.sensors.frame_worker.FrameWorker`: processing on arrival). A ready client
+(stub or test double) is called.
 """
 
 from __future__ import annotations
 
+import math
 import time
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from typing import Any
 
 import numpy as np
@@ -37,11 +40,13 @@ CAMERA_STUB = "idl.devices.camera:CameraStub"
 
 @dataclass(frozen=True)
 class Grab:
-    """One frame: image (H, W) or (H, W, 3) uint8, time stamp [s], frame number."""
+    """One frame: image (H, W) or (H, W, 3) uint8, time stamp [s], frame number, and when it
+    reached the vision object [s, o2ca2 clock; NaN when not known]."""
 
     image: NDArray[np.uint8]
     stamp_s: float
     number: int
+    received_s: float = math.nan
 
 
 def _field(reply: Any, *names: str, default: Any = None) -> Any:
@@ -124,9 +129,9 @@ class CameraSource:
         if self._started_at is None:
             self._started_at = now
         out: list[Grab] = []
-        for sample in self._feed.drain():
+        for sample, arrived_s in self._feed.drain_timed():
             try:
-                out.append(decode_frame(sample))
+                out.append(replace(decode_frame(sample), received_s=arrived_s))
             except ValueError as exc:
                 self.last_error = f"{self.name}: {exc}"
         if out:
@@ -140,6 +145,16 @@ class CameraSource:
             )
             return None
         return []
+
+    @property
+    def watched(self) -> bool:
+        """True when the camera is a name: its frames come by subscription (:meth:`wait`)."""
+        return self._feed.watching
+
+    def wait(self, timeout_s: float) -> bool:
+        """Block until a frame not yet taken has arrived, at most ``timeout_s`` [s, wall]; True
+        if one has (a watched camera only: a called one returns False at once)."""
+        return self._feed.watching and self._feed.wait(timeout_s)
 
     def close(self) -> None:
         self._feed.close()
@@ -164,7 +179,8 @@ class CameraSource:
 
 class FrameGaps:
     """Counts frames whose stamp follows the previous one by more than ``1.5 × period_s`` (a
-    frame the vision object never processed); logs a line every ``every`` frames."""
+    frame the vision object never processed); logs a line every ``every`` frames (how late the
+    frames were is the vision object's latency line)."""
 
     def __init__(self, period_s: float = 0.08, every: int = 375) -> None:
         self._period_s = period_s
@@ -173,12 +189,8 @@ class FrameGaps:
         self._frames = 0
         self._gaps = 0
         self._largest_s = 0.0
-        self._age_sum_s = 0.0
 
     def add(self, stamp_s: float, owner: Any) -> None:
-        clock = getattr(owner, "clock", None)
-        if clock is not None:
-            self._age_sum_s += clock.now() - stamp_s
         if self._last_s is not None:
             step = stamp_s - self._last_s
             self._gaps += step > 1.5 * self._period_s
@@ -189,13 +201,11 @@ class FrameGaps:
             log = getattr(owner, "log", None)
             if log is not None:
                 log.info(
-                    "%s: last %d frames: %d gaps (a frame missed), largest step %.0f ms,"
-                    " mean age when processed %.0f ms",
+                    "%s: last %d frames: %d gaps (a frame missed), largest step %.0f ms",
                     getattr(owner, "object_name", "?"),
                     self._frames,
                     self._gaps,
                     1e3 * self._largest_s,
-                    1e3 * self._age_sum_s / self._frames,
                 )
             self._frames = self._gaps = 0
-            self._largest_s = self._age_sum_s = 0.0
+            self._largest_s = 0.0

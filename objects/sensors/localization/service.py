@@ -1,11 +1,13 @@
-"""The localization o2ca2 object (thesis §6.3, §6.4.2): vision computer, periodic 0.08 s.
+"""The localization o2ca2 object (thesis §6.3, §6.4.2): vision computer, 12.5 frames/s.
 
-Every step takes the downward frames the camera device published since the last step (normally
-one; a device given as a client is grabbed from) and runs
-:class:`~objects.sensors.localization.Localizer` on each new one, in order. ``odometry()`` gives
-the last estimate — pose in {T}, velocity in {R}, validity and the frame's time stamp — which the
-low-level controller reads every 0.1 s; ``state`` (published after every step) adds the
-diagnostics.
+Each downward frame the camera device publishes is processed as soon as it arrives (a
+:class:`~objects.sensors.frame_worker.FrameWorker` thread, under the object lock) by
+:class:`~objects.sensors.localization.Localizer`, in order, and ``state`` is published at once;
+the periodic step takes any frame not taken yet (a device given as a client is grabbed from
+there) and notices a camera that stopped. ``odometry()`` gives the last estimate — pose in {T},
+velocity in {R}, validity and the frame's time stamp — which the controllers read from the
+published ``state`` (with the diagnostics). Every ``report_every`` frames the log gets how old
+the frames were when they arrived and when their estimate was ready.
 
 When the camera does not answer, the estimate keeps its old time stamp and is marked invalid, so
 its age tells clients it is stale. Constructed with the calibrated camera file (default
@@ -21,7 +23,9 @@ from typing import Any
 import o2ca2
 from idl.common.types import Odometry, Pose, TimeStamp, Velocity
 from idl.sensors.localization import LocalizationSkeleton, LocalizationState, PositionSource
+from objects.controllers.latency import LatencyLog
 from objects.sensors.camera_source import CAMERA_STUB, CameraSource
+from objects.sensors.frame_worker import FrameWorker
 from objects.sensors.localization.localizer import LocalizationEstimate, Localizer, LocalizerConfig
 from simulator.camera_model import CameraModel
 
@@ -46,8 +50,13 @@ class LocalizationObject(LocalizationSkeleton):
         camera_stub: str = CAMERA_STUB,
         camera_operation: str = "grab",
         config: LocalizerConfig | None = None,
+        *,
+        on_arrival: bool = True,
+        report_every: int = 375,
     ) -> None:
         self._camera = CameraSource(camera, camera_stub, camera_operation, owner=self)
+        self._worker = FrameWorker(self, self._camera, self._take_frames) if on_arrival else None
+        self._latency = LatencyLog(report_every, "frames")
         self._localizer = Localizer(CameraModel.load(camera_file), config)
         self._frames = 0
         self._valid = 0
@@ -67,18 +76,37 @@ class LocalizationObject(LocalizationSkeleton):
             valid_frames=0,
         )
 
+    def on_start(self) -> None:
+        if self._worker is not None:
+            self._worker.start()
+
     def step(self, tick: o2ca2.Tick) -> None:
+        self._take_frames()
+
+    def _take_frames(self) -> bool:
+        """Process every frame not taken yet, oldest first; True if the state changed."""
         grabs = self._camera.new_frames()
         if grabs is None:
             self._invalidate(f"camera {self._camera.name}: {self._camera.last_error}")
-            return
-        for grab in grabs:  # every new frame since the last step, oldest first
+            return True
+        for grab in grabs:
             self._frames += 1
             estimate = self._localizer.process(grab.image, grab.stamp_s)
             self._valid += estimate.valid
             self._state = self._to_state(estimate)
+            line = self._latency.add(
+                {
+                    "received": grab.received_s - grab.stamp_s,
+                    "result": self.clock.now() - grab.stamp_s,
+                }
+            )
+            if line:
+                self.log.info("%s: %s", self.object_name, line)
+        return bool(grabs)
 
     def on_stop(self) -> None:
+        if self._worker is not None:
+            self._worker.stop()
         self._camera.close()
 
     def _to_state(self, e: LocalizationEstimate) -> LocalizationState:

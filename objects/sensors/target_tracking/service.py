@@ -1,11 +1,13 @@
-"""The target-tracking o2ca2 object (thesis §6.2, §6.4.2): vision computer, periodic 0.08 s.
+"""The target-tracking o2ca2 object (thesis §6.2, §6.4.2): vision computer, 12.5 frames/s.
 
-Every step takes the forward colour frames the camera device published since the last step
-(normally one; a device given as a client is grabbed from) and runs
-:class:`~objects.sensors.target_tracking.TargetTracker` on each new one, in order. ``target()``
-gives the last normalized position f, its velocity df/dt, the detected flag and the frame's time
-stamp; ``state`` is the same, published after every step. A camera that does not answer gives
-"not detected".
+Each forward colour frame the camera device publishes is processed as soon as it arrives (a
+:class:`~objects.sensors.frame_worker.FrameWorker` thread, under the object lock) by
+:class:`~objects.sensors.target_tracking.TargetTracker`, in order, and ``state`` is published
+at once. The periodic step takes any frame not taken yet (a device given as a client is grabbed
+from there) and notices a camera that stopped: it gives "not detected". ``target()`` gives the
+last normalized position f, its velocity df/dt, the detected flag and the frame's time stamp;
+``state`` is the same. Every ``report_every`` frames the log gets how old the frames were when
+they arrived and when their result was ready (docs/results/target-following-deployed.md).
 """
 
 from __future__ import annotations
@@ -15,7 +17,9 @@ from typing import Any
 import o2ca2
 from idl.common.types import TimeStamp
 from idl.sensors.target_tracking import TargetState, TargetTrackingSkeleton, TargetVector
+from objects.controllers.latency import LatencyLog
 from objects.sensors.camera_source import CAMERA_STUB, CameraSource
+from objects.sensors.frame_worker import FrameWorker
 from objects.sensors.target_tracking.tracker import (
     TargetMeasurement,
     TargetTracker,
@@ -40,8 +44,13 @@ class TargetTrackingObject(TargetTrackingSkeleton):
         camera_stub: str = CAMERA_STUB,
         camera_operation: str = "grab",
         config: TrackerConfig | None = None,
+        *,
+        on_arrival: bool = True,
+        report_every: int = 375,
     ) -> None:
         self._camera = CameraSource(camera, camera_stub, camera_operation, owner=self)
+        self._worker = FrameWorker(self, self._camera, self._take_frames) if on_arrival else None
+        self._latency = LatencyLog(report_every, "frames")
         self._tracker = TargetTracker(width_px, height_px, config)
         self._frames = 0
         self._detections = 0
@@ -49,7 +58,15 @@ class TargetTrackingObject(TargetTrackingSkeleton):
             TargetMeasurement(0.0, False, [0.0] * 3, [0.0] * 3)  # type: ignore[arg-type]
         )
 
+    def on_start(self) -> None:
+        if self._worker is not None:
+            self._worker.start()
+
     def step(self, tick: o2ca2.Tick) -> None:
+        self._take_frames()
+
+    def _take_frames(self) -> bool:
+        """Process every frame not taken yet, oldest first; True if the state changed."""
         grabs = self._camera.new_frames()
         if grabs is None:
             self._tracker.reset()
@@ -60,14 +77,25 @@ class TargetTrackingObject(TargetTrackingSkeleton):
                     "velocity": _vector([0.0] * 3),
                 }
             )
-            return
-        for grab in grabs:  # every new frame since the last step, oldest first
+            return True
+        for grab in grabs:
             self._frames += 1
             m = self._tracker.process(grab.image, grab.stamp_s)
             self._detections += m.detected
             self._state = self._to_state(m)
+            line = self._latency.add(
+                {
+                    "received": grab.received_s - grab.stamp_s,
+                    "result": self.clock.now() - grab.stamp_s,
+                }
+            )
+            if line:
+                self.log.info("%s: %s", self.object_name, line)
+        return bool(grabs)
 
     def on_stop(self) -> None:
+        if self._worker is not None:
+            self._worker.stop()
         self._camera.close()
 
     def _to_state(self, m: TargetMeasurement) -> TargetState:

@@ -1,7 +1,9 @@
 """Vision objects given a camera *by name* take its published frames: each frame once, in order.
 
 A camera double publishes a numbered frame every 20 ms; target tracking, stepping every 50 ms
-(never in phase with the camera), must process every published frame exactly once.
+(never in phase with the camera), must process every published frame exactly once; with a
+periodic step far longer than the run, each frame is processed as it arrives (its frame thread),
+and only at the step when that thread is switched off.
 """
 
 from __future__ import annotations
@@ -74,6 +76,36 @@ def test_target_tracking_processes_every_published_frame_once() -> None:
             time.sleep(0.05)
         assert stub.target().frames == camera.total  # none skipped, none twice
         assert camera.grabs == 0  # watched, never grabbed
+
+
+@pytest.mark.timeout(60)
+@pytest.mark.parametrize("on_arrival", [True, False])
+def test_vision_objects_process_frames_on_arrival(on_arrival: bool) -> None:
+    from idl.sensors.localization import LocalizationStub
+    from objects.sensors.localization.service import LocalizationObject
+
+    forward, downward = PublishingCamera(frames=5), PublishingCamera(frames=5)
+    with memory_system() as h:
+        onboard = h.system()
+        tracking = h.serve_and_connect(
+            TargetTrackingObject("camera_forward", on_arrival=on_arrival),
+            "target_tracking", TargetTrackingStub, period_s=30.0,
+        )  # fmt: skip
+        localization = h.serve_and_connect(
+            LocalizationObject("camera_downward", on_arrival=on_arrival),
+            "localization", LocalizationStub, period_s=30.0,
+        )  # fmt: skip
+        time.sleep(0.2)  # both ran their first step (no frame yet) and subscribed
+        onboard.serve(forward, "camera_forward", period_s=0.02)
+        onboard.serve(downward, "camera_downward", period_s=0.02)
+        deadline = time.monotonic() + 5.0
+        while time.monotonic() < deadline and (
+            tracking.target().frames < 5 or localization.last_state().frames < 5
+        ):
+            time.sleep(0.05)
+        expected = 5 if on_arrival else 0  # without the frame thread: not before the next step
+        assert tracking.target().frames == expected
+        assert localization.last_state().frames == expected
 
 
 def test_grabbed_camera_gives_each_frame_once() -> None:
