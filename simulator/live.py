@@ -5,7 +5,9 @@ o2ca2 clock time; the world runs as many physics steps as are due (so simulated 
 clock, including a deployment's time scale) and, at every camera tick (80 ms), takes a
 *snapshot* of what the cameras see. Frames are rendered from the latest snapshot by whoever
 asks first (:meth:`LiveWorld.frame`: the camera objects, in their own threads), so the 10 ms
-physics period never waits for rendering and a camera nobody serves costs nothing.
+physics period never waits for rendering and a camera nobody serves costs nothing; a camera
+waits for the next snapshot with :meth:`LiveWorld.wait_snapshot` (a frame grabber's "frame
+complete") and renders it at once.
 
 When the host is too slow, at most :data:`MAX_CATCH_UP_STEPS` steps run per call and the rest
 are dropped (counted in ``lagging_steps``): simulated time then runs slower than the clock, which
@@ -67,6 +69,7 @@ class LiveWorld:
 
     def __init__(self, params: SimulatorParams | None = None) -> None:
         self.lock = threading.RLock()
+        self._snapshot_taken = threading.Condition(self.lock)
         self._render_locks = {c: threading.Lock() for c in CAMERAS}
         self._numbers = dict.fromkeys(CAMERAS, 0)  # never reset: clients always see new frames
         self._serial = 0
@@ -152,6 +155,16 @@ class LiveWorld:
             sim.time_s,
             (self.origin_s or 0.0) + sim.time_s,
         )
+        self._snapshot_taken.notify_all()
+
+    def wait_snapshot(self, after: int, timeout_s: float) -> int:
+        """Wait until a camera snapshot newer than serial ``after`` exists, at most
+        ``timeout_s`` [s, wall]; returns the latest snapshot's serial (``after`` if none came)."""
+        with self.lock:
+            self._snapshot_taken.wait_for(
+                lambda: self._snapshot is not None and self._snapshot.serial != after, timeout_s
+            )
+            return self._snapshot.serial if self._snapshot is not None else after
 
     def frame(self, camera: str) -> LiveFrame | None:
         """The latest frame of ``camera`` (rendered now if the latest camera tick is newer).

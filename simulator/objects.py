@@ -7,8 +7,9 @@ All objects of one process share one :class:`~simulator.live.LiveWorld` (``world
 * ``motor_x1`` … ``motor_z2`` — :class:`MotorDriverDevice`, ``devices::MotorDriver``: set
   speed, enable, disable, read speed and current;
 * ``camera_forward``, ``camera_downward`` — :class:`CameraDevice`, ``devices::Camera``: renders
-  the newest snapshot in its own thread; ``grab`` and the ``frame`` attribute, published once
-  per new frame (binary, 12.5 Hz);
+  each snapshot as soon as it is taken, in a grabber thread of its own (its periodic step renders
+  any snapshot the grabber missed); ``grab`` and the ``frame`` attribute, published once per new
+  frame (binary, 12.5 Hz);
 * ``water_sensors`` — :class:`WaterSensorsDevice`, ``devices::WaterSensors``: the five inputs;
 * ``ground_truth`` — :class:`GroundTruthDevice`, ``devices::GroundTruth``: evaluation and the
   console only, published at 10 Hz.
@@ -22,6 +23,8 @@ from __future__ import annotations
 
 import math
 import sys
+import threading
+from typing import Any
 
 import o2ca2
 from idl.common.types import Pose, Velocity
@@ -35,6 +38,7 @@ from idl.devices.simulation import (
     SimulationStatus,
 )
 from idl.devices.water_sensors import LeakInputs, WaterSensorsSkeleton
+from o2ca2.runtime.priority import apply_thread_priority
 from simulator.frames import CAMERA_TICKS, TICK_S
 from simulator.live import LiveWorld, world
 from simulator.params import SimulatorParams
@@ -50,6 +54,10 @@ __all__ = [
 
 SWITCH_INTERVAL_S = 0.001
 """Interpreter switch interval set by the simulator object for its process [s]."""
+GRAB_WAIT_S = 0.1
+"""Longest wait of a camera's grabber thread for a snapshot before it checks its stop flag [s]."""
+REPORT_FRAMES = 375
+"""A camera logs how late its frames were published every this many frames (30 s)."""
 
 _FAULTS = {
     PropellerFault.PROPELLER_OK: "none",
@@ -214,14 +222,25 @@ class MotorDriverDevice(MotorDriverSkeleton):
 
 
 class CameraDevice(CameraSkeleton):
-    """The frame grabber of camera ``camera`` (``forward`` or ``downward``)."""
+    """The frame grabber of camera ``camera`` (``forward`` or ``downward``).
 
-    def __init__(self, camera: str = "forward", world_name: str = "uris") -> None:
+    Served, it renders and publishes each snapshot as soon as the simulator takes it (a grabber
+    thread at the object's priority); ``on_snapshot=False`` leaves that to the 20 ms periodic
+    step (up to 20 ms later). Every :data:`REPORT_FRAMES` frames the log gets how long after the
+    exposure the frames were published (``published``) and the render time (``render``).
+    """
+
+    def __init__(
+        self, camera: str = "forward", world_name: str = "uris", on_snapshot: bool = True
+    ) -> None:
         if camera not in ("forward", "downward"):
             raise ValueError("CameraDevice.camera: expected 'forward' or 'downward'")
         self._camera = camera
         self._world_name = world_name
         self._published = -1
+        self._on_snapshot = on_snapshot
+        self._stop = threading.Event()
+        self._timing: dict[str, list[float]] = {"published": [], "render": []}
         world(world_name)
 
     def _latest(self) -> Frame | None:
@@ -240,12 +259,60 @@ class CameraDevice(CameraSkeleton):
             number=live.number,
         )
 
+    def on_start(self) -> None:
+        servant = getattr(self, "_o2ca2_servant", None)
+        if self._on_snapshot and servant is not None:
+            self._stop.clear()
+            threading.Thread(
+                target=self._grabber, args=(servant,), name=f"{servant.name}:grabber", daemon=True
+            ).start()
+
+    def on_stop(self) -> None:
+        self._stop.set()  # the grabber ends within GRAB_WAIT_S
+
     def step(self, tick: o2ca2.Tick) -> None:
         """Render the newest camera tick (if any) and publish it once."""
-        live = world(self._world_name).frame(self._camera)
-        if live is not None and live.number != self._published:
-            self._published = live.number
-            self.publish("frame")
+        self._publish_new()
+
+    def _publish_new(self) -> None:
+        """Render the newest snapshot if it is not published yet, and publish it (callers hold
+        the object lock, so the step and the grabber never publish one frame twice)."""
+        w = world(self._world_name)
+        t0 = self.clock.now()
+        live = w.frame(self._camera)
+        if live is None or live.number == self._published:
+            return
+        self._published = live.number
+        rendered = self.clock.now()
+        self.publish("frame")
+        self._timing["render"].append(rendered - t0)
+        self._timing["published"].append(self.clock.now() - live.stamp_s)
+        if len(self._timing["published"]) >= REPORT_FRAMES:
+            parts = [
+                f"{key} mean {1e3 * sum(v) / len(v):.0f} ms max {1e3 * max(v):.0f} ms (n {len(v)})"
+                for key, v in sorted(self._timing.items())
+            ]
+            self.log.info(
+                "%s: last %d frames: %s", self.object_name, REPORT_FRAMES, ", ".join(parts)
+            )
+            self._timing = {"published": [], "render": []}
+
+    def _grabber(self, servant: Any) -> None:
+        """Wait for each snapshot of the shared world; render and publish it at once."""
+        apply_thread_priority(servant.priority, servant.name, servant.system.config.priorities)
+        lock = servant.lock
+        serial = -1
+        while not self._stop.is_set():
+            latest = world(self._world_name).wait_snapshot(serial, GRAB_WAIT_S)
+            if latest == serial:
+                continue
+            serial = latest
+            try:
+                with lock:
+                    if not self._stop.is_set():
+                        self._publish_new()
+            except Exception:  # the periodic step still publishes
+                self.log.exception("%s: grabbing a frame failed", self.object_name)
 
     def grab(self) -> Frame:
         frame = self._latest()

@@ -177,3 +177,30 @@ def test_robot_objects_drive_the_simulator_through_its_devices(rig) -> None:
     rig["sim"].set_leak("thruster_z2", True)
     state = leak.state()
     assert state.thruster_z2 and state.leak and not state.hull
+
+
+@pytest.mark.timeout(60)
+@pytest.mark.parametrize("on_snapshot", [True, False])
+def test_a_camera_publishes_each_snapshot_when_it_is_taken(on_snapshot: bool) -> None:
+    """Its periodic step (30 s here) runs once at the start; only the grabber thread, woken by
+    each snapshot, can publish the frames of the snapshots taken after it."""
+    name = f"grabber-{next(_WORLDS)}"
+    live = world(name)
+    with memory_system() as h:
+        cam = CameraDevice("forward", name, on_snapshot=on_snapshot)
+        stub = h.serve_and_connect(cam, "camera_forward", CameraStub, period_s=30.0)
+        numbers: list[int] = []
+        handle = h.system().watch(stub, "frame", lambda f: numbers.append(f.number))
+        try:
+            time.sleep(0.2)  # the first (empty) step has run
+            now = 0.0  # the world's pace is the caller's: 10 ms steps here
+            for k in range(30):  # 0.3 s of simulated time: snapshots at 0 and every 80 ms
+                live.advance_to(now + 0.01 * k)
+                time.sleep(0.01)
+            deadline = time.monotonic() + 3.0
+            while on_snapshot and len(numbers) < 4 and time.monotonic() < deadline:
+                time.sleep(0.02)
+        finally:
+            handle.undeclare()
+        assert len(numbers) >= 4 if on_snapshot else numbers == []
+        assert len(set(numbers)) == len(numbers)
