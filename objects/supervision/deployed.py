@@ -5,11 +5,18 @@
 --headless`` (every object, three simulated hosts on this machine), and meanwhile samples the CPU
 time of the whole process tree from ``/proc`` once a second. Afterwards it counts each object's
 periodic-thread overruns from the launch output (the runtime logs every late step, with
-"(+N more)" when it groups them) and reads the scenario's ``summary.json``.
+"(+N more)" when it groups them), reads the scenario's ``summary.json`` and puts together the
+latency of the path from a camera frame to the thrusters (:func:`latency_breakdown`) from the
+objects' latency lines (:mod:`objects.controllers.latency`).
+
+``python -m objects.supervision.deployed run --time-scale S --out DIR [--seed N] [--baseline]``
+runs it from the command line (``--seed``: the scenario's simulator seed; ``--baseline``: the
+system as it was before frames and set-points were handled on arrival, :data:`BASELINE`).
 """
 
 from __future__ import annotations
 
+import math
 import os
 import re
 import shutil
@@ -23,12 +30,24 @@ from typing import Any
 
 import yaml
 
-__all__ = ["count_overruns", "run_deployed", "tree_cpu_s"]
+from objects.controllers.latency import parse_line
+
+__all__ = ["BASELINE", "count_overruns", "latency_breakdown", "run_deployed", "tree_cpu_s"]
 
 _LATE = re.compile(
     r"o2ca2\.object\.(?P<name>[\w.-]+): \S+: step \d+ ended [\d.]+ ms after its deadline"
     r"(?: \(\+(?P<more>\d+) more\))?"
 )
+BASELINE: dict[str, dict[str, Any]] = {
+    "camera_forward": {"parameters": {"on_snapshot": False}},
+    "camera_downward": {"parameters": {"on_snapshot": False}},
+    "target_tracking": {"parameters": {"on_arrival": False}, "period": 0.04},
+    "localization": {"parameters": {"on_arrival": False}, "period": 0.04},
+    "low_level_controller": {"parameters": {"step_on_setpoint": False}},
+}
+"""Overrides that give the system as it was before on-arrival handling (commit 7f6ed10): the
+cameras render in their 20 ms step, the vision objects look for frames every 0.04 s, the
+low-level controller applies a set-point at its next 0.1 s step."""
 _QUICK_PHASES = {
     "settle_s": 4.0,
     "learning_yaw_s": 15.0,
@@ -99,9 +118,19 @@ def count_overruns(log_text: str) -> dict[str, int]:
 
 
 def run_deployed(
-    deployment: Path, time_scale: float, out: Path, *, quick: bool = False, base_port: int = 17700
+    deployment: Path,
+    time_scale: float,
+    out: Path,
+    *,
+    quick: bool = False,
+    base_port: int = 17700,
+    seed: int | None = None,
+    overrides: dict[str, dict[str, Any]] | None = None,
 ) -> dict[str, Any]:
-    """Run the headless scenario at ``time_scale``; CPU, overruns and the scenario summary."""
+    """Run the headless scenario at ``time_scale``; CPU, overruns, latency and the scenario
+    summary. ``seed``: the scenario's simulator seed (its default when None); ``overrides``:
+    per object name, ``parameters`` merged into its parameters and any other field (``period``)
+    set on its entry (e.g. :data:`BASELINE`)."""
     spec = yaml.safe_load(deployment.read_text())
     work = Path(tempfile.mkdtemp(prefix="tf-deployed-"))
     spec["system"]["time_scale"] = float(time_scale)
@@ -111,9 +140,16 @@ def run_deployed(
     report = work / "report"
     for host in spec["hosts"].values():
         for obj in host.get("objects", []):
+            for key, value in (overrides or {}).get(obj["name"], {}).items():
+                if key == "parameters":
+                    obj.setdefault("parameters", {}).update(value)
+                else:
+                    obj[key] = value
             if obj.get("scenario"):
                 params = obj.setdefault("parameters", {})
                 params["report_dir"] = str(report)
+                if seed is not None:
+                    params["seed"] = int(seed)
                 if quick:
                     params.update(_QUICK_PHASES)
     copy = work / "deployment.yaml"
@@ -163,6 +199,8 @@ def run_deployed(
     return {
         "mode": "deployed",
         "time_scale": time_scale,
+        "seed": seed,
+        "overrides": overrides or {},
         "exit_status": proc.returncode,
         "wall_s": round(wall, 1),
         "cpu_cores_mean": cpu,
@@ -170,6 +208,7 @@ def run_deployed(
         "overruns_total": sum(overruns.values()),
         "overruns": overruns,
         "scenario_started": up is not None,
+        "latency_ms": latency_breakdown(text),
         "scenario": summary,
         "log": str(log),
     }
@@ -201,6 +240,70 @@ def _steady_cpu_by_process(
         label = labels.get(pid, str(pid))
         out[label] = out.get(label, 0.0) + (cpu - first.get(pid, 0.0)) / (tb - ta)
     return {k: round(v, 3) for k, v in sorted(out.items(), key=lambda kv: -kv[1]) if v >= 0.001}
+
+
+# ---------------------------------------------------------------------- latency, stage by stage
+
+_LATENCY_LINE = re.compile(r"o2ca2\.object\.(?P<name>[\w.-]+): (?P=name): last \d+ [\w-]+: ")
+LATENCY_STAGES: tuple[tuple[str, str, str, str], ...] = (
+    ("target", "camera_forward", "published", "frame published (render + send), after exposure"),
+    ("target", "camera_forward", "render", "of which rendering"),
+    ("target", "target_tracking", "received", "frame at target tracking, after exposure"),
+    ("target", "target_tracking", "result", "target measurement ready, after exposure"),
+    ("target", "high_level_controller", "target_received", "measurement at the HLC"),
+    ("target", "high_level_controller", "target", "measurement used by the HLC step"),
+    ("target", "high_level_controller", "setpoint", "set-point sent (measurement's age)"),
+    ("target", "low_level_controller", "wait", "set-point waits for the LLC's control step"),
+    ("target", "low_level_controller", "thrusters", "LLC step: leak read, PIDs, 4 thrusters"),
+    ("pose", "camera_downward", "published", "frame published, after exposure"),
+    ("pose", "localization", "received", "frame at localization, after exposure"),
+    ("pose", "localization", "result", "pose estimate ready, after exposure"),
+    ("pose", "high_level_controller", "pose_received", "estimate at the HLC"),
+    ("pose", "high_level_controller", "pose", "estimate used by the HLC step"),
+)
+"""The stages of :func:`latency_breakdown`: (chain, object, key of its latency line, meaning)."""
+
+
+def latency_breakdown(log_text: str, skip_first: int = 1) -> dict[str, dict[str, Any]]:
+    """Per ``object.key``: mean [ms] (weighted by the samples of each line), max [ms], samples,
+    over the latency lines in a launch log, each object's first ``skip_first`` lines left out
+    (they cover the start-up, before the scenario's first phase)."""
+    seen: Counter[str] = Counter()
+    sums: dict[str, list[float]] = {}
+    for line in log_text.splitlines():
+        m = _LATENCY_LINE.search(line)
+        if m is None:
+            continue
+        name = m.group("name")
+        seen[name] += 1
+        if seen[name] <= skip_first:
+            continue
+        for key, (mean, largest, n) in parse_line(line[m.end() :]).items():
+            acc = sums.setdefault(f"{name}.{key}", [0.0, -math.inf, 0])
+            acc[0] += mean * n
+            acc[1] = max(acc[1], largest)
+            acc[2] += n
+    return {
+        k: {"mean": round(total / n, 1), "max": largest, "n": int(n)}
+        for k, (total, largest, n) in sums.items()
+        if n
+    }
+
+
+def latency_table(breakdown: dict[str, dict[str, Any]]) -> str:
+    """The breakdown as a markdown table in path order (stages without data left out)."""
+    rows = [
+        "| chain | object | stage | mean [ms] | max [ms] | samples |",
+        "|---|---|---|---|---|---|",
+    ]
+    for chain, name, key, meaning in LATENCY_STAGES:
+        value = breakdown.get(f"{name}.{key}")
+        if value is not None:
+            rows.append(
+                f"| {chain} | {name} | {meaning} | {value['mean']:.0f} | {value['max']:.0f} |"
+                f" {value['n']} |"
+            )
+    return "\n".join(rows)
 
 
 # ---------------------------------------------------------------------- what the learner sees
@@ -286,15 +389,51 @@ def _fast(vision: bool, seed: int, still: int = 20, learn: int = 333) -> dict[st
     }
 
 
+def _run_cli(args: list[str]) -> dict[str, Any]:
+    import argparse
+
+    parser = argparse.ArgumentParser(prog="python -m objects.supervision.deployed run")
+    parser.add_argument("--time-scale", type=float, default=1.0)
+    parser.add_argument("--out", type=Path, required=True)
+    parser.add_argument("--seed", type=int, default=None)
+    parser.add_argument("--baseline", action="store_true", help="before on-arrival handling")
+    parser.add_argument("--quick", action="store_true")
+    parser.add_argument("--deployment", type=Path, default=Path("deployments/uris.yaml"))
+    a = parser.parse_args(args)
+    result = run_deployed(
+        a.deployment,
+        a.time_scale,
+        a.out,
+        quick=a.quick,
+        seed=a.seed,
+        overrides=BASELINE if a.baseline else None,
+    )
+    tag = f"x{a.time_scale:g}" + (f"_seed{a.seed}" if a.seed is not None else "")
+    tag += "_baseline" if a.baseline else ""
+    (a.out / f"target-following_deployed_{tag}.json").write_text(
+        __import__("json").dumps(result, indent=2)
+    )
+    print(latency_table(result["latency_ms"]))
+    return result
+
+
 def main(argv: list[str] | None = None) -> int:
     """``python -m objects.supervision.deployed quality SAMPLES.json`` (a deployed run's
-    samples) or ``... fast vision|proj SEED`` (the fast mode, same start and target)."""
+    samples), ``... fast vision|proj SEED`` (the fast mode, same start and target), ``...
+    latency LAUNCH.log`` (the stage-by-stage latency of a run) or ``... run --time-scale S
+    --out DIR [--seed N] [--baseline]`` (a deployed run)."""
     import json
     import sys
 
     args = list(sys.argv[1:] if argv is None else argv)
-    if len(args) >= 2 and args[0] == "quality":
-        result: Any = _phases(json.loads(Path(args[1]).read_text()))
+    if args and args[0] == "run":
+        result: Any = _run_cli(args[1:])
+        result = {k: v for k, v in result.items() if k not in ("scenario", "cpu_cores_by_process")}
+    elif len(args) >= 2 and args[0] == "latency":
+        print(latency_table(latency_breakdown(Path(args[1]).read_text())))
+        return 0
+    elif len(args) >= 2 and args[0] == "quality":
+        result = _phases(json.loads(Path(args[1]).read_text()))
     elif len(args) >= 2 and args[0] == "fast":
         seed = int(args[2]) if len(args) > 2 else 1
         result = _fast(args[1] == "vision", seed)

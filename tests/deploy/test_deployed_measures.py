@@ -55,3 +55,34 @@ def test_state_quality_uses_detected_steps_only() -> None:
     q = state_quality(rows)
     assert q["detected"] == 0.5
     assert q["sd_fy"] == pytest.approx(0.0)  # the zeros of undetected steps are not counted
+
+
+def test_latency_breakdown_weights_each_line_by_its_samples() -> None:
+    from objects.supervision.deployed import latency_breakdown, latency_table
+
+    log = "\n".join(
+        [
+            "vision/target_tracking | 10:00 INFO o2ca2.object.target_tracking: target_tracking:"
+            " last 375 frames: received mean 90 ms max 99 ms (n 375), result mean 95 ms max 99 ms"
+            " (n 375)",  # start-up: left out
+            "vision/target_tracking | 10:01 INFO o2ca2.object.target_tracking: target_tracking:"
+            " last 375 frames: received mean 10 ms max 20 ms (n 100), result mean 12 ms max 22 ms"
+            " (n 100)",
+            "vision/target_tracking | 10:02 INFO o2ca2.object.target_tracking: target_tracking:"
+            " last 375 frames: received mean 20 ms max 30 ms (n 300), result mean 22 ms max 25 ms"
+            " (n 300)",
+            "onboard/low_level_controller | 10:02 INFO o2ca2.object.low_level_controller:"
+            " low_level_controller: last 100 set-points: thrusters mean 9 ms max 15 ms (n 100),"
+            " wait mean 0 ms max 1 ms (n 100)",
+            "onboard/low_level_controller | 10:03 INFO o2ca2.object.low_level_controller:"
+            " low_level_controller: last 100 set-points: thrusters mean 7 ms max 11 ms (n 100),"
+            " wait mean 1 ms max 2 ms (n 100)",
+        ]
+    )
+    b = latency_breakdown(log)
+    assert b["target_tracking.received"] == {"mean": 17.5, "max": 30.0, "n": 400}
+    assert b["target_tracking.result"]["max"] == 25.0
+    assert b["low_level_controller.wait"] == {"mean": 1.0, "max": 2.0, "n": 100}
+    table = latency_table(b)
+    assert table.index("target tracking, after exposure") < table.index("LLC step")
+    assert "camera_forward" not in table  # no line of it in the log
