@@ -20,6 +20,10 @@ from .kernels import best_action, q_values, sweep
 from .network import Layout, QNetwork, init_params
 from .normalization import Normalizer
 from .simd import sweep_simd
+from .simd_specialized import sweep_specialized, sweep_specialized_f32
+
+SWEEPS = {"fused": sweep, "simd": sweep_simd, "specialized": sweep_specialized,
+          "specialized_f32": sweep_specialized_f32}  # fmt: skip
 
 
 class SONQL:
@@ -132,8 +136,7 @@ class SONQL:
             order = self._order
             stop = n if max_samples is None else min(n, self._cursor + int(max_samples))
             db = self.database
-            run = sweep_simd if self.config.kernel == "simd" else sweep
-            run(
+            SWEEPS[self.config.kernel](
                 self.params, self.layout.sizes, self.layout.woff, self.layout.aoff,
                 db.S, db.A, db.R, db.S2, db.T, order, self._cursor, stop,
                 self.actions_norm, self.config.alpha, self.config.gamma,

@@ -10,7 +10,8 @@ import numpy as np
 
 InitMode = Literal["bounded", "lecun"]
 SweepOrder = Literal["insertion", "newest_first", "shuffled"]
-Kernel = Literal["fused", "simd"]
+Kernel = Literal["fused", "simd", "specialized", "specialized_f32"]
+KERNELS = ("fused", "simd", "specialized", "specialized_f32")
 
 
 @dataclass(frozen=True)
@@ -39,7 +40,10 @@ class SONQLConfig:
         seed: seed of the weight initialization and of the ε-greedy choices.
         kernel: compiled sweep of phase 3: ``"fused"`` (:func:`.kernels.sweep`, libm φ) or
             ``"simd"`` (:func:`.simd.sweep_simd`, the same rule on a packed network, φ without
-            libm; equal to float rounding and faster).
+            libm; equal to float rounding and faster) or ``"specialized"``
+            (:mod:`.simd_specialized`: the SIMD kernel compiled for one network shape, bitwise
+            equal to ``"simd"`` and faster; two hidden layers only) or ``"specialized_f32"``
+            (the same in float32 with 8-wide vectors: float32 rounding, fastest).
     """
 
     state_low: Sequence[float]
@@ -94,8 +98,12 @@ class SONQLConfig:
             raise ValueError(f"unknown init mode {self.init!r}")
         if self.sweep_order not in ("insertion", "newest_first", "shuffled"):
             raise ValueError(f"unknown sweep order {self.sweep_order!r}")
-        if self.kernel not in ("fused", "simd"):
-            raise ValueError(f"unknown kernel {self.kernel!r}: use 'fused' or 'simd'")
+        if self.kernel not in KERNELS:
+            raise ValueError(f"unknown kernel {self.kernel!r}: use one of {', '.join(KERNELS)}")
+        if self.kernel.startswith("specialized") and len(self.hidden) != 2:
+            raise ValueError(
+                f"kernel {self.kernel!r} needs two hidden layers, got hidden={self.hidden}"
+            )
 
     def action_matrix(self) -> np.ndarray:
         """The action set as a float64 matrix of shape (k actions, m dimensions)."""
