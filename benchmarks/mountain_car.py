@@ -23,10 +23,12 @@ import numpy as np
 from objects.controllers.sonql.envs import mountain_car_jit as J
 from objects.controllers.sonql.envs import mountain_car_optimal as O
 from objects.controllers.sonql.envs.mountain_car import P_MAX, P_MIN, V_MAX, V_MIN, random_starts
+from objects.controllers.sonql.envs.mountain_car_specialized import sonql_run_specialized
 from objects.controllers.sonql.network import Layout, init_params
 
 EVAL_SEED = 2003
 VALID_SEED = 4242
+KERNELS_SPECIALIZED = ("specialized", "specialized_f32")
 SECTIONS = ("baselines", "optimal", "qlearning", "sonql", "ablation", "timing")
 
 
@@ -157,8 +159,10 @@ def sonql_trial(
     iterations record the test score (500 starts) and a validation score (200 other starts)
     used only to pick a network. ``ensemble``: the final score is also measured for the greedy
     policy of the mean Q of the last ``ensemble`` checkpoint networks (beyond the thesis).
-    ``kernel``: "simd" (the packed SIMD sweep, φ without libm) or "fused" (the earlier kernel,
-    libm φ; retraces the runs made before the SIMD kernel bit for bit).
+    ``kernel``: "simd" (the packed SIMD sweep, φ without libm), "fused" (the earlier kernel,
+    libm φ; retraces the runs made before the SIMD kernel bit for bit), "specialized" (the SIMD
+    rule compiled for this shape: retraces "simd" bit for bit, faster) or "specialized_f32"
+    (the same in float32; the learnt float32 weights are evaluated in float64).
     ``valid_every``: validation checks more often than test checkpoints (default: at every
     checkpoint); "selected" is the test score of the network with the best validation score
     (the later one on ties), measured once at the end.
@@ -170,10 +174,13 @@ def sonql_trial(
     if valid_n is not None:
         valid = random_starts(valid_n, np.random.default_rng(VALID_SEED))
     chunk = math.gcd(chunk, valid_every, eval_every)
-    run = J.sonql_run if kernel == "simd" else J.sonql_run_fused
+    if kernel in KERNELS_SPECIALIZED:
+        run = sonql_run_specialized(kernel)
+    else:
+        run = {"simd": J.sonql_run, "fused": J.sonql_run_fused}[kernel]
 
     def greedy(p: np.ndarray, st: np.ndarray) -> np.ndarray:
-        if kernel == "simd":
+        if kernel != "fused":
             return J.sonql_greedy_steps_packed(p, lay.sizes, lay.woff, st)
         return J.sonql_greedy_steps(p, lay.sizes, lay.woff, lay.aoff, st)
 
@@ -328,6 +335,10 @@ def run_timing(quick: bool) -> dict[str, Any]:
     from objects.controllers.sonql.network import QNetwork
     from objects.controllers.sonql.reference import torch_batched_step, torch_sweep
     from objects.controllers.sonql.simd import sweep_simd
+    from objects.controllers.sonql.simd_specialized import (
+        sweep_specialized,
+        sweep_specialized_f32,
+    )
 
     torch.set_num_threads(1)
     db = _filled_database(0.09, 3000 if quick else 30_000)
@@ -353,9 +364,16 @@ def run_timing(quick: bool) -> dict[str, Any]:
     out["numba_sweep"] = per_1000(
         lambda: sweep(params, lay.sizes, lay.woff, lay.aoff, S, A, R, S2, T, order, 0, n, acts,
                       1e-4, 0.95), reps)  # fmt: skip
-    out["numba_sweep_simd"] = per_1000(
-        lambda: sweep_simd(params, lay.sizes, lay.woff, lay.aoff, S, A, R, S2, T, order, 0, n,
-                           acts, 1e-4, 0.95), reps)  # fmt: skip
+    sweeps = {"simd": sweep_simd, "specialized": sweep_specialized,
+              "specialized_f32": sweep_specialized_f32}  # fmt: skip
+    for _round in range(3):  # interleaved rounds, best of 3: the same load for every kernel
+        for name, fn in sweeps.items():
+            t = per_1000(
+                lambda fn=fn: fn(params.copy(), lay.sizes, lay.woff, lay.aoff, S, A, R, S2, T,
+                                 order, 0, n, acts, 1e-4, 0.95), reps)  # fmt: skip
+            out[f"numba_sweep_{name}"] = min(t, out.get(f"numba_sweep_{name}", np.inf))
+    for name in sweeps:
+        out[f"us_per_update_{name}"] = out[f"numba_sweep_{name}"] / n * 1e3
     # a whole compiled iteration (step, database update, fused sweep, action), t = 0.09, from
     # a database already at its steady size: 1000 iterations per call
     cap = 16384
@@ -377,6 +395,10 @@ def run_timing(quick: bool) -> dict[str, Any]:
     out["compiled_iteration_fused"] = (
         per_1000(lambda: compiled_iterations(J.sonql_run_fused), k) / 1000
     )
+    for name in KERNELS_SPECIALIZED:
+        out[f"compiled_iteration_{name}"] = (
+            per_1000(lambda name=name: compiled_iterations(sonql_run_specialized(name)), k) / 1000
+        )
     out["compiled_iteration_db"] = int(state["n"])
     # one trial's evaluation work: 500 test + 200 validation greedy episodes of a learnt net
     starts = random_starts(700, np.random.default_rng(9))
@@ -427,6 +449,10 @@ def main(argv: list[str] | None = None) -> int:
     )
     ap.add_argument("--sizes", default="1,85,150,280", help="ablation database sizes to run")
     ap.add_argument("--jobs", type=int, default=1, help="worker processes for SONQL trials")
+    ap.add_argument(
+        "--kernel", default=None, choices=("simd", "fused", *KERNELS_SPECIALIZED),
+        help="SONQL kernel of every configuration that names none (default: simd)",
+    )  # fmt: skip
     args = ap.parse_args(argv)
     OUT = args.out
     OUT.mkdir(parents=True, exist_ok=True)
@@ -502,6 +528,7 @@ def main(argv: list[str] | None = None) -> int:
         ),
     }
     seeds = None if args.seeds is None else [int(x) for x in args.seeds.split(",")]
+    kernel_kw = {} if args.kernel is None else {"kernel": args.kernel}
     if "sonql" in only:
         res["sonql"] = {}
         for i, name in enumerate(args.configs.split(",")):
@@ -510,7 +537,7 @@ def main(argv: list[str] | None = None) -> int:
             res["sonql"][name] = run_sonql_config(
                 name, starts, valid, trials, seed0, jobs=args.jobs, seeds=seeds,
                 on_trial=save_partial("sonql", name), iters=iters, eval_every=every,
-                snaps_at=snaps, **configs[name],
+                snaps_at=snaps, **{**kernel_kw, **configs[name]},
             )  # fmt: skip
     if "ablation" in only:
         budget = 10_000 if quick else 8_000_000
@@ -527,7 +554,7 @@ def main(argv: list[str] | None = None) -> int:
                 f"D={size}", starts, valid, trials, (args.seed0 or 5000) + size, jobs=args.jobs,
                 on_trial=save_partial("ablation", str(size)), iters=d_iters, eval_every=ev,
                 density=density, max_samples=1 if size == 1 else 0,
-                chunk=100 if size > 1 else ev,
+                chunk=100 if size > 1 else ev, **kernel_kw,
             )  # fmt: skip
     if "timing" in only:
         res["timing"] = run_timing(quick)
