@@ -523,6 +523,10 @@ def main(argv: list[str] | None = None) -> int:
         "sel_bounded": dict(
             density=DENSITY_470, alpha=5e-4, alpha_end=0.0, valid_every=250, init="bounded"
         ),
+        "sel_a20": dict(density=DENSITY_470, alpha=2e-3, alpha_end=0.0, valid_every=250),
+        "sel_a10_v1000x100": dict(
+            density=DENSITY_470, alpha=1e-3, alpha_end=0.0, valid_every=100, valid_n=1000
+        ),
         "sel_late_decay": dict(
             density=DENSITY_470, alpha=5e-4, alpha_end=0.0, valid_every=250, decay_from=0.75
         ),
