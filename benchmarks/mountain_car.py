@@ -23,7 +23,10 @@ import numpy as np
 from objects.controllers.sonql.envs import mountain_car_jit as J
 from objects.controllers.sonql.envs import mountain_car_optimal as O
 from objects.controllers.sonql.envs.mountain_car import P_MAX, P_MIN, V_MAX, V_MIN, random_starts
-from objects.controllers.sonql.envs.mountain_car_specialized import sonql_run_specialized
+from objects.controllers.sonql.envs.mountain_car_specialized import (
+    sonql_greedy_steps_specialized,
+    sonql_run_specialized,
+)
 from objects.controllers.sonql.network import Layout, init_params
 
 EVAL_SEED = 2003
@@ -180,7 +183,9 @@ def sonql_trial(
         run = {"simd": J.sonql_run, "fused": J.sonql_run_fused}[kernel]
 
     def greedy(p: np.ndarray, st: np.ndarray) -> np.ndarray:
-        if kernel != "fused":
+        if kernel in KERNELS_SPECIALIZED:  # the same steps as the packed evaluation, faster
+            return sonql_greedy_steps_specialized()(p, lay.woff, st)
+        if kernel == "simd":
             return J.sonql_greedy_steps_packed(p, lay.sizes, lay.woff, st)
         return J.sonql_greedy_steps(p, lay.sizes, lay.woff, lay.aoff, st)
 

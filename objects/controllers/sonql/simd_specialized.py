@@ -7,7 +7,7 @@ network family: ``n_in`` inputs → ``H1`` → ``H2`` → 1 (two hidden layers, 
 :func:`sweep_specialized`) and ``"specialized_f32"`` (float32, :func:`sweep_specialized_f32`).
 
 How a shape is compiled in: the update (:func:`nql_update`, :func:`forward`, …) is written once
-with its sizes and offsets taken from a tuple ``C`` (:attr:`PackedShape.constants`); those
+with its sizes and offsets taken from a named tuple ``C`` (:class:`Constants`); those
 functions are ``inline="always"``, and :func:`compiled_sweep` (one per shape) calls them with
 ``C`` a closure constant, so after inlining LLVM sees every size as a constant. The closure holds
 only numbers and the dtype, so numba's disk cache finds it again in a new process (a closure
@@ -54,7 +54,7 @@ from __future__ import annotations
 
 import functools
 from dataclasses import dataclass
-from typing import Any
+from typing import Any, NamedTuple
 
 import numpy as np
 from numba import njit, types
@@ -91,6 +91,26 @@ _M2B = -2.0 * PHI_B
 _LN2_HI32 = 0.693359375
 _LN2_LO32 = -2.12194440e-4
 _SHIFT32 = 12582912.0
+
+
+class Constants(NamedTuple):
+    """Sizes and offsets as the compiled functions see them (constants at every call site)."""
+
+    n_in: int
+    n_state: int
+    h1: int
+    h2: int
+    n_actions: int
+    lanes: int
+    p1: int
+    p2: int
+    columns: int
+    w2t: int
+    w2: int
+    wout: int
+    y2: int
+    d2: int
+    g2: int
 
 
 @dataclass(frozen=True)
@@ -159,11 +179,12 @@ class PackedShape:
         return self.g2 + self.p2
 
     @property
-    def constants(self) -> tuple[int, ...]:
-        """The tuple ``C`` the compiled functions take (see :func:`_unpack_c`)."""
-        return (self.n_in, self.n_state, self.h1, self.h2, self.n_actions, self.lanes,
-                self.p1, self.p2, self.columns, self.w2t, self.w2, self.wout, self.y2, self.d2,
-                self.g2)  # fmt: skip
+    def constants(self) -> Constants:
+        """The named tuple ``C`` the compiled functions take."""
+        return Constants(
+            self.n_in, self.n_state, self.h1, self.h2, self.n_actions, self.lanes, self.p1,
+            self.p2, self.columns, self.w2t, self.w2, self.wout, self.y2, self.d2, self.g2,
+        )  # fmt: skip
 
 
 def shape_of(sizes: np.ndarray, n_state: int, n_actions: int, kernel: str) -> PackedShape:
@@ -244,50 +265,50 @@ def _dphi(y, d):
 
 
 # -- the update, written once for every shape: ``C`` is a constant tuple at each call site ----
-@njit(inline="always", cache=True)
-def _unpack_c(C):
-    """``C`` = (n_in, n_state, H1, H2, K, lanes, P1, P2, columns, W2T, W2, WOUT, Y2, D2, G2)."""
-    return C
-
-
 @njit(inline="always", error_model="numpy", cache=True)
-def _phi_block(work, o, n_vec, L):
-    """φ in place on ``n_vec`` (a multiple of 4) vectors from ``work[o]``, 4 at a time: four
-    independent φ chains in one basic block, so their latencies overlap."""
-    for c in range(0, n_vec * L, 4 * L):
-        v0 = load(work, o + c)
-        v1 = load(work, o + c + L)
-        v2 = load(work, o + c + 2 * L)
-        v3 = load(work, o + c + 3 * L)
-        store(work, o + c, _phi(v0))
-        store(work, o + c + L, _phi(v1))
-        store(work, o + c + 2 * L, _phi(v2))
-        store(work, o + c + 3 * L, _phi(v3))
-
-
-@njit(inline="always", error_model="numpy", cache=True)
-def forward(net, work, S, A, s_row, a_row, S2, s2_row, acts, C, dt):
-    """Forward pass of column 0 = (S[s_row], A[a_row]) and columns 1..K = (S2[s2_row],
-    acts[k]); every hidden layer's outputs into ``work``."""
-    n_in, s0, h1, _h2, K, L, P1, P2, NB, W2T, _W2, _WOUT, Y2, _D2, _G2 = _unpack_c(C)
-    for o in range(0, P1, L):
+def _field1(net, o, c, S, A, row, base, acts, C, dt):
+    """Layer-1 local fields of units ``o .. o + lanes`` in forward column ``c``: column 0 from
+    (S[row], A[row]); column 1 + k from ``base`` (the shared state part) and action ``k``;
+    columns past K (padding of the 4-column blocks): zero."""
+    n_in, s0, K, P1 = C.n_in, C.n_state, C.n_actions, C.p1
+    if c == 0:
         v = load(net, o)
         for i in range(s0):
-            v = v + load(net, (1 + i) * P1 + o) * splat(dt(S[s_row, i]))
+            v = v + load(net, (1 + i) * P1 + o) * splat(dt(S[row, i]))
         for i in range(n_in - s0):
-            v = v + load(net, (1 + s0 + i) * P1 + o) * splat(dt(A[a_row, i]))
-        store(work, o, v)
+            v = v + load(net, (1 + s0 + i) * P1 + o) * splat(dt(A[row, i]))
+        return v
+    if c <= K:
+        v = base
+        for i in range(n_in - s0):
+            v = v + load(net, (1 + s0 + i) * P1 + o) * splat(dt(acts[c - 1, i]))
+        return v
+    return splat(dt(0.0))
+
+
+@njit(inline="always", error_model="numpy", cache=True)
+def forward(net, work, S, A, row, S2, row2, acts, C, dt):
+    """Forward pass of column 0 = (S[row], A[row]) and columns 1..K = (S2[row2], acts[k]);
+    the hidden layers' outputs into ``work``. Columns are done 4 at a time and φ is applied to
+    the 4 vectors at once: four independent chains in one basic block, whose latencies overlap.
+    """
+    s0, h1, L, P1, P2 = C.n_state, C.h1, C.lanes, C.p1, C.p2
+    NB, W2T, Y2 = C.columns, C.w2t, C.y2
+    for o in range(0, P1, L):
         # the state part b + Σ w_i·s′_i, shared by the K next-state columns
         base = load(net, o)
         for i in range(s0):
-            base = base + load(net, (1 + i) * P1 + o) * splat(dt(S2[s2_row, i]))
-        for k in range(K):
-            v = base
-            for i in range(n_in - s0):
-                v = v + load(net, (1 + s0 + i) * P1 + o) * splat(dt(acts[k, i]))
-            store(work, (1 + k) * P1 + o, v)
-    _phi_block(work, 0, NB * P1 // L, L)
-    # layer 2: four columns at a time, each weight vector loaded once for the four
+            base = base + load(net, (1 + i) * P1 + o) * splat(dt(S2[row2, i]))
+        for c in range(0, NB, 4):
+            v0 = _field1(net, o, c, S, A, row, base, acts, C, dt)
+            v1 = _field1(net, o, c + 1, S, A, row, base, acts, C, dt)
+            v2 = _field1(net, o, c + 2, S, A, row, base, acts, C, dt)
+            v3 = _field1(net, o, c + 3, S, A, row, base, acts, C, dt)
+            store(work, c * P1 + o, _phi(v0))
+            store(work, (c + 1) * P1 + o, _phi(v1))
+            store(work, (c + 2) * P1 + o, _phi(v2))
+            store(work, (c + 3) * P1 + o, _phi(v3))
+    # layer 2: each weight vector loaded once for 4 columns
     for c in range(0, NB, 4):
         for o in range(0, P2, L):
             a0 = a1 = a2 = a3 = load(net, W2T + o)
@@ -297,17 +318,16 @@ def forward(net, work, S, A, s_row, a_row, S2, s2_row, acts, C, dt):
                 a1 = a1 + w * splat(work[(c + 1) * P1 + i])
                 a2 = a2 + w * splat(work[(c + 2) * P1 + i])
                 a3 = a3 + w * splat(work[(c + 3) * P1 + i])
-            store(work, Y2 + c * P2 + o, a0)
-            store(work, Y2 + (c + 1) * P2 + o, a1)
-            store(work, Y2 + (c + 2) * P2 + o, a2)
-            store(work, Y2 + (c + 3) * P2 + o, a3)
-    _phi_block(work, Y2, NB * P2 // L, L)
+            store(work, Y2 + c * P2 + o, _phi(a0))
+            store(work, Y2 + (c + 1) * P2 + o, _phi(a1))
+            store(work, Y2 + (c + 2) * P2 + o, _phi(a2))
+            store(work, Y2 + (c + 3) * P2 + o, _phi(a3))
 
 
 @njit(inline="always", cache=True)
 def q_of(net, work, b, C):
     """Q of forward column ``b``: the linear output, summed in input order from the bias."""
-    _n_in, _s0, _h1, h2, _K, _L, _P1, P2, _NB, _W2T, _W2, WOUT, Y2, _D2, _G2 = _unpack_c(C)
+    h2, P2, WOUT, Y2 = C.h2, C.p2, C.wout, C.y2
     v = net[WOUT]
     for i in range(h2):
         v += net[WOUT + 1 + i] * work[Y2 + b * P2 + i]
@@ -317,8 +337,9 @@ def q_of(net, work, b, C):
 @njit(inline="always", error_model="numpy", cache=True)
 def nql_update(net, work, S, A, R, S2, T, idx, acts, alpha, gamma, C, dt):
     """One NQL update (Algorithm 3) with database sample ``idx``; returns e(k)."""
-    n_in, s0, h1, h2, K, L, P1, P2, _NB, W2T, W2, WOUT, Y2, D2, G2 = _unpack_c(C)
-    forward(net, work, S, A, idx, idx, S2, idx, acts, C, dt)
+    n_in, s0, h1, h2, K, L = C.n_in, C.n_state, C.h1, C.h2, C.n_actions, C.lanes
+    P1, P2, W2T, W2, WOUT, Y2, D2, G2 = C.p1, C.p2, C.w2t, C.w2, C.wout, C.y2, C.d2, C.g2
+    forward(net, work, S, A, idx, S2, idx, acts, C, dt)
     q0 = q_of(net, work, 0, C)
     if T[idx]:
         d = dt(R[idx])
@@ -372,8 +393,8 @@ def nql_update(net, work, S, A, R, S2, T, idx, acts, alpha, gamma, C, dt):
 @njit(inline="always", error_model="numpy", cache=True)
 def greedy_action(net, work, s, acts, C, dt):
     """Index of the first action with the largest Q(s, a_k); ``s``: a 1 × n_state array."""
-    K = C[4]
-    forward(net, work, s, acts, 0, 0, s, 0, acts, C, dt)
+    K = C.n_actions
+    forward(net, work, s, acts, 0, s, 0, acts, C, dt)
     best, best_q = 0, q_of(net, work, 1, C)
     for k in range(1, K):
         qk = q_of(net, work, 1 + k, C)
@@ -385,7 +406,7 @@ def greedy_action(net, work, s, acts, C, dt):
 @njit(inline="always", cache=True)
 def pack(params, woff, net, C):
     """Copy the flat parameters (:mod:`.kernels` layout) into ``net`` (padding = 0)."""
-    n_in, _s0, h1, h2, _K, _L, P1, P2, _NB, W2T, W2, WOUT, _Y2, _D2, _G2 = _unpack_c(C)
+    n_in, h1, h2, P1, P2, W2T, W2, WOUT = C.n_in, C.h1, C.h2, C.p1, C.p2, C.w2t, C.w2, C.wout
     net[:] = 0.0
     for j in range(h1):
         row = woff[0] + j * (n_in + 1)
@@ -404,7 +425,7 @@ def pack(params, woff, net, C):
 @njit(inline="always", cache=True)
 def unpack(net, woff, params, C):
     """Copy ``net`` back into the flat parameter vector."""
-    n_in, _s0, h1, h2, _K, _L, P1, P2, _NB, W2T, _W2, WOUT, _Y2, _D2, _G2 = _unpack_c(C)
+    n_in, h1, h2, P1, P2, W2T, WOUT = C.n_in, C.h1, C.h2, C.p1, C.p2, C.w2t, C.wout
     for j in range(h1):
         row = woff[0] + j * (n_in + 1)
         for i in range(n_in + 1):

@@ -89,3 +89,40 @@ def _loop(shape: PackedShape) -> Any:
         return n, updates
 
     return sonql_run
+
+
+def sonql_greedy_steps_specialized(sizes: np.ndarray = SIZES) -> Any:
+    """The compiled ``f(params, woff, starts)`` → steps to goal of the greedy policy from each
+    start (capped at 200): :func:`.mountain_car_jit.sonql_greedy_steps_packed` on the float64
+    specialized forward pass (the same Q values to the bit, so the same steps; faster)."""
+    return _greedy_steps(shape_of(np.asarray(sizes), 2, 3, "specialized"))
+
+
+@functools.cache
+def _greedy_steps(shape: PackedShape) -> Any:
+    C, dt, n_net, n_work = shape.constants, DTYPES[shape.dtype], shape.n_net, shape.n_work
+
+    @njit(cache=True)
+    def greedy_steps(params, woff, starts):
+        acts = np.empty((3, 1))
+        for k in range(3):
+            acts[k, 0] = ACTS[k]
+        net = np.empty(n_net, dtype=dt)
+        work = np.zeros(n_work, dtype=dt)
+        pack(params, woff, net, C)
+        s = np.empty((1, 2))
+        out = np.empty(starts.shape[0])
+        for e in range(starts.shape[0]):
+            p, v = starts[e, 0], starts[e, 1]
+            t = 0
+            while t < MAX_STEPS:
+                _norm(p, v, s[0])
+                ai = greedy_action(net, work, s, acts, C, dt)
+                p, v, goal = step(p, v, ACTS[ai])
+                t += 1
+                if goal:
+                    break
+            out[e] = t
+        return out
+
+    return greedy_steps

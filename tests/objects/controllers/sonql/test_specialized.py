@@ -15,7 +15,11 @@ from numba import njit
 
 from objects.controllers.sonql import SONQL, SONQLConfig
 from objects.controllers.sonql.envs import mountain_car_jit as J
-from objects.controllers.sonql.envs.mountain_car_specialized import sonql_run_specialized
+from objects.controllers.sonql.envs.mountain_car import random_starts
+from objects.controllers.sonql.envs.mountain_car_specialized import (
+    sonql_greedy_steps_specialized,
+    sonql_run_specialized,
+)
 from objects.controllers.sonql.kernels import sweep_plain
 from objects.controllers.sonql.network import Layout, QNetwork, init_params
 from objects.controllers.sonql.simd import sweep_simd
@@ -199,12 +203,20 @@ def run_loop(run, seed: int) -> tuple:
 
 def test_mountain_car_loop_retraces_simd_loop() -> None:
     """The benchmark's loop on the specialized kernel: float64 retraces ``sonql_run`` bit for
-    bit (same samples, same random numbers, same weights); float32 stays within 10⁻⁴."""
+    bit (same samples, same random numbers, same weights, same greedy steps); float32 stays
+    within 10⁻⁴."""
     n0, u0, p0, e0 = run_loop(J.sonql_run, 5)
     n1, u1, p1, e1 = run_loop(sonql_run_specialized("specialized"), 5)
     assert (n1, u1) == (n0, u0) and u0 > 1000
     np.testing.assert_array_equal(p1, p0)
     np.testing.assert_array_equal(e1, e0)
+    starts = random_starts(60, np.random.default_rng(1))
+    lay = Layout(3, (15, 15))
+    steps = sonql_greedy_steps_specialized()(p1, lay.woff, starts)
+    np.testing.assert_array_equal(
+        steps, J.sonql_greedy_steps_packed(p0, lay.sizes, lay.woff, starts)
+    )
+    assert steps.min() < 200
     n2, u2, p2, _e2 = run_loop(sonql_run_specialized("specialized_f32"), 5)
     assert (n2, u2) == (n0, u0)
     np.testing.assert_allclose(p2, p0, rtol=0, atol=1e-4)
