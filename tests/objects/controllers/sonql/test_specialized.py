@@ -20,11 +20,12 @@ from objects.controllers.sonql.envs.mountain_car_specialized import (
     sonql_greedy_steps_specialized,
     sonql_run_specialized,
 )
-from objects.controllers.sonql.kernels import sweep_plain
+from objects.controllers.sonql.kernels import PHI_A, PHI_B, sweep_plain
 from objects.controllers.sonql.network import Layout, QNetwork, init_params
-from objects.controllers.sonql.simd import sweep_simd
+from objects.controllers.sonql.simd import phi_simd, sweep_simd
 from objects.controllers.sonql.simd_specialized import (
     DTYPES,
+    _phi,
     nql_update,
     pack,
     shape_of,
@@ -242,3 +243,28 @@ def test_vector_ops() -> None:
     np.testing.assert_array_equal(out[4:8], [1.0, 2.0, 1 / 16, 16384.0])
     np.testing.assert_array_equal(out[8:], [-0.5] * 4)
     np.testing.assert_array_equal(out32, 2 * np.arange(8, dtype=np.float32) + 1)
+
+
+def test_vector_phi_float64_is_simd_phi_and_float32_within_a_few_ulp() -> None:
+    """The float64 vector φ is :func:`.simd.phi_simd` lane by lane (to the bit); the float32
+    one is within 3 float32 ulp of 1.7159 of 1.7159·tanh(0.6667·x) computed in float64 (2.2
+    measured). Absolute error: like the float64 φ, (1 − t)/(1 + t) is not relatively accurate
+    near 0."""
+
+    @njit
+    def phi_all(x):
+        out = np.empty_like(x)
+        lanes = 32 // x.itemsize
+        for i in range(0, x.shape[0], lanes):
+            store(out, i, _phi(load(x, i)))
+        return out
+
+    v = np.random.default_rng(2).uniform(-40, 40, 40_000)
+    v[:8] = [0.0, -0.0, 1e-30, -1e-30, 1e3, -1e3, 0.5, -0.5]
+    got64 = phi_all(v)
+    np.testing.assert_array_equal(got64, np.array([phi_simd(x) for x in v]))
+    v32 = v.astype(np.float32)
+    got32 = phi_all(v32)
+    ref = PHI_A * np.tanh(PHI_B * v32.astype(np.float64))
+    assert np.abs(got32 - ref).max() <= 3 * float(np.spacing(np.float32(PHI_A)))
+    assert got32[0] == 0.0 and got32[4] == np.float32(PHI_A) and got32[5] == -np.float32(PHI_A)
