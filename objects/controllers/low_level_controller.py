@@ -11,8 +11,9 @@ it returns, so the thrusters get it without waiting up to a period for the next 
 integrate over the time really elapsed since the previous control step, and a periodic step
 that comes less than half a period after one is skipped, so the high-level controller's 0.3 s
 set-points re-phase the 0.1 s control steps instead of adding to them. Every ``report_every``
-set-points the log gets how long each waited before it was applied and how long the thruster
-commands took (docs/results/target-following-deployed.md).
+set-points the log gets how long each waited before it was applied and how long the control
+step took until the thrusters had their speeds (docs/results/target-following-deployed.md);
+the four thruster calls are made concurrently (``parallel_thrusters``).
 
 Safety, as reported in ``state.stop_reason`` (and by a ``control_stopped`` / ``control_resumed``
 notification whenever it changes):
@@ -37,6 +38,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Mapping
+from concurrent.futures import ThreadPoolExecutor
 from typing import Any
 
 import o2ca2
@@ -98,6 +100,7 @@ class LowLevelController(LowLevelControllerSkeleton):
         max_yaw_radps: float = 2.0,
         localization_stub: str = LOCALIZATION_STUB,
         step_on_setpoint: bool = True,
+        parallel_thrusters: bool = True,
         report_every: int = 100,
     ) -> None:
         custom = {dof: PidGains(**values) for dof, values in (gains or {}).items()}
@@ -123,6 +126,11 @@ class LowLevelController(LowLevelControllerSkeleton):
         self._last_control_s: float | None = None  # o2ca2 clock of the last control step [s]
         self._setpoint_at: float | None = None  # arrival of a set-point not yet applied [s]
         self._latency = LatencyLog(report_every, "set-points")
+        self._pool = (  # threads inherit the priority of the thread that starts them
+            ThreadPoolExecutor(len(THRUSTERS) - 1, thread_name_prefix="llc-thruster")
+            if parallel_thrusters
+            else None
+        )
 
     # ------------------------------------------------------------------ lifecycle
 
@@ -134,6 +142,8 @@ class LowLevelController(LowLevelControllerSkeleton):
     def on_stop(self) -> None:
         self._send({name: 0.0 for name in THRUSTERS})
         self._localization.close()
+        if self._pool is not None:
+            self._pool.shutdown(wait=False)
 
     def on_disable(self) -> None:
         """Meta-service ``disable`` (if the runtime calls this hook): stop the thrusters now,
@@ -267,13 +277,15 @@ class LowLevelController(LowLevelControllerSkeleton):
         return BodyVelocity(float(nu.u), float(nu.w), float(nu.q), float(nu.r), valid=valid)
 
     def _send(self, rpm: Mapping[str, float]) -> list[str]:
-        problems: list[str] = []
-        for name, link in self._thrusters.items():
-            try:
-                link.call("set_velocity", rpm[name])
-            except (LinkDown, DriverUnavailable, OutOfRange) as exc:
-                problems.append(f"thruster {name}: {exc}")
-        return problems
+        """Send the four speeds, concurrently when ``parallel_thrusters`` (each call waits for
+        its thruster, which waits for its motor driver: 4 × 3 round trips one after another
+        otherwise); the problems, in thruster order."""
+        items = list(self._thrusters.items())
+        if self._pool is None:
+            return [p for name, link in items if (p := _set_velocity(name, link, rpm[name]))]
+        futures = [self._pool.submit(_set_velocity, n, link, rpm[n]) for n, link in items[1:]]
+        first = _set_velocity(items[0][0], items[0][1], rpm[items[0][0]])
+        return [p for p in [first, *(f.result() for f in futures)] if p]
 
     def _finish(
         self, result: LowLevelStep, velocity: BodyVelocity | None, details: list[str]
@@ -319,6 +331,15 @@ class LowLevelController(LowLevelControllerSkeleton):
             rpm_z2=result.rpm["z2"],
             stamp_s=result.time_s,
         )
+
+
+def _set_velocity(name: str, link: Link[Any], rpm: float) -> str:
+    """Send one thruster its speed; "" or the problem."""
+    try:
+        link.call("set_velocity", rpm)
+    except (LinkDown, DriverUnavailable, OutOfRange) as exc:
+        return f"thruster {name}: {exc}"
+    return ""
 
 
 def _variables(state: PidState) -> PidVariables:

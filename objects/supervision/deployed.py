@@ -43,7 +43,9 @@ BASELINE: dict[str, dict[str, Any]] = {
     "camera_downward": {"parameters": {"on_snapshot": False}},
     "target_tracking": {"parameters": {"on_arrival": False}, "period": 0.04},
     "localization": {"parameters": {"on_arrival": False}, "period": 0.04},
-    "low_level_controller": {"parameters": {"step_on_setpoint": False}},
+    "low_level_controller": {
+        "parameters": {"step_on_setpoint": False, "parallel_thrusters": False}
+    },
 }
 """Overrides that give the system as it was before on-arrival handling (commit 7f6ed10): the
 cameras render in their 20 ms step, the vision objects look for frames every 0.04 s, the
@@ -196,6 +198,8 @@ def run_deployed(
         if (report / name).exists():
             shutil.copy(report / name, out / f"target-following-{tag}-{name}")
     overruns = count_overruns(text)
+    lines = text.splitlines()
+    during = count_overruns("\n".join(lines[up:])) if up is not None else {}
     return {
         "mode": "deployed",
         "time_scale": time_scale,
@@ -207,6 +211,7 @@ def run_deployed(
         "cpu_cores_by_process": cpu_by_process,
         "overruns_total": sum(overruns.values()),
         "overruns": overruns,
+        "overruns_during_scenario": during,  # from the scenario's first phase on
         "scenario_started": up is not None,
         "latency_ms": latency_breakdown(text),
         "scenario": summary,

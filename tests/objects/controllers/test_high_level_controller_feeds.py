@@ -294,6 +294,7 @@ def test_low_level_controller_applies_a_set_point_when_it_arrives() -> None:
         llc = LowLevelController("localization", DryLeak(), thrusters)
         stub = h.serve_and_connect(llc, "low_level", LowLevelControllerStub, period_s=30.0)
         wait_for(lambda: llc._localization.feed.received > 0)  # feedback known
+        wait_for(lambda: stub.state().stamp_s > 0)  # the first periodic step is over
         sent = len(thrusters["x1"].rpm)
         stub.set_setpoint(0.3, 0.0, 0.0)  # surge
         assert len(thrusters["x1"].rpm) == sent + 1  # sent before the call returned
@@ -309,6 +310,7 @@ def test_low_level_controller_waits_for_its_step_when_told_to() -> None:
         llc = LowLevelController(PublishingLocalization(), DryLeak(), thrusters,
                                  step_on_setpoint=False)  # fmt: skip
         stub = h.serve_and_connect(llc, "low_level", LowLevelControllerStub, period_s=30.0)
+        wait_for(lambda: stub.state().stamp_s > 0)  # the first periodic step is over
         sent = len(thrusters["x1"].rpm)
         stub.set_setpoint(0.3, 0.0, 0.0)
         assert len(thrusters["x1"].rpm) == sent
