@@ -18,19 +18,35 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 import numpy as np
+from scipy import stats
 
 from objects.controllers.sonql.envs import mountain_car_jit as J
 from objects.controllers.sonql.envs.mountain_car import P_MAX, P_MIN, V_MAX, V_MIN
 from objects.controllers.sonql.network import Layout
+
+# legend names of the benchmark's SONQL configurations (others are shown by their name)
+LABELS = {
+    "literal": "t 0.09 (thesis, literal t)",
+    "sized": "t 0.075 (thesis, ≈ 470 samples)",
+    "improved": "t 0.075, shuffled sweep",
+    "improved_anneal_select": "α 5e-4→0, selected",
+    "sel_a10": "α 1e-3→0, selected",
+}
+
+
+def label(name: str) -> str:
+    return LABELS.get(name, name)
+
 
 PS = np.linspace(P_MIN, P_MAX, 171)
 VS = np.linspace(V_MIN, V_MAX, 141)
 
 
 def ci_band(ax: Any, x: np.ndarray, curves: np.ndarray, label: str) -> None:
-    """Mean curve with its 95 % confidence interval over trials."""
+    """Mean curve with its 95 % confidence interval over trials (Student t)."""
     m = curves.mean(axis=0)
-    h = 1.96 * curves.std(axis=0, ddof=1) / np.sqrt(curves.shape[0]) if curves.shape[0] > 1 else 0
+    n = curves.shape[0]
+    h = stats.t.ppf(0.975, n - 1) * curves.std(axis=0, ddof=1) / np.sqrt(n) if n > 1 else 0
     (line,) = ax.plot(x, m, label=f"{label} (n={curves.shape[0]})")
     ax.fill_between(x, m - h, m + h, color=line.get_color(), alpha=0.25)
 
@@ -61,12 +77,12 @@ def fig_effectiveness(res: dict[str, Any], out: Path) -> None:
     ax = axes[1]
     for name, cfg in res.get("sonql", {}).items():
         x, c = curves_of(cfg, 0)
-        ci_band(ax, x, c, f"SONQL {name}")
+        ci_band(ax, x, c, f"SONQL {label(name)}")
     ax.set_title("SONQL: effectiveness vs learning iterations")
     ax = axes[2]
     for name, cfg in res.get("sonql", {}).items():
         x, c = curves_of(cfg, 1)
-        ci_band(ax, x, c, f"SONQL {name}")
+        ci_band(ax, x, c, f"SONQL {label(name)}")
     for size, cfg in res.get("ablation", {}).items():
         x, c = curves_of(cfg, 1)
         ci_band(ax, x, c, f"ablation D={size}")
@@ -117,7 +133,8 @@ def fig_policies(res: dict[str, Any], out: Path) -> None:
         snaps = cfg["trials"][0].get("snaps", {})
         if snaps:
             keys = sorted(snaps, key=int)
-            rows.append((f"SONQL {name}", [(f"{k} it.", *sonql_maps(snaps[k])) for k in keys]))
+            panels = [(f"{k} it.", *sonql_maps(snaps[k])) for k in keys]
+            rows.append((f"SONQL {label(name)}", panels))
     if not rows:
         return
     cols = max(len(r[1]) for r in rows)
