@@ -11,9 +11,10 @@ it returns, so the thrusters get it without waiting up to a period for the next 
 integrate over the time really elapsed since the previous control step, and a periodic step
 that comes less than half a period after one is skipped, so the high-level controller's 0.3 s
 set-points re-phase the 0.1 s control steps instead of adding to them. Every ``report_every``
-set-points the log gets how long each waited before it was applied and how long the control
-step took until the thrusters had their speeds (docs/results/target-following-deployed.md);
-the four thruster calls are made concurrently (``parallel_thrusters``).
+set-points the log gets how long each waited before it was applied, how long the control
+step took until the thrusters had their speeds and how old its velocity feedback was
+(docs/results/target-following-deployed.md); the four thruster calls are made concurrently
+(``parallel_thrusters``).
 
 Safety, as reported in ``state.stop_reason`` (and by a ``control_stopped`` / ``control_resumed``
 notification whenever it changes):
@@ -125,6 +126,7 @@ class LowLevelController(LowLevelControllerSkeleton):
         self._period_s = self._law.dt_s  # the periodic thread's, once it has ticked [s]
         self._last_control_s: float | None = None  # o2ca2 clock of the last control step [s]
         self._setpoint_at: float | None = None  # arrival of a set-point not yet applied [s]
+        self._feedback_age_s = math.nan  # age of the velocity the last step used [s]
         self._latency = LatencyLog(report_every, "set-points")
         self._pool = (  # threads inherit the priority of the thread that starts them
             ThreadPoolExecutor(len(THRUSTERS) - 1, thread_name_prefix="llc-thruster")
@@ -184,7 +186,11 @@ class LowLevelController(LowLevelControllerSkeleton):
         details += self._send(result.rpm)
         if self._setpoint_at is not None:
             line = self._latency.add(
-                {"wait": now - self._setpoint_at, "thrusters": self.clock.now() - now}
+                {
+                    "wait": now - self._setpoint_at,
+                    "thrusters": self.clock.now() - now,
+                    "feedback": self._feedback_age_s,
+                }
             )
             self._setpoint_at = None
             if line:
@@ -269,6 +275,7 @@ class LowLevelController(LowLevelControllerSkeleton):
         except (AttributeError, TypeError, ValueError) as exc:
             details.append(f"localization: unexpected odometry ({exc})")
             return None
+        self._feedback_age_s = age
         valid = bool(odometry.valid) and age <= self._localization_max_age_s
         if not odometry.valid:
             details.append("localization reports an invalid estimate")

@@ -260,6 +260,7 @@ LATENCY_STAGES: tuple[tuple[str, str, str, str], ...] = (
     ("target", "high_level_controller", "setpoint", "set-point sent (measurement's age)"),
     ("target", "low_level_controller", "wait", "set-point waits for the LLC's control step"),
     ("target", "low_level_controller", "thrusters", "LLC step: leak read, PIDs, 4 thrusters"),
+    ("pose", "low_level_controller", "feedback", "velocity feedback used by the LLC step"),
     ("pose", "camera_downward", "published", "frame published, after exposure"),
     ("pose", "localization", "received", "frame at localization, after exposure"),
     ("pose", "localization", "result", "pose estimate ready, after exposure"),
