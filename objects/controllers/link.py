@@ -161,7 +161,9 @@ class Feed(Generic[T]):
     and again ``retry_s`` [s] after a failure. ``keep`` > 1 also keeps the last ``keep``
     samples for :meth:`drain` (a consumer that must see every sample, e.g. every camera frame).
     Each sample's arrival time on the o2ca2 clock [s] is kept with it (:meth:`latest_timed`,
-    :meth:`drain_timed`): how long a sample took to get here is measured from it.
+    :meth:`drain_timed`): how long a sample took to get here is measured from it (a peer that
+    publishes an unchanged value again, e.g. after a periodic step with nothing new, does not
+    make the latest value look newer).
 
     A ready client (a stub or a test double) cannot be watched: :attr:`watching` is False and
     the caller reads it with :class:`Link` calls instead.
@@ -226,7 +228,9 @@ class Feed(Generic[T]):
     def _on_sample(self, value: Any) -> None:  # transport thread
         arrived_s = o2ca2_clock.now()
         with self._lock:
-            self._latest, self._latest_at = value, arrived_s
+            if value != self._latest:  # a value published again keeps its first arrival time
+                self._latest_at = arrived_s
+            self._latest = value
             self._queue.append((value, arrived_s))
             self.received += 1
             self._arrived.notify_all()

@@ -314,3 +314,25 @@ def test_low_level_controller_waits_for_its_step_when_told_to() -> None:
         sent = len(thrusters["x1"].rpm)
         stub.set_setpoint(0.3, 0.0, 0.0)
         assert len(thrusters["x1"].rpm) == sent
+
+
+class UnchangedTarget(PublishingTarget):
+    """Publishes one and the same measurement after every step."""
+
+    def step(self, tick: o2ca2.Tick) -> None:
+        if self._state.stamp.time_s == 0.0:
+            super().step(tick)
+
+
+@pytest.mark.timeout(60)
+def test_feed_arrival_time_is_that_of_the_first_copy_of_a_value() -> None:
+    with memory_system() as h:
+        h.serve(UnchangedTarget(), "target_tracking", period_s=PERIOD_S)
+        stub = "idl.sensors.target_tracking:TargetTrackingStub"
+        feed: Feed[Any] = Feed("target_tracking", "state", stub, system=h.client)
+        feed.latest()  # subscribes
+        wait_for(lambda: feed.received >= 2)
+        first = feed.latest_timed()
+        wait_for(lambda: feed.received >= 6)  # the same value four more times
+        assert feed.latest_timed()[1] == first[1]
+        feed.close()
