@@ -13,6 +13,7 @@ from __future__ import annotations
 import argparse
 import json
 import math
+import os
 import sys
 import time
 from pathlib import Path
@@ -414,6 +415,10 @@ def run_timing(quick: bool) -> dict[str, Any]:
     out["eval_700_episodes_packed"] = (
         per_1000(lambda: J.sonql_greedy_steps_packed(p3, lay.sizes, lay.woff, starts), k) / 1000
     )
+    greedy_spec = sonql_greedy_steps_specialized()
+    out["eval_700_episodes_specialized"] = (
+        per_1000(lambda: greedy_spec(p3, lay.woff, starts), k) / 1000
+    )
     out["eval_700_episodes_tanh"] = (
         per_1000(lambda: J.sonql_greedy_steps(p3, lay.sizes, lay.woff, lay.aoff, starts), k) / 1000
     )
@@ -435,6 +440,7 @@ def run_timing(quick: bool) -> dict[str, Any]:
     out["torch_batched_summed_step"] = per_1000(
         lambda: torch_batched_step(net, S, A, R, S2, T, acts, 1e-4, 0.95), 20 if quick else 200
     )
+    out["load_average_1min"] = os.getloadavg()[0]
     log(f"timing (s per 1000 iterations, {n} samples): {out}")
     return out
 
