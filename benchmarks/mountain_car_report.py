@@ -107,12 +107,14 @@ def describe(x: np.ndarray) -> str:
 
 
 def paired(trials: list[dict[str, Any]], ref: list[dict[str, Any]], key: str) -> str:
-    """Mean paired difference (trial − reference of the same seed) ± its 95 % interval."""
+    """Mean paired difference (trial − reference of the same seed) ± its 95 % interval, and
+    how many seeds give exactly the reference's score."""
     by_seed = {t["seed"]: t[key] for t in ref}
     d = np.array([t[key] - by_seed[t["seed"]] for t in trials if t["seed"] in by_seed])
     if d.size == 0:
         return "no common seeds"
-    return f"Δ {d.mean():+.2f} (CI ± {ci95(d):.2f}, {d.size} seeds)"
+    same = int((np.abs(d) < 1e-9).sum())
+    return f"Δ {d.mean():+.2f} (CI ± {ci95(d):.2f}, {d.size} seeds, {same} identical)"
 
 
 def table(paths: list[str], ref: str | None) -> None:
