@@ -18,6 +18,10 @@ Two modes:
   that ``system.time_scale``); it measures the CPU use of the whole process tree from /proc and
   counts the periodic threads' overruns in the logs, and copies the scenario's report.
 
+Fast mode ``--latency deployed``: the fast loop with the deployed system's measurement ages and
+set-point wait (:data:`~objects.supervision.closed_loop.DEPLOYED_LATENCY`); ``--latency JSON``:
+any of its fields. ``--sonql JSON``: :class:`SonqlBehaviour` keyword overrides.
+
 ``--quick``: one seed, short phases, into a temporary directory (the test suite runs it).
 Results: ``docs/results/target-following.md`` quotes the numbers this prints.
 
@@ -39,7 +43,7 @@ sys.path[:] = [p for p in sys.path if Path(p or ".").resolve() != _HERE]
 
 import numpy as np  # noqa: E402
 
-from objects.supervision.closed_loop import ClosedLoop, StepRecord  # noqa: E402
+from objects.supervision.closed_loop import DEPLOYED_LATENCY, ClosedLoop, StepRecord  # noqa: E402
 from objects.supervision.deployed import run_deployed  # noqa: E402
 from objects.supervision.experiments import (  # noqa: E402
     DofRun,
@@ -89,11 +93,13 @@ def fast(args: argparse.Namespace, out: Path) -> dict[str, object]:
     contacts = 0
     t0 = time.perf_counter()
     sim_s = 0.0
+    latency = args.latency
     print("seed | yaw it | yaw greedy | yaw back | X it | X greedy | X back | contacts", flush=True)
     for seed in seeds:
         greedy = 20 if quick else 60
-        y = learn_dof("yaw", seed, iterations=n_yaw, greedy_steps=greedy, sonql=args.sonql)
-        x = learn_dof("x", seed, iterations=n_x, greedy_steps=greedy, sonql=args.sonql)
+        kw = {"greedy_steps": greedy, "sonql": args.sonql, "latency": latency, "layer": args.layer}
+        y = learn_dof("yaw", seed, iterations=n_yaw, **kw)  # type: ignore[arg-type]
+        x = learn_dof("x", seed, iterations=n_x, **kw)  # type: ignore[arg-type]
         c = x.loop.records[-1].contacts + y.loop.records[-1].contacts
         contacts += c
         sim_s += x.loop.sim.time_s + y.loop.sim.time_s
@@ -127,7 +133,19 @@ def fast(args: argparse.Namespace, out: Path) -> dict[str, object]:
             ),
             flush=True,
         )
-    result: dict[str, object] = {"mode": "fast", "quick": quick, "sonql": args.sonql, "runs": rows}
+    ages = [
+        (r.target_age_s, r.pose_age_s) for run in runs.values() for d in run for r in d.loop.records
+    ]
+    result: dict[str, object] = {
+        "mode": "fast",
+        "quick": quick,
+        "sonql": args.sonql,
+        "latency": latency,
+        "layer": args.layer,
+        "target_age_mean_ms": round(1000 * float(np.mean([a[0] for a in ages])), 1),
+        "pose_age_mean_ms": round(1000 * float(np.mean([a[1] for a in ages])), 1),
+        "runs": rows,
+    }
     for dof in ("yaw", "x"):
         its = [r[f"{dof}_iterations"] for r in rows]
         reached = [int(i) for i in its if i is not None]  # type: ignore[call-overload]
@@ -135,6 +153,13 @@ def fast(args: argparse.Namespace, out: Path) -> dict[str, object]:
         result[f"{dof}_median_iterations"] = float(np.median(reached)) if reached else None
         result[f"{dof}_max_iterations"] = max(reached) if reached else None
         result[f"{dof}_at_or_below_thesis"] = sum(i <= THESIS_ITERATIONS[dof] for i in reached)
+        greedy = [float(r[f"{dof}_greedy"]) for r in rows]  # type: ignore[arg-type]
+        result[f"{dof}_greedy_at_least_0.9"] = f"{sum(g >= 0.9 for g in greedy)}/{len(greedy)}"
+        result[f"{dof}_greedy_median"] = round(float(np.median(greedy)), 3)
+        back = [r[f"{dof}_back"] for r in rows]
+        result[f"{dof}_back"] = f"{sum(b is not None for b in back)}/{len(back)}"
+        last = [float(r[f"{dof}_last100"]) for r in rows]  # type: ignore[arg-type]
+        result[f"{dof}_last100_mean"] = round(float(np.mean(last)), 3)
     # the task and coordination runs use the learners of the seed whose worse greedy test was best
     best = max(seeds, key=lambda k: min(runs[k][0].greedy_mean, runs[k][1].greedy_mean))
     result["task_seed"] = best
@@ -148,8 +173,9 @@ def fast(args: argparse.Namespace, out: Path) -> dict[str, object]:
         "yaw": y0.loop.learners["yaw"].policy_map(-1, 1, 41, -1, 1, 41),
     }
     plot_policy_maps(maps, out / "target-following-policy.png")
-    circle = follow_circle(x0, y0, seed=100, duration_s=20.0 if quick else 150.0)
-    push = push_to_wall(x0, y0, seed=101, duration_s=10.0 if quick else 45.0)
+    task = {"latency": latency, "layer": args.layer}
+    circle = follow_circle(x0, y0, seed=100, duration_s=20.0 if quick else 150.0, **task)
+    push = push_to_wall(x0, y0, seed=101, duration_s=10.0 if quick else 45.0, **task)
     for name, loop in (("circle", circle), ("push", push)):
         plot_run(_samples(loop.records, name), {}, out / f"target-following-{name}.png")
         sim_s += loop.sim.time_s
@@ -198,6 +224,19 @@ def _push_numbers(loop: ClosedLoop) -> dict[str, float]:
     }
 
 
+def _latency(text: str) -> dict[str, float]:
+    if text == "deployed":
+        return dict(DEPLOYED_LATENCY)
+    if text == "off":
+        return {}
+    value = json.loads(text)
+    if not isinstance(value, dict) or set(value) - set(DEPLOYED_LATENCY):
+        raise argparse.ArgumentTypeError(
+            f"--latency: 'deployed', 'off' or JSON of {DEPLOYED_LATENCY}"
+        )
+    return {k: float(v) for k, v in value.items()}
+
+
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--mode", choices=("fast", "deployed"), default="fast")
@@ -210,6 +249,15 @@ def main(argv: list[str] | None = None) -> int:
         type=json.loads,
         default={},
         help="fast mode: SonqlBehaviour keyword overrides as JSON (docs/controllers.md variants)",
+    )
+    parser.add_argument(
+        "--layer", type=json.loads, default={}, help="fast mode: LayerConfig overrides as JSON"
+    )
+    parser.add_argument(
+        "--latency",
+        type=_latency,
+        default={},
+        help="fast mode: 'deployed' (the deployed system's latencies) or LoopConfig fields as JSON",
     )
     parser.add_argument("--time-scale", type=float, default=1.0, help="deployed mode")
     parser.add_argument("--deployment", type=Path, default=Path("deployments/uris.yaml"))

@@ -14,12 +14,21 @@ The same control code as the deployed objects, stepped by hand on simulated time
   learners get their new state and the executed action, then the behaviour layer coordinates;
 * every 50 ms: one learning step of each learner (their periodic thread).
 
+Latency of the deployed system (docs/results/target-following-deployed.md, section 4), default off
+(:data:`DEPLOYED_LATENCY` turns it on): ``target_delay_s`` and ``pose_delay_s`` make a target
+measurement and a pose estimate (with its body velocity, which the low-level law also feeds back)
+available that much later than they were measured, on top of the 0–60 ms the 80 ms frame period
+gives here; ``setpoint_delay_s`` runs the low-level law that long after the high-level step, so
+a new set-point waits for the next low-level step. Each record carries the ages the high-level
+step saw.
+
 Ground truth is read only to log the run (:class:`StepRecord`), never by the control code.
 """
 
 from __future__ import annotations
 
 import math
+from collections import deque
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -33,7 +42,7 @@ from objects.sensors.target_tracking.filter import VelocityFilter
 from objects.sensors.target_tracking.tracker import TargetTracker, TrackerConfig
 from simulator.world import Simulator
 
-__all__ = ["ClosedLoop", "LoopConfig", "StepRecord"]
+__all__ = ["DEPLOYED_LATENCY", "ClosedLoop", "LoopConfig", "StepRecord"]
 
 _SIGMA = np.array([0.006, 0.006, 0.003, math.radians(0.2), math.radians(0.5), math.radians(0.2)])
 _SG = np.array([-2.5, -1.25, 0.0, 1.25, 2.5])  # causal SG derivative, N = 5, dt = 0.08 s [1/s]
@@ -50,6 +59,19 @@ class LoopConfig:
     sonql: dict[str, float] = field(default_factory=dict)  # SonqlBehaviour keyword overrides
     layer: dict[str, float] = field(default_factory=dict)  # LayerConfig overrides
     vision: bool = True  # render frames for the real tracker; False: projected target (fast)
+    target_delay_s: float = 0.0  # extra age of a target measurement when it becomes available
+    pose_delay_s: float = 0.0  # extra age of a pose and body-velocity estimate (HL and LLC)
+    setpoint_delay_s: float = 0.0  # the low-level step runs this long after the high-level step
+
+
+DEPLOYED_LATENCY: dict[str, float] = {
+    "target_delay_s": 0.055,
+    "pose_delay_s": 0.06,
+    "setpoint_delay_s": 0.05,
+}
+"""Latency options that reproduce the deployed system's mean ages (target 71–101 ms, pose
+73–111 ms per run, set-point wait 0–100 ms: the middle of each range, on top of the fast loop's
+own 0–60 ms)."""
 
 
 @dataclass(frozen=True)
@@ -69,6 +91,8 @@ class StepRecord:
     robot: tuple[float, float, float]  # true x, y [m], yaw [rad]
     target: tuple[float, float]  # true x, y [m]
     contacts: int  # wall contacts so far
+    target_age_s: float = 0.0  # age of the target measurement the step used
+    pose_age_s: float = 0.0  # age of the pose estimate the step used
 
 
 class ClosedLoop:
@@ -99,6 +123,20 @@ class ClosedLoop:
         self._target: TargetObservation | None = None
         self._ticks = 0
         self.records: list[StepRecord] = []
+        for name in ("target_delay_s", "pose_delay_s", "setpoint_delay_s"):
+            value = getattr(c, name)
+            if not (0.0 <= value < 1.0):
+                raise ValueError(f"ClosedLoop: {name} must be in [0, 1) s, got {value}")
+        self._llc_phase = round(c.setpoint_delay_s / 0.01)
+        if self._llc_phase >= 10:
+            raise ValueError(
+                f"ClosedLoop: setpoint_delay_s must be < 0.1 s, got {c.setpoint_delay_s}"
+            )
+        # measurements in flight: (time available [s], time measured [s], value)
+        self._target_queue: deque[tuple[float, float, TargetObservation]] = deque()
+        self._pose_queue: deque[tuple[float, float, tuple[Pose2D, float, BodyVelocity]]] = deque()
+        self._target_stamp_s = 0.0
+        self._pose_stamp_s = 0.0
 
     # ------------------------------------------------------------------ sensing
     def _camera(self) -> None:
@@ -113,9 +151,11 @@ class ClosedLoop:
             else:
                 self._velocity_filter.reset()
                 f, df = np.zeros(3), np.zeros(3)
-        self._target = TargetObservation(
+        target = TargetObservation(
             bool(detected), float(f[0]), float(f[1]), float(df[0]), float(df[1])
         )
+        t = sim.time_s
+        self._target_queue.append((t + self.config.target_delay_s, t, target))
         eta = np.array(sim.ground_truth().eta) + self._rng.normal(0.0, _SIGMA)
         self._poses = [*self._poses[-4:], eta]
         if len(self._poses) < 5:
@@ -124,9 +164,19 @@ class ClosedLoop:
         h[:, 3:] = np.unwrap(h[:, 3:], axis=0)
         s, d = _SG_SMOOTH @ h, _SG @ h
         cy, sy = math.cos(h[-1, 5]), math.sin(h[-1, 5])
-        self._pose = Pose2D(float(h[-1, 0]), float(h[-1, 1]), float(math.remainder(s[5], math.tau)))
-        self._depth = float(s[2])
-        self._velocity = BodyVelocity(cy * d[0] + sy * d[1], float(d[2]), float(d[4]), float(d[5]))
+        pose = Pose2D(float(h[-1, 0]), float(h[-1, 1]), float(math.remainder(s[5], math.tau)))
+        velocity = BodyVelocity(cy * d[0] + sy * d[1], float(d[2]), float(d[4]), float(d[5]))
+        self._pose_queue.append((t + self.config.pose_delay_s, t, (pose, float(s[2]), velocity)))
+
+    def _deliver(self) -> None:
+        """Make the measurements whose latency has passed the current ones."""
+        now = self.sim.time_s + 1e-9
+        while self._target_queue and self._target_queue[0][0] <= now:
+            _, self._target_stamp_s, self._target = self._target_queue.popleft()
+        while self._pose_queue and self._pose_queue[0][0] <= now:
+            _, self._pose_stamp_s, (self._pose, self._depth, self._velocity) = (
+                self._pose_queue.popleft()
+            )
 
     def _projected(self) -> tuple[np.ndarray, bool]:
         """f of the target projected through the true forward camera, with 0.5 px noise on its
@@ -195,6 +245,8 @@ class ClosedLoop:
             robot=(truth.eta[0], truth.eta[1], truth.eta[5]),
             target=(truth.target_m[0], truth.target_m[1]),
             contacts=int(truth.contacts.get("wall", 0)),
+            target_age_s=t - self._target_stamp_s,
+            pose_age_s=t - self._pose_stamp_s,
         )
 
     def run_steps(self, n: int) -> list[StepRecord]:
@@ -204,13 +256,14 @@ class ClosedLoop:
             k = self._ticks
             if k % 8 == 0:
                 self._camera()
+            self._deliver()
             if k % self.CONTROL_TICKS == 0:
                 new.append(self._high_level())
             if k % 5 == 0:
                 for dof, learner in self.learners.items():
                     if dof in self.config.dofs:
                         learner.step(None)  # type: ignore[arg-type]
-            if k % 10 == 0:
+            if k % 10 == self._llc_phase:
                 out = self.law.step(self.sim.time_s, self._velocity, leak=False)
                 for name in THRUSTERS:
                     self.sim.set_thruster(name, out.rpm[name])

@@ -16,6 +16,7 @@ last 20 rewards reaches ``threshold`` (0.9) — "near 1" — during learning, wi
 
 from __future__ import annotations
 
+from collections.abc import Mapping
 from dataclasses import dataclass
 
 import numpy as np
@@ -59,6 +60,21 @@ def iterations_to_learn(rewards: list[float], threshold: float = 0.9) -> int | N
     return None
 
 
+def _config(
+    seed: int,
+    start: tuple[float, ...],
+    latency: Mapping[str, float] | None,
+    layer: Mapping[str, float] | None,
+) -> LoopConfig:
+    return LoopConfig(
+        seed=seed,
+        vision=False,
+        start=start,  # type: ignore[arg-type]
+        layer=dict(layer or {}),
+        **dict(latency or {}),  # type: ignore[arg-type]
+    )
+
+
 def _reward(record: StepRecord, dof: str) -> float:
     return record.reward_x if dof == "x" else record.reward_yaw
 
@@ -78,14 +94,26 @@ def learn_dof(
     teleop: bool = True,
     sonql: dict[str, float] | None = None,
     yaw_from: DofRun | None = None,
+    latency: Mapping[str, float] | None = None,
+    layer: Mapping[str, float] | None = None,
 ) -> DofRun:
     """Learn ``dof`` ("x" or "yaw") for ``iterations``; greedy test; teleoperation test.
 
     ``yaw_from``: a yaw run whose learner also acts (and keeps learning) while X learns, as in
-    the main job (yaw is learnt first); without it the other DOF's action is 0."""
+    the main job (yaw is learnt first); without it the other DOF's action is 0. ``latency``:
+    :class:`LoopConfig` latency fields (e.g. :data:`~.closed_loop.DEPLOYED_LATENCY`); ``layer``:
+    :class:`~objects.controllers.behaviour_layer.LayerConfig` overrides."""
     start = (0.0, 0.0, 0.6, 0.0, 0.0, START_YAW[dof])
     dofs = (dof, "yaw") if yaw_from is not None and dof == "x" else (dof,)
-    config = LoopConfig(seed=seed, start=start, vision=False, dofs=dofs, sonql=dict(sonql or {}))
+    config = LoopConfig(
+        seed=seed,
+        start=start,
+        vision=False,
+        dofs=dofs,
+        sonql=dict(sonql or {}),
+        layer=dict(layer or {}),
+        **dict(latency or {}),  # type: ignore[arg-type]
+    )
     loop = ClosedLoop(config)
     if yaw_from is not None:
         loop.learners["yaw"] = yaw_from.loop.learners["yaw"]
@@ -127,9 +155,12 @@ def follow_circle(
     duration_s: float = 120.0,
     radius_m: float = 1.3,
     speed_m_s: float = 0.05,
+    latency: Mapping[str, float] | None = None,
+    layer: Mapping[str, float] | None = None,
 ) -> ClosedLoop:
     """Both learnt DOFs follow a target moving on a circle (learning continues, ε = 0.3)."""
-    loop = ClosedLoop(LoopConfig(seed=seed, vision=False, start=(0.0, 0.0, 0.6, 0.0, 0.0, 1.0)))
+    start = (0.0, 0.0, 0.6, 0.0, 0.0, 1.0)
+    loop = ClosedLoop(_config(seed, start, latency, layer))
     loop.learners["x"] = x_run.loop.learners["x"]
     loop.learners["yaw"] = yaw_run.loop.learners["yaw"]
     for learner in loop.learners.values():
@@ -140,11 +171,18 @@ def follow_circle(
 
 
 def push_to_wall(
-    x_run: DofRun, yaw_run: DofRun, seed: int, duration_s: float = 60.0, speed_m_s: float = 0.05
+    x_run: DofRun,
+    yaw_run: DofRun,
+    seed: int,
+    duration_s: float = 60.0,
+    speed_m_s: float = 0.05,
+    latency: Mapping[str, float] | None = None,
+    layer: Mapping[str, float] | None = None,
 ) -> ClosedLoop:
     """The target, followed at the learnt distance, is pushed towards the robot, whose back is to
     the wall (robot at x = -1.0 m facing +x): wall avoidance must stop it before the wall."""
-    loop = ClosedLoop(LoopConfig(seed=seed, vision=False, start=(-1.0, 0.0, 0.6, 0.0, 0.0, 0.0)))
+    start = (-1.0, 0.0, 0.6, 0.0, 0.0, 0.0)
+    loop = ClosedLoop(_config(seed, start, latency, layer))
     loop.learners["x"] = x_run.loop.learners["x"]
     loop.learners["yaw"] = yaw_run.loop.learners["yaw"]
     for learner in loop.learners.values():
