@@ -6,6 +6,7 @@ action. Periodic thread: network updates with the learning-sample database, in s
 
 from __future__ import annotations
 
+import enum
 from abc import abstractmethod
 
 from o2ca2.errors import IdlException
@@ -16,6 +17,7 @@ __all__ = [
     "SONQL_BEHAVIOUR_INTERFACE",
     "InvalidParameters",
     "InvalidParametersFields",
+    "LostSample",
     "PersistenceError",
     "PersistenceErrorFields",
     "SonqlBehaviourSkeleton",
@@ -53,8 +55,19 @@ class PersistenceError(IdlException):
     reason: str
 
 
+class LostSample(enum.IntEnum):
+    """What a step without the target (or with an unobserved state) becomes in the database."""
+
+    LOST_BRIDGE = 0
+    """one sample (s_last, a, -1, s_observed_again) across the gap"""
+    LOST_TERMINAL = 1
+    """a terminal sample (s_last, a, -1); a new episode starts"""
+
+
 class SonqlParameters(IdlStruct):
-    """Parameters of the learner (thesis §7.1.1 defaults)."""
+    """Parameters of the learner (thesis §7.1.1 defaults; the options after sweep_budget are this
+    implementation's, docs/controllers.md "Learning, what was tried").
+    """
 
     hidden: UInt32 = 0
     """neurons of the single hidden layer (6)"""
@@ -71,7 +84,13 @@ class SonqlParameters(IdlStruct):
     action_count: UInt32 = 0
     """discretized actions in [-1, 1] for the greedy search"""
     sweep_budget: UInt32 = 0
-    """network updates per periodic step"""
+    """upper limit of updates per periodic step; stops at sweep end"""
+    lost_sample: LostSample = LostSample.LOST_BRIDGE
+    """a step without the target (LOST_BRIDGE)"""
+    saturation_unobserved: bool = False
+    """|f| = 1 counts as not observed: acts, learns nothing (false)"""
+    action_limit: float = 0.0
+    """largest |action| chosen, in (0, 1]; a change resets (0.5)"""
 
 
 class SonqlStatistics(IdlStruct):
@@ -202,6 +221,7 @@ _SONQL_BEHAVIOUR_IDL = (
     "exception controllers::InvalidParameters {\n"
     "  string reason;\n"
     "};\n"
+    "enum controllers::LostSample { LOST_BRIDGE=0, LOST_TERMINAL=1 };\n"
     "exception controllers::PersistenceError {\n"
     "  string reason;\n"
     "};\n"
@@ -214,6 +234,9 @@ _SONQL_BEHAVIOUR_IDL = (
     "  boolean use_previous_action;\n"
     "  uint32 action_count;\n"
     "  uint32 sweep_budget;\n"
+    "  controllers::LostSample lost_sample;\n"
+    "  boolean saturation_unobserved;\n"
+    "  double action_limit;\n"
     "};\n"
     "struct controllers::SonqlStatistics {\n"
     "  uint64 samples;\n"
@@ -232,7 +255,7 @@ _SONQL_BEHAVIOUR_IDL = (
 SONQL_BEHAVIOUR_INTERFACE = InterfaceSpec(
     name="controllers::SonqlBehaviour",
     idl_text=_SONQL_BEHAVIOUR_IDL,
-    version_hash="5a0a2044f8c298f8",
+    version_hash="2b4dc07f8033b3c2",
     operations={
         "new_sample": OperationSpec(
             name="new_sample",

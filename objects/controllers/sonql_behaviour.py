@@ -18,12 +18,22 @@ being the first state observed again (target recovery brings the target back). T
 ``"terminal"`` rule (a terminal sample of reward -1, no bootstrap) made losing the target worth
 more than staying at the image edge, whose bootstrapped value is far below -1, and the greedy
 policy learnt to turn the target out of the image (docs/controllers.md, "what was tried").
+The learner chooses its action in [-``action_limit``, ``action_limit``] (default 0.5 of the
+set-point range, i.e. 0.15 m/s and 0.15 rad/s): at full set-point one 0.3 s step moves the target
+by about half the r = 1 band and the robot needs about 0.16 m to stop; the greedy policies
+learnt with the full range swung across the band (docs/controllers.md, "what was tried"). The
+network's action input still spans [-1, 1], the actions the other behaviours execute.
+
 Options for the investigation: ``reacquire_skip`` (detected steps after a loss that are not
 learnt from, while the tracker's velocity filter restarts), ``saturation_unobserved`` (a state at
 the end of the f range, |f| = 1, where f no longer changes with the distance, counts as not
-observed: the learner acts but bridges over it; on by default), ``sweeps_per_sample`` (cap on
-database sweeps per new sample; 0 = continuous, as §5.7), ``fill_budget`` (do ``sweep_budget``
-updates per periodic step across sweep ends, instead of stopping at the end of a sweep).
+observed: the learner acts but bridges over it; off by default, it left the greedy policy
+unlearnt at the far and near ends), ``saturation_edge`` (with it, act there as at |f| = edge),
+``sweeps_per_sample`` (cap on database sweeps per new sample; 0 = continuous, as §5.7),
+``fill_budget`` (do ``sweep_budget`` updates per periodic step across sweep ends, instead of
+stopping at the end of a sweep), ``action_lookahead_s`` (choose the action for the state
+predicted that far ahead at the observed velocity), ``limit_normalized`` (normalize the action
+input to the ``action_limit`` range, clipping executed actions to it).
 
 *Periodic thread* — every ``step`` runs at most ``sweep_budget`` network updates with the database,
 resuming the sweep where the previous step stopped, so learning is continuous and requests are
@@ -44,6 +54,7 @@ import numpy as np
 import o2ca2
 from idl.controllers.sonql_behaviour import (
     InvalidParameters,
+    LostSample,
     PersistenceError,
     SonqlBehaviourSkeleton,
     SonqlParameters,
@@ -57,6 +68,10 @@ from objects.controllers.sonql import save as save_agent
 __all__ = ["SonqlBehaviour"]
 
 _REWARDS: dict[str, RewardBands] = {"x": X_REWARD, "yaw": YAW_REWARD}
+_LOST_SAMPLES: dict[str, LostSample] = {
+    "bridge": LostSample.LOST_BRIDGE,
+    "terminal": LostSample.LOST_TERMINAL,
+}
 
 
 class SonqlBehaviour(SonqlBehaviourSkeleton):
@@ -80,8 +95,12 @@ class SonqlBehaviour(SonqlBehaviourSkeleton):
         lost_sample: str = "bridge",
         reacquire_skip: int = 0,
         sweeps_per_sample: float = 0.0,
-        saturation_unobserved: bool = True,
+        saturation_unobserved: bool = False,
         fill_budget: bool = False,
+        action_limit: float = 0.5,
+        limit_normalized: bool = False,
+        action_lookahead_s: float = 0.0,
+        saturation_edge: float = 1.0,
         seed: int | None = None,
     ) -> None:
         if dof not in _REWARDS:
@@ -95,15 +114,24 @@ class SonqlBehaviour(SonqlBehaviourSkeleton):
             inner=base.inner if reward_inner is None else reward_inner,
             outer=base.outer if reward_outer is None else reward_outer,
         )
-        if lost_sample not in ("terminal", "bridge"):
+        if lost_sample not in _LOST_SAMPLES:
             raise ValueError(
                 f"SonqlBehaviour.lost_sample: 'terminal' or 'bridge', got {lost_sample!r}"
             )
+        if not (0.0 <= action_lookahead_s <= 1.0):
+            raise ValueError(
+                f"SonqlBehaviour.action_lookahead_s: must be in [0, 1] s, got {action_lookahead_s}"
+            )
+        if not (0.0 < saturation_edge <= 1.0):
+            raise ValueError(
+                f"SonqlBehaviour.saturation_edge: must be in (0, 1], got {saturation_edge}"
+            )
+        self._limit_normalized = bool(limit_normalized)
+        self._action_lookahead_s = float(action_lookahead_s)
+        self._saturation_edge = float(saturation_edge)
         self._velocity_limit = float(velocity_limit)
-        self._lost_sample = lost_sample
         self._reacquire_skip = int(reacquire_skip)
         self._sweeps_per_sample = float(sweeps_per_sample)
-        self._saturation_unobserved = bool(saturation_unobserved)
         self._fill_budget = bool(fill_budget)
         self._seed = seed
         self._parameters = SonqlParameters(
@@ -115,6 +143,9 @@ class SonqlBehaviour(SonqlBehaviourSkeleton):
             use_previous_action=use_previous_action,
             action_count=action_count,
             sweep_budget=sweep_budget,
+            lost_sample=_LOST_SAMPLES[lost_sample],
+            saturation_unobserved=saturation_unobserved,
+            action_limit=action_limit,
         )
         self._agent = SONQL(self._config(self._parameters))
         self._reset_statistics()
@@ -150,9 +181,15 @@ class SonqlBehaviour(SonqlBehaviourSkeleton):
         self._rewards.append(reward)
         self._last_reward = reward
         self._sweeps_at_sample = agent.sweeps
-        executed = max(-1.0, min(1.0, executed_action)) if math.isfinite(executed_action) else None
+        bound = self._parameters.action_limit if self._limit_normalized else 1.0
+        executed = (
+            max(-bound, min(bound, executed_action)) if math.isfinite(executed_action) else None
+        )
+        bridge = self._parameters.lost_sample == LostSample.LOST_BRIDGE
         saturated = (
-            state is not None and self._saturation_unobserved and abs(float(state[0])) >= 0.999
+            state is not None
+            and self._parameters.saturation_unobserved
+            and abs(float(state[0])) >= 0.999
         )
         if state is None or saturated:
             self._enter_gap(executed)
@@ -161,14 +198,15 @@ class SonqlBehaviour(SonqlBehaviourSkeleton):
                 self._last_state = None
                 self._last_action = 0.0
                 return 0.0
-            return self._act(state)  # acts, but learns nothing from it
+            edge = self._saturation_edge  # acts as at the edge of the observed range
+            return self._act(np.array([math.copysign(edge, float(state[0])), float(state[1])]))
         if self._lost:
             self._since_lost += 1
             if self._since_lost <= self._reacquire_skip:
                 # the velocity filter restarted with the detection: fv is not yet reliable
                 return self._act(state)
             self._lost = False
-            if not (self._lost_sample == "bridge" and self._has_episode):
+            if not (bridge and self._has_episode):
                 agent.reset_episode()
             if executed is not None:
                 agent.record_action([executed])
@@ -184,7 +222,12 @@ class SonqlBehaviour(SonqlBehaviourSkeleton):
         return self._act(state)
 
     def _act(self, state: np.ndarray) -> float:
-        """The ε-greedy action for ``state``, remembered as the last action."""
+        """The ε-greedy action for ``state`` (predicted ``action_lookahead_s`` ahead at the
+        observed velocity), remembered as the last action."""
+        ahead = self._action_lookahead_s
+        if ahead > 0.0:
+            f = max(-1.0, min(1.0, float(state[0]) + ahead * float(state[1])))
+            state = np.array([f, float(state[1])])
         self._last_action = float(self._agent.select_action(state)[0])
         return self._last_action
 
@@ -197,7 +240,7 @@ class SonqlBehaviour(SonqlBehaviourSkeleton):
         agent = self._agent
         if executed is not None:
             agent.record_action([executed])
-        if self._lost_sample == "terminal":
+        if self._parameters.lost_sample == LostSample.LOST_TERMINAL:
             if self._last_state is not None:
                 agent.update_database(agent.assemble_sample(self._last_state, -1.0, terminal=True))
             agent.reset_episode()
@@ -214,11 +257,15 @@ class SonqlBehaviour(SonqlBehaviourSkeleton):
             raise InvalidParameters(reason="sweep_budget must be at least 1")
         old = self._parameters
         self._parameters = parameters
-        if (parameters.hidden, parameters.action_count) != (old.hidden, old.action_count):
+        shape = ("hidden", "action_count", "action_limit")
+        if any(getattr(parameters, k) != getattr(old, k) for k in shape):
             self._agent = SONQL(config)
             self._reset_statistics()
             self.log.info(
-                "network reset: hidden=%d actions=%d", parameters.hidden, parameters.action_count
+                "network reset: hidden=%d actions=%d limit=%g",
+                parameters.hidden,
+                parameters.action_count,
+                parameters.action_limit,
             )
             return
         self._agent.config = config
@@ -296,11 +343,19 @@ class SonqlBehaviour(SonqlBehaviourSkeleton):
     def _config(self, p: SonqlParameters) -> SONQLConfig:
         if p.action_count < 2:
             raise ValueError("action_count must be at least 2")
-        limit = self._velocity_limit
+        if not (0.0 < p.action_limit <= 1.0):
+            raise ValueError(f"action_limit must be in (0, 1], got {p.action_limit}")
+        limit, a_max = self._velocity_limit, float(p.action_limit)
+        # the learner chooses in [-a_max, a_max]; the network's action input (and the database
+        # distance) spans [-1, 1] (the executed actions of the other behaviours) or, with
+        # limit_normalized, [-a_max, a_max] (executed actions are then clipped to it)
+        bound = a_max if self._limit_normalized else 1.0
         return SONQLConfig(
             state_low=(-1.0, -limit),
             state_high=(1.0, limit),
-            actions=tuple(np.linspace(-1.0, 1.0, int(p.action_count)).tolist()),
+            actions=tuple(np.linspace(-a_max, a_max, int(p.action_count)).tolist()),
+            action_low=(-bound,),
+            action_high=(bound,),
             hidden=(int(p.hidden),),
             alpha=p.alpha,
             gamma=p.gamma,

@@ -12,6 +12,7 @@ import pytest
 import o2ca2
 from idl.controllers.sonql_behaviour import (
     InvalidParameters,
+    LostSample,
     PersistenceError,
     SonqlBehaviourStub,
 )
@@ -128,9 +129,10 @@ def test_terminal_lost_sample_is_still_available() -> None:
 
 
 def test_a_saturated_position_is_not_learnt_from_but_acted_on() -> None:
-    """Beyond 3 m f_x stays at +1 whatever the robot does: that state is not observed (the
-    learner still acts there), and the samples bridge over it."""
-    learner = SonqlBehaviour("x", seed=2)
+    """With ``saturation_unobserved``, f_x = +1 (beyond 3 m f_x stays at +1 whatever the robot
+    does) is not observed (the learner still acts there), and the samples bridge over it; by
+    default it is a state like any other."""
+    learner = SonqlBehaviour("x", seed=2, saturation_unobserved=True)
     for k, position in enumerate((0.8, 0.9, 0.95)):
         learner.new_sample(position, 0.1, True, -0.5 * k / 2)
     stored = len(_db(learner))
@@ -141,7 +143,48 @@ def test_a_saturated_position_is_not_learnt_from_but_acted_on() -> None:
     newest = _db(learner).sample(len(_db(learner)) - 1)
     assert newest.reward == -1.0 and not newest.terminal
     assert newest.state[0] == pytest.approx(0.95) and newest.next_state[0] == pytest.approx(0.97)
-    plain = SonqlBehaviour("x", seed=2, saturation_unobserved=False)
+    plain = SonqlBehaviour("x", seed=2)
     for position in (0.8, 0.9, 0.95, 1.0, 1.0):
         plain.new_sample(position, 0.1, True, 0.0)
     assert _db(plain).sample(len(_db(plain)) - 1).next_state[0] == pytest.approx(1.0)
+
+
+def test_learner_options_are_parameters_through_the_stub() -> None:
+    """lost_sample and saturation_unobserved are configured by set_parameters (not only by the
+    constructor), and the learner then behaves accordingly."""
+    learner = SonqlBehaviour("x", seed=4)
+    with memory_system() as h:
+        stub = h.serve_and_connect(learner, "sonql_x", SonqlBehaviourStub, period_s=PERIOD_S)
+        p = stub.get_parameters()
+        assert p.lost_sample == LostSample.LOST_BRIDGE and not p.saturation_unobserved
+        assert p.action_limit == 0.5
+        changed = p.model_copy(
+            update={"lost_sample": LostSample.LOST_TERMINAL, "saturation_unobserved": True}
+        )
+        stub.set_parameters(changed)
+        got = stub.get_parameters()
+        assert got.lost_sample == LostSample.LOST_TERMINAL and got.saturation_unobserved
+        for position in (0.8, 0.9, 1.0):  # f = 1 is not learnt from now
+            stub.new_sample(position, 0.1, True, 0.0)
+        db = _db(learner)
+        assert db.sample(len(db) - 1).next_state[0] == pytest.approx(0.9)
+        stub.new_sample(0.0, 0.0, False, 0.3)  # the lost target ends the episode
+        assert db.T[len(db) - 1] and db.R[len(db) - 1] == -1.0
+        assert db.sample(len(db) - 1).state[0] == pytest.approx(0.9)
+
+
+def test_action_limit_bounds_the_actions_and_resets_the_network() -> None:
+    """The learner chooses actions in [-action_limit, action_limit] (half the set-point range by
+    default: a full-speed step overshoots the r = 1 band); a new limit is a new action set."""
+    learner = SonqlBehaviour("yaw", seed=5, epsilon=1.0)
+    with memory_system() as h:
+        stub = h.serve_and_connect(learner, "sonql_yaw", SonqlBehaviourStub, period_s=PERIOD_S)
+        actions = [stub.new_sample(0.1 * (k % 5), 0.0, True, 0.0) for k in range(60)]
+        assert max(abs(a) for a in actions) == pytest.approx(0.5)
+        p = stub.get_parameters()
+        stub.set_parameters(p.model_copy(update={"action_limit": 0.2}))
+        assert stub.statistics().samples == 0  # network and database reset
+        actions = [stub.new_sample(0.1 * (k % 5), 0.0, True, 0.0) for k in range(60)]
+        assert max(abs(a) for a in actions) == pytest.approx(0.2)
+        with pytest.raises(InvalidParameters, match="action_limit"):
+            stub.set_parameters(p.model_copy(update={"action_limit": 1.5}))
