@@ -43,7 +43,9 @@ def _file_seed0(res: dict[str, Any]) -> int | None:
 def pooled(paths: list[str]) -> dict[str, dict[str, dict[str, Any]]]:
     """section → configuration → {"config", "trials"} pooled over files, trials sorted by seed.
 
-    Trials of files written before trials recorded their seed get ``--seed0 + index``.
+    Trials of files written before trials recorded their seed get ``--seed0 + index``. Files
+    may differ in the kernel only (exact kernels retrace each other); each trial records its
+    file's kernel ("default": the benchmark default when the file was written).
     """
     out: dict[str, dict[str, dict[str, Any]]] = {}
     for path in paths:
@@ -51,17 +53,19 @@ def pooled(paths: list[str]) -> dict[str, dict[str, dict[str, Any]]]:
         seed0 = _file_seed0(res)
         for section in SECTIONS:
             for name, cfg in res.get(section, {}).items():
+                config = {k: v for k, v in cfg["config"].items() if k != "kernel"}
+                kernel = cfg["config"].get("kernel", "default")
                 into = out.setdefault(section, {}).setdefault(
-                    name, {"config": cfg["config"], "trials": {}}
+                    name, {"config": config, "trials": {}}
                 )
-                if into["config"] != cfg["config"]:
+                if into["config"] != config:
                     raise ValueError(f"merge of {section}/{name}: {path} has another config")
                 off = None if seed0 is None else seed0 + (int(name) if section == "ablation" else 0)
                 for i, trial in enumerate(cfg["trials"]):
                     seed = _trial_seed(trial, i, off)
                     if seed in into["trials"]:
                         raise ValueError(f"merge of {section}/{name}: seed {seed} twice ({path})")
-                    into["trials"][seed] = {**trial, "seed": seed}
+                    into["trials"][seed] = {**trial, "seed": seed, "kernel": kernel}
     for section in out.values():
         for cfg in section.values():
             cfg["trials"] = [cfg["trials"][s] for s in sorted(cfg["trials"])]
@@ -129,7 +133,8 @@ def table(paths: list[str], ref: str | None) -> None:
             print(f"{section}/{name}: {len(trials)} trials, seeds {seeds[0]}–{seeds[-1]}, "
                   f"database {np.mean([t['db_final'] for t in trials]):.0f}, "
                   f"updates {np.mean([t['updates'] for t in trials]):.3g}, "
-                  f"{np.mean([t['seconds'] for t in trials]):.1f} s/trial")  # fmt: skip
+                  f"{np.mean([t['seconds'] for t in trials]):.1f} s/trial, "
+                  f"kernel {'/'.join(sorted({t['kernel'] for t in trials}))}")  # fmt: skip
             for key in ("final", "selected"):
                 x = np.array([t[key] for t in trials])
                 line = f"  {key:8s} {describe(x)}"
