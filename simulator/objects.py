@@ -225,9 +225,11 @@ class CameraDevice(CameraSkeleton):
     """The frame grabber of camera ``camera`` (``forward`` or ``downward``).
 
     Served, it renders and publishes each snapshot as soon as the simulator takes it (a grabber
-    thread at the object's priority); ``on_snapshot=False`` leaves that to the 20 ms periodic
-    step (up to 20 ms later). Every :data:`REPORT_FRAMES` frames the log gets how long after the
-    exposure the frames were published (``published``) and the render time (``render``).
+    thread at the object's priority, outside the object lock: the lock is taken only to read
+    the frame attribute); the 20 ms periodic step then only stands in for a grabber that is not
+    running. ``on_snapshot=False`` leaves the work to the periodic step (up to 20 ms later).
+    Every :data:`REPORT_FRAMES` frames the log gets how long after the exposure the frames were
+    published (``published``) and the render time (``render``).
     """
 
     def __init__(
@@ -240,6 +242,8 @@ class CameraDevice(CameraSkeleton):
         self._published = -1
         self._on_snapshot = on_snapshot
         self._stop = threading.Event()
+        self._grabbing: threading.Thread | None = None
+        self._publishing = threading.Lock()  # one frame is published once, by one thread
         self._timing: dict[str, list[float]] = {"published": [], "render": []}
         world(world_name)
 
@@ -263,20 +267,27 @@ class CameraDevice(CameraSkeleton):
         servant = getattr(self, "_o2ca2_servant", None)
         if self._on_snapshot and servant is not None:
             self._stop.clear()
-            threading.Thread(
+            self._grabbing = threading.Thread(
                 target=self._grabber, args=(servant,), name=f"{servant.name}:grabber", daemon=True
-            ).start()
+            )
+            self._grabbing.start()
 
     def on_stop(self) -> None:
         self._stop.set()  # the grabber ends within GRAB_WAIT_S
 
     def step(self, tick: o2ca2.Tick) -> None:
-        """Render the newest camera tick (if any) and publish it once."""
-        self._publish_new()
+        """Render the newest camera tick (if any) and publish it once, unless the grabber does."""
+        if self._grabbing is not None and self._grabbing.is_alive():
+            return
+        if self._publishing.acquire(blocking=False):  # (never waits: the step holds the lock)
+            try:
+                self._publish_new()
+            finally:
+                self._publishing.release()
 
     def _publish_new(self) -> None:
         """Render the newest snapshot if it is not published yet, and publish it (callers hold
-        the object lock, so the step and the grabber never publish one frame twice)."""
+        ``_publishing``, so no frame is published twice)."""
         w = world(self._world_name)
         t0 = self.clock.now()
         live = w.frame(self._camera)
@@ -300,7 +311,6 @@ class CameraDevice(CameraSkeleton):
     def _grabber(self, servant: Any) -> None:
         """Wait for each snapshot of the shared world; render and publish it at once."""
         apply_thread_priority(servant.priority, servant.name, servant.system.config.priorities)
-        lock = servant.lock
         serial = -1
         while not self._stop.is_set():
             latest = world(self._world_name).wait_snapshot(serial, GRAB_WAIT_S)
@@ -308,10 +318,10 @@ class CameraDevice(CameraSkeleton):
                 continue
             serial = latest
             try:
-                with lock:
+                with self._publishing:
                     if not self._stop.is_set():
                         self._publish_new()
-            except Exception:  # the periodic step still publishes
+            except Exception:  # a bad frame must not end the thread
                 self.log.exception("%s: grabbing a frame failed", self.object_name)
 
     def grab(self) -> Frame:
