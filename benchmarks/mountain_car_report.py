@@ -65,7 +65,7 @@ def pooled(paths: list[str]) -> dict[str, dict[str, dict[str, Any]]]:
                     seed = _trial_seed(trial, i, off)
                     if seed in into["trials"]:
                         raise ValueError(f"merge of {section}/{name}: seed {seed} twice ({path})")
-                    into["trials"][seed] = {**trial, "seed": seed, "kernel": kernel}
+                    into["trials"][seed] = {"kernel": kernel, **trial, "seed": seed}
     for section in out.values():
         for cfg in section.values():
             cfg["trials"] = [cfg["trials"][s] for s in sorted(cfg["trials"])]
