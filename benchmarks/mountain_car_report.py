@@ -5,10 +5,11 @@
 
 ``merge`` pools the trials of each SONQL / ablation configuration found in several files (a run
 split into several jobs with ``--seed0``/``--seeds``) and recomputes the summaries; a seed found
-twice is an error. ``table`` prints, per configuration and for the final and the
-validation-selected network: trials, mean ± sd, 95 % confidence interval of the mean (Student t),
-median, min–max, trials ≤ 53 and ≤ 51.8; with ``--ref``, the mean paired difference (same seed)
-to the reference configuration ``NAME`` pooled from the given files, with its 95 % interval.
+twice is kept once if both give the same scores, else it is an error. ``table`` prints, per
+configuration and for the final and the validation-selected network: trials, mean ± sd, 95 %
+confidence interval of the mean (Student t), median, min–max, trials ≤ 53 and ≤ 51.8; with
+``--ref``, the mean paired difference (same seed) to the reference configuration ``NAME``
+pooled from the given files, with its 95 % interval.
 """
 
 from __future__ import annotations
@@ -64,7 +65,13 @@ def pooled(paths: list[str]) -> dict[str, dict[str, dict[str, Any]]]:
                 for i, trial in enumerate(cfg["trials"]):
                     seed = _trial_seed(trial, i, off)
                     if seed in into["trials"]:
-                        raise ValueError(f"merge of {section}/{name}: seed {seed} twice ({path})")
+                        old = into["trials"][seed]
+                        if (old["final"], old["selected"]) != (trial["final"], trial["selected"]):
+                            raise ValueError(
+                                f"merge of {section}/{name}: seed {seed} twice with different "
+                                f"scores ({path})"
+                            )
+                        continue  # the same trial retraced (e.g. by another exact kernel)
                     into["trials"][seed] = {"kernel": kernel, **trial, "seed": seed}
     for section in out.values():
         for cfg in section.values():

@@ -125,12 +125,14 @@ def test_report_merge_pools_trials_by_seed(tmp_path: Path) -> None:
     assert cfg["selected"]["max"] == 54.0
 
 
-def test_report_rejects_a_seed_twice_and_infers_old_seeds(tmp_path: Path) -> None:
+def test_report_seed_twice_and_old_files_without_seeds(tmp_path: Path) -> None:
     report = _load_report()
     a = _result_file(tmp_path / "a.json", [100], [55.0], [])
     b = _result_file(tmp_path / "b.json", [100], [51.0], [])
-    with pytest.raises(ValueError, match="seed 100 twice"):
+    with pytest.raises(ValueError, match="seed 100 twice with different scores"):
         report.pooled([a, b])
+    again = _result_file(tmp_path / "c.json", [100, 101], [55.0, 52.0], [])  # 100 retraced
+    assert [t["seed"] for t in report.pooled([a, again])["sonql"]["c"]["trials"]] == [100, 101]
     old = tmp_path / "old.json"  # written before trials recorded their seed
     res = json.loads(Path(a).read_text())
     del res["sonql"]["c"]["trials"][0]["seed"]
