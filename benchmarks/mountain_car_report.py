@@ -26,6 +26,7 @@ from scipy import stats
 SECTIONS = ("sonql", "ablation")
 THESIS_LINE = 53.0
 SIGN_V_LINE = 51.8
+SIGN_V_MEASURED = 51.27  # a = sign(v) on the 500 test starts
 
 
 def _trial_seed(trial: dict[str, Any], index: int, cfg_seed0: int | None) -> int:
@@ -110,11 +111,12 @@ def ci95(x: np.ndarray) -> float:
 
 
 def describe(x: np.ndarray) -> str:
-    """mean ± sd (95 % CI ± h; median; min–max; ≤ 53; ≤ 51.8) of per-trial scores."""
+    """mean ± sd (95 % CI ± h; median; min–max; ≤ 53; ≤ 51.8; < 51.27) of per-trial scores."""
     sd = x.std(ddof=1) if x.size > 1 else 0.0
     return (f"{x.mean():.2f} ± {sd:.2f} (CI ± {ci95(x):.2f}; median {np.median(x):.2f}; "
             f"{x.min():.2f}–{x.max():.2f}; ≤53: {(x <= THESIS_LINE).sum()}/{x.size}; "
-            f"≤51.8: {(x <= SIGN_V_LINE).sum()})")  # fmt: skip
+            f"≤51.8: {(x <= SIGN_V_LINE).sum()}; "
+            f"<51.27: {(x < SIGN_V_MEASURED).sum()})")  # fmt: skip
 
 
 def paired(trials: list[dict[str, Any]], ref: list[dict[str, Any]], key: str) -> str:
@@ -142,7 +144,7 @@ def table(paths: list[str], ref: str | None) -> None:
                   f"updates {np.mean([t['updates'] for t in trials]):.3g}, "
                   f"{np.mean([t['seconds'] for t in trials]):.1f} s/trial, "
                   f"kernel {'/'.join(sorted({t['kernel'] for t in trials}))}")  # fmt: skip
-            for key in ("final", "selected"):
+            for key in ("final", "selected", "ensemble"):
                 x = np.array([t[key] for t in trials])
                 line = f"  {key:8s} {describe(x)}"
                 if ref_trials is not None:
