@@ -34,11 +34,14 @@ from o2ca2.errors import IdlException
 __all__ = [
     "Caller",
     "InterfaceSpec",
+    "OperationCall",
     "OperationSpec",
     "ParameterSpec",
     "Skeleton",
     "Stub",
     "Tick",
+    "bind_operation",
+    "invalid_arguments",
     "unpack_reply",
 ]
 
@@ -173,12 +176,50 @@ class Skeleton(abc.ABC):
             servant.publish(attribute)
 
 
+# A stub's call of one operation, bound once per stub and operation: takes the ``in`` and
+# ``inout`` arguments by name (not yet validated) and the caller's timeout (None: the
+# operation's own, else the system default); returns the reply model (None for oneway).
+OperationCall = Callable[[dict[str, Any], float | None], BaseModel | None]
+
+
 class Caller(Protocol):
-    """Carries a stub's call to the object: implemented by the transports."""
+    """Carries a stub's call to the object: implemented by the transports.
+
+    A caller may also offer ``bind(op, object_name) -> OperationCall``: one operation's call
+    prepared once (its validator, codec, key and timeout looked up in advance), which stubs then
+    use for every call of that operation. Without it, :func:`bind_operation` builds one on
+    :meth:`call`.
+    """
 
     def call(self, op: OperationSpec, args: BaseModel, timeout_s: float | None) -> BaseModel | None:
         """Run ``op`` with validated ``args``; return the reply model (None for oneway)."""
         ...
+
+
+def invalid_arguments(exc: ValidationError, object_name: str, operation: str) -> Exception:
+    """The :class:`~o2ca2.errors.InvalidArgument` a stub raises for arguments that fail
+    validation (naming the field and the constraint)."""
+    from o2ca2.runtime.dispatch import invalid_argument
+
+    return invalid_argument(exc, object_name or "?", operation)
+
+
+def bind_operation(caller: Caller, op: OperationSpec, object_name: str) -> OperationCall:
+    """``op``'s :data:`OperationCall` on ``caller``: its own ``bind`` when it has one, else the
+    arguments validated here and handed to ``caller.call`` with the operation's timeout."""
+    bind = getattr(caller, "bind", None)
+    if bind is not None:
+        return bind(op, object_name)  # type: ignore[no-any-return]
+    validate, default_timeout_s, call = op.validate_args, op.timeout_s, caller.call
+
+    def operation_call(arguments: dict[str, Any], timeout: float | None) -> BaseModel | None:
+        try:
+            args = validate(arguments)  # = op.args_model(**arguments)
+        except ValidationError as exc:
+            raise invalid_arguments(exc, object_name, op.name) from None
+        return call(op, args, timeout if timeout is not None else default_timeout_s)
+
+    return operation_call
 
 
 def unpack_reply(op: OperationSpec, reply: BaseModel | None) -> Any:
@@ -195,10 +236,29 @@ def unpack_reply(op: OperationSpec, reply: BaseModel | None) -> Any:
     return tuple(values)
 
 
+class _OperationCalls(dict[str, OperationCall]):
+    """A stub's bound calls by operation name, each bound on its first use."""
+
+    __slots__ = ("_caller", "_object_name", "_operations")
+
+    def __init__(self, caller: Caller, interface: InterfaceSpec, object_name: str) -> None:
+        super().__init__()
+        self._caller, self._object_name = caller, object_name
+        self._operations = interface.operations
+
+    def __missing__(self, operation: str) -> OperationCall:
+        op = self._operations[operation]
+        bound = self[operation] = bind_operation(self._caller, op, self._object_name)
+        return bound
+
+
 class Stub:
     """Base of every generated ``XxxStub``: typed methods that delegate to a :class:`Caller`.
 
     ``object_name`` is the name the object is registered under; it appears in every error.
+    A generated method calls ``self._call["<operation>"](arguments, timeout)`` (see
+    :data:`OperationCall`) and unpacks the reply model itself; hand-written stubs may use
+    :meth:`_invoke` instead.
     """
 
     interface: ClassVar[InterfaceSpec]
@@ -206,17 +266,12 @@ class Stub:
     def __init__(self, caller: Caller, object_name: str = "") -> None:
         self._caller = caller
         self.object_name = object_name
+        self._call: dict[str, OperationCall] = _OperationCalls(caller, self.interface, object_name)
 
     def _invoke(self, operation: str, timeout: float | None, /, **arguments: Any) -> Any:
-        op = self.interface.operations[operation]
-        try:
-            args = op.validate_args(arguments)  # = op.args_model(**arguments)
-        except ValidationError as exc:
-            from o2ca2.runtime.dispatch import invalid_argument
-
-            raise invalid_argument(exc, self.object_name or "?", operation) from None
-        reply = self._caller.call(op, args, timeout if timeout is not None else op.timeout_s)
-        return unpack_reply(op, reply)
+        """Call ``operation`` with keyword ``arguments``; returns what a stub method returns."""
+        reply = self._call[operation](arguments, timeout)
+        return unpack_reply(self.interface.operations[operation], reply)
 
     def __repr__(self) -> str:
         return f"<{type(self).__name__} {self.object_name or '?'} ({self.interface.name})>"

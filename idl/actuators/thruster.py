@@ -277,29 +277,29 @@ class ThrusterStub(Stub):
 
         Raises: OutOfRange, DriverUnavailable.
         """
-        return self._invoke("set_velocity", timeout, rpm=rpm)
+        self._call["set_velocity"]({"rpm": rpm}, timeout)
 
     def enable(self, *, timeout: float | None = None) -> None:
         """Enable the thruster: set-points are applied again.
 
         Raises: DriverUnavailable.
         """
-        return self._invoke("enable", timeout)
+        self._call["enable"]({}, timeout)
 
     def disable(self, *, timeout: float | None = None) -> None:
         """Disable the thruster: the motor is driven to 0 rpm and held there.
 
         Raises: DriverUnavailable.
         """
-        return self._invoke("disable", timeout)
+        self._call["disable"]({}, timeout)
 
     def read(self, *, timeout: float | None = None) -> ThrusterReading:
         """Read the real velocity and current from the driver (and update the fault state).
 
         Raises: DriverUnavailable.
         """
-        return self._invoke("read", timeout)
+        return self._call["read"]({}, timeout).result
 
     def max_rpm(self, *, timeout: float | None = None) -> float:
         """[rpm]"""
-        return self._invoke("_get_max_rpm", timeout)
+        return self._call["_get_max_rpm"]({}, timeout).result

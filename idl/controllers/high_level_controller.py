@@ -392,19 +392,19 @@ class HighLevelControllerStub(Stub):
 
     def enable_controller(self, *, timeout: float | None = None) -> None:
         """Start sending set-points again."""
-        return self._invoke("enable_controller", timeout)
+        self._call["enable_controller"]({}, timeout)
 
     def disable_controller(self, *, timeout: float | None = None) -> None:
         """Stop: zero set-points are sent once, then nothing (the low-level watchdog holds zero)."""
-        return self._invoke("disable_controller", timeout)
+        self._call["disable_controller"]({}, timeout)
 
     def enable_behaviour(self, behaviour: Behaviour, *, timeout: float | None = None) -> None:
         """IDL ``void enable_behaviour(in controllers::Behaviour behaviour);``."""
-        return self._invoke("enable_behaviour", timeout, behaviour=behaviour)
+        self._call["enable_behaviour"]({"behaviour": behaviour}, timeout)
 
     def disable_behaviour(self, behaviour: Behaviour, *, timeout: float | None = None) -> None:
         """A disabled behaviour is inactive (activation 0) until enabled again."""
-        return self._invoke("disable_behaviour", timeout, behaviour=behaviour)
+        self._call["disable_behaviour"]({"behaviour": behaviour}, timeout)
 
     def teleoperate(self, surge: float, yaw: float, *, timeout: float | None = None) -> None:
         """Operator command (joystick): surge and yaw in [-1, 1]; the teleoperation behaviour is
@@ -412,18 +412,18 @@ class HighLevelControllerStub(Stub):
 
         Raises: InvalidCommand.
         """
-        return self._invoke("teleoperate", timeout, surge=surge, yaw=yaw)
+        self._call["teleoperate"]({"surge": surge, "yaw": yaw}, timeout)
 
     def release_teleoperation(self, *, timeout: float | None = None) -> None:
         """Joystick released: the teleoperation behaviour becomes inactive at once."""
-        return self._invoke("release_teleoperation", timeout)
+        self._call["release_teleoperation"]({}, timeout)
 
     def set_following_dofs(self, surge: bool, yaw: bool, *, timeout: float | None = None) -> None:
         """Which DOFs of target following execute their learnt action (the other's is 0): the thesis
         learnt and tested each DOF on its own (§7.1.2). Both learners keep receiving samples.
         """
-        return self._invoke("set_following_dofs", timeout, surge=surge, yaw=yaw)
+        self._call["set_following_dofs"]({"surge": surge, "yaw": yaw}, timeout)
 
     def state(self, *, timeout: float | None = None) -> HighLevelState:
         """IDL ``@published readonly attribute controllers::HighLevelState state;``."""
-        return self._invoke("_get_state", timeout)
+        return self._call["_get_state"]({}, timeout).result

@@ -456,11 +456,12 @@ class LowLevelControllerStub(Stub):
 
         Raises: InvalidSetpoint.
         """
-        return self._invoke("set_setpoint", timeout, surge=surge, heave=heave, yaw=yaw)
+        arguments = {"surge": surge, "heave": heave, "yaw": yaw}
+        self._call["set_setpoint"](arguments, timeout)
 
     def get_gains(self, dof: ControlDof, *, timeout: float | None = None) -> PidSettings:
         """Gains of one DOF (read online)."""
-        return self._invoke("get_gains", timeout, dof=dof)
+        return self._call["get_gains"]({"dof": dof}, timeout).result
 
     def set_gains(
         self,
@@ -473,23 +474,23 @@ class LowLevelControllerStub(Stub):
 
         Raises: InvalidGains.
         """
-        return self._invoke("set_gains", timeout, dof=dof, gains=gains)
+        self._call["set_gains"]({"dof": dof, "gains": gains}, timeout)
 
     def set_setpoint_max_age(self, age_s: float, *, timeout: float | None = None) -> None:
         """Maximum age of a set-point before it counts as zero [s] (default 1).
 
         Raises: InvalidGains.
         """
-        return self._invoke("set_setpoint_max_age", timeout, age_s=age_s)
+        self._call["set_setpoint_max_age"]({"age_s": age_s}, timeout)
 
     def enable_control(self, *, timeout: float | None = None) -> None:
         """Start controlling again (PIDs reset; clears a latched leak stop once every sensor is dry)."""
-        return self._invoke("enable_control", timeout)
+        self._call["enable_control"]({}, timeout)
 
     def disable_control(self, *, timeout: float | None = None) -> None:
         """Stop controlling: the thrusters are set to 0 once and then left alone."""
-        return self._invoke("disable_control", timeout)
+        self._call["disable_control"]({}, timeout)
 
     def state(self, *, timeout: float | None = None) -> LowLevelState:
         """Internal variables of the last step."""
-        return self._invoke("_get_state", timeout)
+        return self._call["_get_state"]({}, timeout).result

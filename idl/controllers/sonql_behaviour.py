@@ -453,43 +453,42 @@ class SonqlBehaviourStub(Stub):
         §6.2.2), whether the target is detected, and the action really executed at the previous
         step (from the coordinator). Returns the action for this step, in [-1, 1].
         """
-        return self._invoke(
-            "new_sample",
-            timeout,
-            position=position,
-            velocity=velocity,
-            detected=detected,
-            executed_action=executed_action,
-        )
+        arguments = {
+            "position": position,
+            "velocity": velocity,
+            "detected": detected,
+            "executed_action": executed_action,
+        }
+        return self._call["new_sample"](arguments, timeout).result
 
     def get_parameters(self, *, timeout: float | None = None) -> SonqlParameters:
         """IDL ``controllers::SonqlParameters get_parameters();``."""
-        return self._invoke("get_parameters", timeout)
+        return self._call["get_parameters"]({}, timeout).result
 
     def set_parameters(self, parameters: SonqlParameters, *, timeout: float | None = None) -> None:
         """Change the parameters; a change of hidden or action_count resets the network.
 
         Raises: InvalidParameters.
         """
-        return self._invoke("set_parameters", timeout, parameters=parameters)
+        self._call["set_parameters"]({"parameters": parameters}, timeout)
 
     def reset(self, *, timeout: float | None = None) -> None:
         """Reset the network weights, the database and the statistics."""
-        return self._invoke("reset", timeout)
+        self._call["reset"]({}, timeout)
 
     def save(self, path: str, *, timeout: float | None = None) -> None:
         """Save / load the network and database (a path on the object's computer).
 
         Raises: PersistenceError.
         """
-        return self._invoke("save", timeout, path=path)
+        self._call["save"]({"path": path}, timeout)
 
     def load(self, path: str, *, timeout: float | None = None) -> None:
         """IDL ``void load(in string path) raises (controllers::PersistenceError);``.
 
         Raises: PersistenceError.
         """
-        return self._invoke("load", timeout, path=path)
+        self._call["load"]({"path": path}, timeout)
 
     def policy_map(
         self,
@@ -503,17 +502,17 @@ class SonqlBehaviourStub(Stub):
         timeout: float | None = None,
     ) -> tuple[list[float], list[float]]:
         """Greedy action and state value V(s) over a grid of states (for the policy/value maps)."""
-        return self._invoke(
-            "policy_map",
-            timeout,
-            position_min=position_min,
-            position_max=position_max,
-            n_position=n_position,
-            velocity_min=velocity_min,
-            velocity_max=velocity_max,
-            n_velocity=n_velocity,
-        )
+        arguments = {
+            "position_min": position_min,
+            "position_max": position_max,
+            "n_position": n_position,
+            "velocity_min": velocity_min,
+            "velocity_max": velocity_max,
+            "n_velocity": n_velocity,
+        }
+        reply = self._call["policy_map"](arguments, timeout)
+        return reply.actions, reply.values
 
     def statistics(self, *, timeout: float | None = None) -> SonqlStatistics:
         """IDL ``@published readonly attribute controllers::SonqlStatistics statistics;``."""
-        return self._invoke("_get_statistics", timeout)
+        return self._call["_get_statistics"]({}, timeout).result

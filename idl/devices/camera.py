@@ -212,12 +212,12 @@ class CameraStub(Stub):
 
         Raises: NoFrame.
         """
-        return self._invoke("grab", timeout)
+        return self._call["grab"]({}, timeout).result
 
     def info(self, *, timeout: float | None = None) -> CameraInfo:
         """IDL ``@timeout(value=0.2) devices::CameraInfo info();``."""
-        return self._invoke("info", timeout)
+        return self._call["info"]({}, timeout).result
 
     def frame(self, *, timeout: float | None = None) -> Frame:
         """The latest frame, published once per new frame (binary payload)."""
-        return self._invoke("_get_frame", timeout)
+        return self._call["_get_frame"]({}, timeout).result

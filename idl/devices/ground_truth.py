@@ -191,8 +191,8 @@ class GroundTruthStub(Stub):
 
     def state(self, *, timeout: float | None = None) -> WorldState:
         """IDL ``@timeout(value=0.2) devices::WorldState state();``."""
-        return self._invoke("state", timeout)
+        return self._call["state"]({}, timeout).result
 
     def world(self, *, timeout: float | None = None) -> WorldState:
         """10 Hz"""
-        return self._invoke("_get_world", timeout)
+        return self._call["_get_world"]({}, timeout).result

@@ -229,20 +229,20 @@ class MotorDriverStub(Stub):
 
         Raises: SpeedOutOfRange.
         """
-        return self._invoke("set_speed", timeout, rpm=rpm)
+        self._call["set_speed"]({"rpm": rpm}, timeout)
 
     def enable(self, *, timeout: float | None = None) -> None:
         """Enable the servo amplifier (set-points are followed again)."""
-        return self._invoke("enable", timeout)
+        self._call["enable"]({}, timeout)
 
     def disable(self, *, timeout: float | None = None) -> None:
         """Disable the servo amplifier: the motor is driven to 0 rpm."""
-        return self._invoke("disable", timeout)
+        self._call["disable"]({}, timeout)
 
     def read(self, *, timeout: float | None = None) -> MotorState:
         """Speed and current now."""
-        return self._invoke("read", timeout)
+        return self._call["read"]({}, timeout).result
 
     def max_speed_rpm(self, *, timeout: float | None = None) -> float:
         """[rpm]"""
-        return self._invoke("_get_max_speed_rpm", timeout)
+        return self._call["_get_max_speed_rpm"]({}, timeout).result

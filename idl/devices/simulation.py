@@ -413,7 +413,8 @@ class SimulationStub(Stub):
 
         Raises: BadRequest.
         """
-        return self._invoke("reset", timeout, seed=seed, x=x, y=y, z=z, yaw=yaw)
+        arguments = {"seed": seed, "x": x, "y": y, "z": z, "yaw": yaw}
+        self._call["reset"](arguments, timeout)
 
     def set_scenario(
         self,
@@ -430,7 +431,8 @@ class SimulationStub(Stub):
 
         Raises: BadRequest.
         """
-        return self._invoke("set_scenario", timeout, name=name, x=x, y=y, z=z, speed=speed)
+        arguments = {"name": name, "x": x, "y": y, "z": z, "speed": speed}
+        self._call["set_scenario"](arguments, timeout)
 
     def move_target(
         self,
@@ -445,7 +447,7 @@ class SimulationStub(Stub):
 
         Raises: BadRequest.
         """
-        return self._invoke("move_target", timeout, x=x, y=y, z=z, speed=speed)
+        self._call["move_target"]({"x": x, "y": y, "z": z, "speed": speed}, timeout)
 
     def inject_fault(
         self,
@@ -458,27 +460,27 @@ class SimulationStub(Stub):
 
         Raises: BadRequest.
         """
-        return self._invoke("inject_fault", timeout, thruster=thruster, fault=fault)
+        self._call["inject_fault"]({"thruster": thruster, "fault": fault}, timeout)
 
     def set_leak(self, sensor: str, wet: bool, *, timeout: float | None = None) -> None:
         """Water reaches a leak sensor (wet = true) or it is dried (false).
 
         Raises: BadRequest.
         """
-        return self._invoke("set_leak", timeout, sensor=sensor, wet=wet)
+        self._call["set_leak"]({"sensor": sensor, "wet": wet}, timeout)
 
     def set_sunlight(self, on: bool, *, timeout: float | None = None) -> None:
         """Direct-sunlight shadow mode of the downward camera."""
-        return self._invoke("set_sunlight", timeout, on=on)
+        self._call["set_sunlight"]({"on": on}, timeout)
 
     def pause(self, *, timeout: float | None = None) -> None:
         """IDL ``@timeout(value=0.5) void pause();``."""
-        return self._invoke("pause", timeout)
+        self._call["pause"]({}, timeout)
 
     def resume(self, *, timeout: float | None = None) -> None:
         """IDL ``@timeout(value=0.5) void resume();``."""
-        return self._invoke("resume", timeout)
+        self._call["resume"]({}, timeout)
 
     def status(self, *, timeout: float | None = None) -> SimulationStatus:
         """IDL ``@timeout(value=0.5) devices::SimulationStatus status();``."""
-        return self._invoke("status", timeout)
+        return self._call["status"]({}, timeout).result

@@ -88,4 +88,4 @@ class WaterSensorsStub(Stub):
 
     def read(self, *, timeout: float | None = None) -> LeakInputs:
         """IDL ``@timeout(value=0.2) devices::LeakInputs read();``."""
-        return self._invoke("read", timeout)
+        return self._call["read"]({}, timeout).result

@@ -197,12 +197,12 @@ class NamingServerStub(Stub):
 
         Raises: NameNotFound.
         """
-        return self._invoke("resolve", timeout, name=name)
+        return self._call["resolve"]({"name": name}, timeout).result
 
     def list(self, pattern: str, *, timeout: float | None = None) -> ObjectRecords:
         """Records whose name matches a glob pattern ("*" = all), sorted by name."""
-        return self._invoke("list", timeout, pattern=pattern)
+        return self._call["list"]({"pattern": pattern}, timeout).result
 
     def count(self, *, timeout: float | None = None) -> Int32:
         """Number of live objects."""
-        return self._invoke("_get_count", timeout)
+        return self._call["_get_count"]({}, timeout).result

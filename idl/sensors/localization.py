@@ -225,16 +225,16 @@ class LocalizationStub(Stub):
 
     def odometry(self, *, timeout: float | None = None) -> Odometry:
         """The last estimate: pose, velocity, validity and the time stamp of its frame."""
-        return self._invoke("odometry", timeout)
+        return self._call["odometry"]({}, timeout).result
 
     def last_state(self, *, timeout: float | None = None) -> LocalizationState:
         """The last estimate with its diagnostics (dots used, source, reason)."""
-        return self._invoke("last_state", timeout)
+        return self._call["last_state"]({}, timeout).result
 
     def reset(self, *, timeout: float | None = None) -> None:
         """Forget the previous frames (tracking prior, filter): the next position needs a global mark."""
-        return self._invoke("reset", timeout)
+        self._call["reset"]({}, timeout)
 
     def state(self, *, timeout: float | None = None) -> LocalizationState:
         """IDL ``@published readonly attribute sensors::LocalizationState state;``."""
-        return self._invoke("_get_state", timeout)
+        return self._call["_get_state"]({}, timeout).result

@@ -163,8 +163,8 @@ class TargetTrackingStub(Stub):
 
     def target(self, *, timeout: float | None = None) -> TargetState:
         """The last measurement of the target."""
-        return self._invoke("target", timeout)
+        return self._call["target"]({}, timeout).result
 
     def state(self, *, timeout: float | None = None) -> TargetState:
         """IDL ``@published readonly attribute sensors::TargetState state;``."""
-        return self._invoke("_get_state", timeout)
+        return self._call["_get_state"]({}, timeout).result

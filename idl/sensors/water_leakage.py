@@ -125,4 +125,4 @@ class WaterLeakageStub(Stub):
 
         Raises: LeakSensorsUnavailable.
         """
-        return self._invoke("state", timeout)
+        return self._call["state"]({}, timeout).result

@@ -112,4 +112,4 @@ class TargetFollowingScenarioStub(Stub):
 
     def progress(self, *, timeout: float | None = None) -> ScenarioProgress:
         """IDL ``@timeout(value=0.5) supervision::ScenarioProgress progress();``."""
-        return self._invoke("progress", timeout)
+        return self._call["progress"]({}, timeout).result

@@ -5,12 +5,12 @@ from __future__ import annotations
 import time
 from typing import TYPE_CHECKING, Any
 
-from pydantic import BaseModel
+from pydantic import BaseModel, ValidationError
 
 from o2ca2 import errors
-from o2ca2.interface import InterfaceSpec, OperationSpec
+from o2ca2.interface import InterfaceSpec, OperationCall, OperationSpec, invalid_arguments
 from o2ca2.transport.base import NoRoute, TransportTimeout
-from o2ca2.transport.codec import decode_error, decode_model, encode_model
+from o2ca2.transport.codec import decode_error, decoder, encoder
 
 if TYPE_CHECKING:
     from o2ca2.runtime.servant import Servant
@@ -30,6 +30,20 @@ class LocalCaller:
         timeout = timeout_s if timeout_s is not None else self.system.config.default_timeout_s
         return self.servant.call_local(op, args, timeout)
 
+    def bind(self, op: OperationSpec, object_name: str) -> OperationCall:
+        """``op``'s call for a stub: validate the arguments, then :meth:`Servant.call_local`."""
+        validate, call_local = op.validate_args, self.servant.call_local
+        default_timeout_s = _default_timeout(self.system, op)
+
+        def local_call(arguments: dict[str, Any], timeout_s: float | None) -> BaseModel | None:
+            try:
+                args = validate(arguments)
+            except ValidationError as exc:
+                raise invalid_arguments(exc, object_name, op.name) from None
+            return call_local(op, args, timeout_s if timeout_s is not None else default_timeout_s)
+
+        return local_call
+
     def meta(self, service: str, timeout_s: float | None = None) -> dict[str, Any]:
         return self.servant.meta(service)
 
@@ -48,39 +62,18 @@ class RemoteCaller:
         self._keys = {op: keys.call(root, op) for op in interface.operations}
         # every call carries the caller's version hash: a replaced object answers a mismatch
         self._params = f"v={interface.version_hash}" if interface.version_hash else ""
+        self._operations: dict[str, _RemoteOperation] = {}  # for call(): by operation name
 
     def call(self, op: OperationSpec, args: BaseModel, timeout_s: float | None) -> BaseModel | None:
-        system = self.system
-        timeout = timeout_s if timeout_s is not None else system.config.default_timeout_s
-        payload, attachment = encode_model(args)
-        key = self._keys.get(op.name) or system.keys.call(self.root, op.name)
-        tr = system.transport
-        if op.oneway:
-            self._retry(
-                lambda remaining: tr.send_oneway(key, payload, attachment) or _no_route(),
-                op.name,
-                timeout,
-            )
-            return None
-        params = self._params
-        # the first attempt is made here (the common case); _retry takes over when the object
-        # is not visible yet, with the deadline counted from now
-        wall_timeout = system.clock.wall_duration(timeout)
-        started = time.monotonic()
-        try:
-            reply = tr.query(key, payload, attachment, max(wall_timeout, 0.001), params)
-        except NoRoute:
-            reply = self._retry(
-                lambda remaining: tr.query(key, payload, attachment, remaining, params),
-                op.name,
-                timeout,
-                started,
-            )
-        except TransportTimeout:
-            raise errors.CallTimeout(self.name, op.name, f"no reply within {timeout:g} s") from None
-        if reply.ok:
-            return decode_model(op.reply_model, reply.payload, reply.attachment)
-        raise decode_error(reply.payload, self.name, op.name, self.interface.exceptions)
+        """Send ``op`` with validated ``args`` (the :class:`~o2ca2.interface.Caller` protocol)."""
+        operation = self._operations.get(op.name)
+        if operation is None or operation.op is not op:
+            operation = self._operations[op.name] = _RemoteOperation(self, op)
+        return operation.send(args, timeout_s)
+
+    def bind(self, op: OperationSpec, object_name: str) -> OperationCall:
+        """``op``'s call for a stub (see :class:`_RemoteOperation`)."""
+        return _RemoteOperation(self, op, object_name).call
 
     def meta(self, service: str, timeout_s: float | None = None) -> dict[str, Any]:
         """Call a built-in meta-service; returns its JSON reply as a dict."""
@@ -121,6 +114,88 @@ class RemoteCaller:
                 raise errors.CallTimeout(
                     self.name, operation, f"no reply within {timeout_s:g} s"
                 ) from None
+
+
+class _RemoteOperation:
+    """One operation of one remote object, prepared once: its validator, encoder and decoder,
+    key, selector parameters and default timeout. :meth:`call` is what a stub calls."""
+
+    __slots__ = (
+        "caller",
+        "clock",
+        "decode",
+        "encode",
+        "key",
+        "name",
+        "object_name",
+        "op",
+        "params",
+        "query",
+        "timeout_s",
+        "validate",
+    )
+
+    def __init__(self, caller: RemoteCaller, op: OperationSpec, object_name: str = "") -> None:
+        system = caller.system
+        self.caller, self.op, self.name = caller, op, op.name
+        self.object_name = object_name or caller.name  # (in argument errors)
+        self.validate = op.validate_args
+        self.encode = encoder(op.args_model)
+        self.decode = decoder(op.reply_model)
+        self.key = caller._keys.get(op.name) or system.keys.call(caller.root, op.name)
+        self.params = caller._params
+        self.timeout_s = _default_timeout(system, op)
+        self.clock = system.clock
+        self.query = system.transport.query
+
+    def call(self, arguments: dict[str, Any], timeout_s: float | None) -> BaseModel | None:
+        """Validate the ``in``/``inout`` ``arguments`` here, then :meth:`send` them."""
+        try:
+            args = self.validate(arguments)  # = op.args_model(**arguments)
+        except ValidationError as exc:
+            raise invalid_arguments(exc, self.object_name, self.name) from None
+        return self.send(args, timeout_s)
+
+    def send(self, args: BaseModel, timeout_s: float | None) -> BaseModel | None:
+        """Encode ``args``, query the object, decode its reply (None: a oneway operation)."""
+        timeout = timeout_s if timeout_s is not None else self.timeout_s
+        payload, attachment = self.encode(args)
+        key, caller = self.key, self.caller
+        if self.op.oneway:
+            tr = caller.system.transport
+            caller._retry(
+                lambda remaining: tr.send_oneway(key, payload, attachment) or _no_route(),
+                self.name,
+                timeout,
+            )
+            return None
+        params, query = self.params, self.query
+        # the first attempt is made here (the common case); _retry takes over when the object
+        # is not visible yet, with the deadline counted from now
+        wall_timeout = self.clock.wall_duration(timeout)
+        started = time.monotonic()
+        try:
+            reply = query(key, payload, attachment, max(wall_timeout, 0.001), params)
+        except NoRoute:
+            reply = caller._retry(
+                lambda remaining: query(key, payload, attachment, remaining, params),
+                self.name,
+                timeout,
+                started,
+            )
+        except TransportTimeout:
+            raise errors.CallTimeout(
+                caller.name, self.name, f"no reply within {timeout:g} s"
+            ) from None
+        if reply.ok:
+            return self.decode(reply.payload, reply.attachment)
+        raise decode_error(reply.payload, caller.name, self.name, caller.interface.exceptions)
+
+
+def _default_timeout(system: System, op: OperationSpec) -> float:
+    """The timeout of a call without ``timeout=``: the operation's ``@timeout``, else the
+    system default [s, o2ca2 clock]."""
+    return op.timeout_s if op.timeout_s is not None else system.config.default_timeout_s
 
 
 def _no_route() -> bool:

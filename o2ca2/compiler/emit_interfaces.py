@@ -271,15 +271,41 @@ class _InterfaceEmitter:
             inputs = [(n, t) for n, d, t in entry.parameters if d != "out"]
             params = ["self"] + [f"{n}: {self.types.expr(t)}" for n, t in inputs]
             params += ["*", "timeout: float | None = None"]
-            arguments = [f'"{entry.wire}"', "timeout"] + [f"{n}={n}" for n, _ in inputs]
             methods.append(
                 signature(entry.method, params, self._returns(entry), 1)
                 + "\n"
                 + docstring(self._doc(entry), 2)
                 + "\n"
-                + call("return self._invoke", arguments, 2)
+                + self._stub_body(entry, [n for n, _ in inputs])
             )
         return self._class("Stub", "Stub", methods)
+
+    def _stub_body(self, entry: _Entry, inputs: list[str]) -> str:
+        """``self._call["<op>"](arguments, timeout)`` and the reply unpacked (module doc of
+        ``o2ca2/interface.py``): nothing, ``.result``, the single out, or a tuple."""
+        pad = INDENT * 2
+        lines = []
+        arguments = "{" + ", ".join(f'"{n}": {n}' for n in inputs) + "}"
+        longest = f'{pad}return self._call["{entry.wire}"]({arguments}, timeout).result'
+        if len(longest) > LINE_LENGTH:  # the arguments go first, in a variable
+            one_line = f"{pad}arguments = {arguments}"
+            if len(one_line) > LINE_LENGTH:
+                items = "".join(f'{pad}{INDENT}"{n}": {n},\n' for n in inputs)
+                one_line = f"{pad}arguments = {{\n{items}{pad}}}"
+            lines.append(one_line)
+            arguments = "arguments"
+        head = f'self._call["{entry.wire}"]'
+        item = entry.item
+        values = ["result"] if entry.result is not None else []
+        values += [n for n, d, _ in entry.parameters if d != "in"]
+        if (isinstance(item, m.Operation) and item.oneway) or not values:
+            lines.append(call(head, [arguments, "timeout"], 2))
+        elif len(values) == 1:
+            lines.append(call(f"return {head}", [arguments, "timeout"], 2, f".{values[0]}"))
+        else:
+            lines.append(call(f"reply = {head}", [arguments, "timeout"], 2))
+            lines.append(f"{pad}return " + ", ".join(f"reply.{v}" for v in values))
+        return "\n".join(lines)
 
 
 def _ancestors(interface: m.Interface) -> list[m.Interface]:

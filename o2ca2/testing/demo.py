@@ -101,31 +101,32 @@ class CounterStub(Stub):
     interface: ClassVar[InterfaceSpec] = COUNTER
 
     def add(self, n: int, *, timeout: float | None = None) -> int:
-        return self._invoke("add", timeout, n=n)
+        return self._call["add"]({"n": n}, timeout).result
 
     def reset(self, *, timeout: float | None = None) -> None:
-        return self._invoke("reset", timeout)
+        self._call["reset"]({}, timeout)
 
     def poke(self, note: str, *, timeout: float | None = None) -> None:
-        return self._invoke("poke", timeout, note=note)
+        self._call["poke"]({"note": note}, timeout)
 
     def divide(self, a: float, b: float, *, timeout: float | None = None) -> tuple[float, float]:
-        return self._invoke("divide", timeout, a=a, b=b)
+        reply = self._call["divide"]({"a": a, "b": b}, timeout)
+        return reply.result, reply.remainder
 
     def sleep(self, seconds: float, *, timeout: float | None = None) -> None:
-        return self._invoke("sleep", timeout, seconds=seconds)
+        self._call["sleep"]({"seconds": seconds}, timeout)
 
     def echo(self, data: bytes, *, timeout: float | None = None) -> bytes:
-        return self._invoke("echo", timeout, data=data)
+        return self._call["echo"]({"data": data}, timeout).result
 
     def fail(self, message: str, *, timeout: float | None = None) -> None:
-        return self._invoke("fail", timeout, message=message)
+        self._call["fail"]({"message": message}, timeout)
 
     def hello(self, who: str, *, timeout: float | None = None) -> str:
-        return self._invoke("hello", timeout, who=who)
+        return self._call["hello"]({"who": who}, timeout).result
 
     def _get_count(self, *, timeout: float | None = None) -> int:
-        return self._invoke("_get_count", timeout)
+        return self._call["_get_count"]({}, timeout).result
 
     @property
     def count(self) -> int:
@@ -133,11 +134,11 @@ class CounterStub(Stub):
 
     @property
     def gain(self) -> float:
-        return self._invoke("_get_gain", None)
+        return self._call["_get_gain"]({}, None).result
 
     @gain.setter
     def gain(self, value: float) -> None:
-        self._invoke("_set_gain", None, value=value)
+        self._call["_set_gain"]({"value": value}, None)
 
 
 class Counter(CounterSkeleton):

@@ -15,6 +15,7 @@ import enum
 import json
 import types
 import typing
+from collections.abc import Callable
 from functools import lru_cache
 from typing import Any
 
@@ -23,7 +24,15 @@ from pydantic import BaseModel
 
 from o2ca2 import errors
 
-__all__ = ["decode_error", "decode_model", "encode_error", "encode_model", "has_binary"]
+__all__ = [
+    "decode_error",
+    "decode_model",
+    "decoder",
+    "encode_error",
+    "encode_model",
+    "encoder",
+    "has_binary",
+]
 
 _BIN = "$bin"
 
@@ -104,12 +113,23 @@ def _top_level_binary(model: type[BaseModel]) -> frozenset[str] | None:
 class _Plan:
     """How one model class is encoded and decoded (computed once per class).
 
-    ``binary`` is None for a model without ``bytes`` (plain pydantic JSON); otherwise the
-    top-level ``bytes`` fields as ``(name, b'"name":')`` when no other field holds bytes (the
-    fast path), or ``nested`` is True (the general tree walk).
+    ``encode`` and ``decode`` are the plan's own methods for the model's shape, chosen here:
+    plain pydantic JSON for a model without ``bytes``; the fast path when ``bytes`` sit only in
+    top-level fields (``binary``: those fields as ``(name, b'"name":')``); otherwise the general
+    tree walk (``nested``).
     """
 
-    __slots__ = ("binary", "exclude", "nested", "only_binary", "serializer", "validator")
+    __slots__ = (
+        "binary",
+        "decode",
+        "encode",
+        "exclude",
+        "nested",
+        "only_binary",
+        "serializer",
+        "single",
+        "validator",
+    )
 
     def __init__(self, model: type[BaseModel]) -> None:
         if not model.__pydantic_complete__:
@@ -120,15 +140,75 @@ class _Plan:
         self.binary: tuple[tuple[str, bytes], ...] | None = None
         self.exclude: frozenset[str] = frozenset()
         self.only_binary = False
+        self.single: tuple[str, bytes] | None = None
+        self.encode: Callable[[BaseModel], tuple[bytes, bytes | None]] = self._encode_json
+        self.decode: Callable[[bytes, bytes | None], BaseModel] = self._decode_json
         if has_binary(model):
             fields = _top_level_binary(model)
             if fields is None:
                 self.nested = True
+                self.encode, self.decode = self._encode_nested, self._decode_nested
             else:
                 names = [n for n in model.model_fields if n in fields]  # declaration order
                 self.binary = tuple((n, json.dumps(n).encode() + b":") for n in names)
                 self.exclude = fields
                 self.only_binary = len(fields) == len(model.model_fields)
+                self.encode, self.decode = self._encode_binary, self._decode_binary
+                if self.only_binary and len(names) == 1:  # e.g. {"data": bytes}, {"result": bytes}
+                    self.single = (names[0], b"{" + self.binary[0][1] + b'{"$bin":[0,%d]}}')
+
+    def _encode_json(self, model: BaseModel) -> tuple[bytes, bytes | None]:
+        return self.serializer.to_json(model), None
+
+    def _decode_json(self, payload: bytes, attachment: bytes | None = None) -> BaseModel:
+        return self.validator.validate_json(payload or b"{}")  # type: ignore[no-any-return]
+
+    def _encode_nested(self, model: BaseModel) -> tuple[bytes, bytes | None]:
+        blobs: list[bytes] = []
+        data = _cut(model.model_dump(mode="python"), blobs, [0])
+        return pydantic_core.to_json(data), b"".join(blobs)
+
+    def _decode_nested(self, payload: bytes, attachment: bytes | None = None) -> BaseModel:
+        data = pydantic_core.from_json(payload or b"{}")
+        return self.validator.validate_python(_paste(data, attachment or b""))  # type: ignore[no-any-return]
+
+    def _encode_binary(self, model: BaseModel) -> tuple[bytes, bytes | None]:
+        # bytes only in top-level fields: their references are written first, in declaration
+        # order (so the attachment is still in document order), then the other fields
+        blobs = []
+        refs = []
+        offset = 0
+        for name, prefix in self.binary:  # type: ignore[union-attr]
+            value = getattr(model, name)
+            if value is None:
+                refs.append(prefix + b"null")
+                continue
+            blobs.append(value if type(value) is bytes else bytes(value))
+            refs.append(b'%s{"$bin":[%d,%d]}' % (prefix, offset, len(value)))
+            offset += len(value)
+        head = b",".join(refs)
+        if self.only_binary:
+            payload = b"{" + head + b"}"
+        else:  # same JSON as before for the other fields (pydantic-core, non-finite as constants)
+            rest = pydantic_core.to_json(self.serializer.to_python(model, exclude=self.exclude))
+            payload = b"{" + head + (b"," + rest[1:] if len(rest) > 2 else b"}")
+        return payload, b"".join(blobs)
+
+    def _decode_binary(self, payload: bytes, attachment: bytes | None = None) -> BaseModel:
+        blob = attachment or b""
+        single = self.single
+        if single is not None and payload == single[1] % len(blob):
+            # exactly what _encode_binary writes for one bytes field (the whole attachment):
+            # the parse is known, skip it
+            return self.validator.validate_python({single[0]: blob})  # type: ignore[no-any-return]
+        data = pydantic_core.from_json(payload or b"{}")
+        if isinstance(data, dict):
+            for name, _ in self.binary:  # type: ignore[union-attr]
+                ref = data.get(name)
+                if type(ref) is dict:
+                    data[name] = _paste(ref, blob)
+            return self.validator.validate_python(data)  # type: ignore[no-any-return]
+        return self.validator.validate_python(_paste(data, blob))  # type: ignore[no-any-return]
 
 
 _PLANS: dict[type[BaseModel], _Plan] = {}
@@ -141,36 +221,19 @@ def _plan(model: type[BaseModel]) -> _Plan:
     return plan
 
 
+def encoder(model: type[BaseModel]) -> Callable[[BaseModel], tuple[bytes, bytes | None]]:
+    """The :func:`encode_model` of instances of ``model``, chosen once (hot paths keep it)."""
+    return _plan(model).encode
+
+
+def decoder(model: type[BaseModel]) -> Callable[[bytes, bytes | None], BaseModel]:
+    """The :func:`decode_model` of ``model``, chosen once: ``decoder(m)(payload, attachment)``."""
+    return _plan(model).decode
+
+
 def encode_model(model: BaseModel) -> tuple[bytes, bytes | None]:
     """``(payload, attachment)`` for ``model``; attachment is None when there is no binary."""
-    plan = _PLANS.get(type(model)) or _plan(type(model))
-    binary = plan.binary
-    if binary is None:
-        if not plan.nested:
-            return plan.serializer.to_json(model), None
-        blobs: list[bytes] = []
-        data = _cut(model.model_dump(mode="python"), blobs, [0])
-        return pydantic_core.to_json(data), b"".join(blobs)
-    # fast path: bytes only in top-level fields; their references are written first, in
-    # declaration order (so the attachment is still in document order), then the other fields
-    blobs = []
-    refs = []
-    offset = 0
-    for name, prefix in binary:
-        value = getattr(model, name)
-        if value is None:
-            refs.append(prefix + b"null")
-            continue
-        blobs.append(value if type(value) is bytes else bytes(value))
-        refs.append(b'%s{"$bin":[%d,%d]}' % (prefix, offset, len(value)))
-        offset += len(value)
-    head = b",".join(refs)
-    if plan.only_binary:
-        payload = b"{" + head + b"}"
-    else:  # same JSON as before for the other fields (pydantic-core, non-finite as constants)
-        rest = pydantic_core.to_json(plan.serializer.to_python(model, exclude=plan.exclude))
-        payload = b"{" + head + (b"," + rest[1:] if len(rest) > 2 else b"}")
-    return payload, b"".join(blobs)
+    return (_PLANS.get(type(model)) or _plan(type(model))).encode(model)
 
 
 def decode_model(
@@ -178,19 +241,7 @@ def decode_model(
 ) -> BaseModel:
     """Validate ``payload`` (+ ``attachment``) as ``model``; raises pydantic ``ValidationError``
     or ``ValueError`` for malformed JSON."""
-    plan = _PLANS.get(model) or _plan(model)
-    binary = plan.binary
-    if binary is None and not plan.nested:
-        return plan.validator.validate_json(payload or b"{}")  # type: ignore[no-any-return]
-    data = pydantic_core.from_json(payload or b"{}")
-    if binary is not None and isinstance(data, dict):
-        blob = attachment or b""
-        for name, _ in binary:
-            ref = data.get(name)
-            if type(ref) is dict:
-                data[name] = _paste(ref, blob)
-        return plan.validator.validate_python(data)  # type: ignore[no-any-return]
-    return plan.validator.validate_python(_paste(data, attachment or b""))  # type: ignore[no-any-return]
+    return (_PLANS.get(model) or _plan(model)).decode(payload, attachment)
 
 
 # ---------------------------------------------------------------------------------------- errors
