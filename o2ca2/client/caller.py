@@ -18,6 +18,8 @@ if TYPE_CHECKING:
 
 __all__ = ["LocalCaller", "RemoteCaller"]
 
+_monotonic = time.monotonic
+
 
 class LocalCaller:
     """Direct call into a servant of this process: no serialization, no thread hop."""
@@ -128,6 +130,7 @@ class _RemoteOperation:
         "key",
         "name",
         "object_name",
+        "oneway",
         "op",
         "params",
         "query",
@@ -137,7 +140,7 @@ class _RemoteOperation:
 
     def __init__(self, caller: RemoteCaller, op: OperationSpec, object_name: str = "") -> None:
         system = caller.system
-        self.caller, self.op, self.name = caller, op, op.name
+        self.caller, self.op, self.name, self.oneway = caller, op, op.name, op.oneway
         self.object_name = object_name or caller.name  # (in argument errors)
         self.validate = op.validate_args
         self.encode = encoder(op.args_model)
@@ -161,7 +164,7 @@ class _RemoteOperation:
         timeout = timeout_s if timeout_s is not None else self.timeout_s
         payload, attachment = self.encode(args)
         key, caller = self.key, self.caller
-        if self.op.oneway:
+        if self.oneway:
             tr = caller.system.transport
             caller._retry(
                 lambda remaining: tr.send_oneway(key, payload, attachment) or _no_route(),
@@ -173,7 +176,7 @@ class _RemoteOperation:
         # the first attempt is made here (the common case); _retry takes over when the object
         # is not visible yet, with the deadline counted from now
         wall_timeout = self.clock.wall_duration(timeout)
-        started = time.monotonic()
+        started = _monotonic()
         try:
             reply = query(key, payload, attachment, max(wall_timeout, 0.001), params)
         except NoRoute:

@@ -10,8 +10,9 @@ from pydantic import BaseModel, ValidationError
 
 from o2ca2 import errors
 from o2ca2.interface import OperationSpec
+from o2ca2.transport.codec import decoder, encoder
 
-__all__ = ["invalid_argument", "invoke"]
+__all__ = ["Dispatch", "dispatch", "invalid_argument", "invoke"]
 
 
 def invalid_argument(
@@ -26,67 +27,92 @@ def invalid_argument(
     return errors.InvalidArgument(object_name, operation, "; ".join(parts) + more)
 
 
-class _Plan:
-    """What :func:`invoke` needs about one operation, computed once."""
+class Dispatch:
+    """One operation as a served object runs it, prepared once: the decoder of its request,
+    the skeleton method and how its arguments are taken from the model, how the reply is built
+    and validated, and the encoder of that reply."""
 
-    __slots__ = ("getter", "n_in", "names", "op", "validate")
+    __slots__ = (
+        "decode",
+        "encode",
+        "getter",
+        "method",
+        "n_in",
+        "name",
+        "names",
+        "oneway",
+        "op",
+        "validate",
+    )
 
     def __init__(self, op: OperationSpec) -> None:
         ins = tuple(p.name for p in op.parameters if p.direction != "out")
-        self.op = op  # keeps op alive, so that its id stays unique
+        self.op = op  # (also keeps op alive, so that its id stays unique in _DISPATCH)
+        self.name, self.method, self.oneway = op.name, op.method, op.oneway
         self.n_in = len(ins)
         self.getter = operator.attrgetter(*ins) if ins else None
         self.names = (("result",) if op.has_result else ()) + op.out_names
         self.validate = op.reply_model.__pydantic_validator__.validate_python
+        self.decode = decoder(op.args_model)  # (payload, attachment) -> args model
+        self.encode = encoder(op.reply_model)  # reply model -> (payload, attachment)
+
+    def run(self, obj: Any, args: BaseModel, object_name: str) -> BaseModel | None:
+        """Call ``obj``'s method with ``args``; return the reply model (None if oneway).
+
+        Exceptions from the method propagate unchanged; a return value that does not fit the
+        reply model becomes a :class:`RemoteError` (a bug in the object, not in the caller).
+        """
+        method = getattr(obj, self.method)
+        n_in = self.n_in
+        if n_in == 1:
+            returned = method(self.getter(args))  # type: ignore[misc]
+        elif n_in:
+            returned = method(*self.getter(args))  # type: ignore[misc]
+        else:
+            returned = method()
+        if self.oneway:
+            return None
+        names = self.names
+        if len(names) == 1:
+            fields = {names[0]: returned}
+        elif not names:
+            fields = {}
+        else:
+            if not isinstance(returned, tuple | list) or len(returned) != len(names):
+                raise errors.RemoteError(
+                    object_name,
+                    self.name,
+                    f"{self.method}() must return a tuple of {len(names)} values",
+                )
+            fields = dict(zip(names, returned, strict=True))
+        try:
+            return self.validate(fields)  # type: ignore[no-any-return]
+        except ValidationError as exc:
+            raise errors.RemoteError(
+                object_name,
+                self.name,
+                f"{self.method}() returned a bad value: {exc.errors()[0].get('msg')}",
+                "ValidationError",
+                traceback.format_exc(),
+            ) from None
 
 
-_PLANS: dict[int, _Plan] = {}
+_DISPATCH: dict[int, Dispatch] = {}
 
 
-def _plan(op: OperationSpec) -> _Plan:
-    plan = _PLANS.get(id(op))
-    if plan is None or plan.op is not op:
-        plan = _PLANS[id(op)] = _Plan(op)
-    return plan
+def dispatch(op: OperationSpec) -> Dispatch:
+    """The :class:`Dispatch` of ``op`` (made once per operation)."""
+    found = _DISPATCH.get(id(op))
+    if found is None or found.op is not op:
+        found = _DISPATCH[id(op)] = Dispatch(op)
+    return found
 
 
 def invoke(obj: Any, op: OperationSpec, args: BaseModel, object_name: str) -> BaseModel | None:
     """Call ``obj``'s method for ``op`` with ``args``; return the reply model (None if oneway).
 
-    Exceptions from the method propagate unchanged; a return value that does not fit the reply
-    model becomes a :class:`RemoteError` (a bug in the object, not in the caller).
-    """
-    plan = _PLANS.get(id(op))
-    if plan is None or plan.op is not op:
-        plan = _plan(op)
-    method = getattr(obj, op.method)
-    n_in = plan.n_in
-    if n_in == 1:
-        returned = method(plan.getter(args))  # type: ignore[misc]
-    elif n_in:
-        returned = method(*plan.getter(args))  # type: ignore[misc]
-    else:
-        returned = method()
-    if op.oneway:
-        return None
-    names = plan.names
-    if len(names) == 1:
-        fields = {names[0]: returned}
-    elif not names:
-        fields = {}
-    else:
-        if not isinstance(returned, tuple | list) or len(returned) != len(names):
-            raise errors.RemoteError(
-                object_name, op.name, f"{op.method}() must return a tuple of {len(names)} values"
-            )
-        fields = dict(zip(names, returned, strict=True))
-    try:
-        return plan.validate(fields)  # type: ignore[no-any-return]
-    except ValidationError as exc:
-        raise errors.RemoteError(
-            object_name,
-            op.name,
-            f"{op.method}() returned a bad value: {exc.errors()[0].get('msg')}",
-            "ValidationError",
-            traceback.format_exc(),
-        ) from None
+    See :meth:`Dispatch.run`."""
+    found = _DISPATCH.get(id(op))
+    if found is None or found.op is not op:
+        found = dispatch(op)
+    return found.run(obj, args, object_name)

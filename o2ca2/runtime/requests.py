@@ -4,12 +4,15 @@ from __future__ import annotations
 
 import queue
 from dataclasses import dataclass, field
+from typing import TYPE_CHECKING
 
 from pydantic import BaseModel
 
-from o2ca2.interface import OperationSpec
 from o2ca2.runtime.stats import DurationStats
 from o2ca2.transport.base import IncomingQuery
+
+if TYPE_CHECKING:
+    from o2ca2.runtime.dispatch import Dispatch
 
 __all__ = ["BoundedQueue", "Request", "Stats"]
 
@@ -29,10 +32,10 @@ class Stats:
 
 
 # One queued request, built on the transport thread for every call: a plain tuple (no Python
-# frame to build it) of the operation, the query (None: an in-process oneway call), the arguments
-# (already validated in-process, or None: decode them from the query) and the enqueue time
-# (perf_counter [s]).
-Request = tuple[OperationSpec, IncomingQuery | None, BaseModel | None, float]
+# frame to build it) of the operation's Dispatch (o2ca2.runtime.dispatch), the query (None: an
+# in-process oneway call), the arguments (already validated in-process, or None: decode them
+# from the query) and the enqueue time (perf_counter [s]).
+Request = tuple["Dispatch", IncomingQuery | None, BaseModel | None, float]
 
 
 class BoundedQueue(queue.SimpleQueue):  # type: ignore[type-arg]

@@ -21,14 +21,14 @@ from pydantic import BaseModel, ValidationError
 
 from o2ca2 import errors
 from o2ca2.interface import OperationSpec, Skeleton, Tick
-from o2ca2.runtime.dispatch import invalid_argument, invoke
+from o2ca2.runtime.dispatch import dispatch, invalid_argument, invoke
 from o2ca2.runtime.meta import Description, Status
 from o2ca2.runtime.periodic import OverrunPolicy, PeriodicThread
 from o2ca2.runtime.priority import apply_thread_priority
 from o2ca2.runtime.requests import BoundedQueue, Request, Stats
 from o2ca2.runtime.telemetry import Telemetry
 from o2ca2.transport.base import Handle, IncomingQuery
-from o2ca2.transport.codec import decode_model, encode_error, encode_model
+from o2ca2.transport.codec import encode_error
 
 if TYPE_CHECKING:
     from o2ca2.runtime.system import System
@@ -59,8 +59,10 @@ class Servant:
         self.clock = system.clock
         self.root = system.keys.object_root(name)
         self._version_param = f"v={spec.version_hash}"
-        # full call key -> operation: the lookup of the common path of handle_query
-        self._calls = {system.keys.call(self.root, n): op for n, op in spec.operations.items()}
+        # full call key -> the operation's Dispatch: the lookup of the common path of handle_query
+        self._calls = {
+            system.keys.call(self.root, n): dispatch(op) for n, op in spec.operations.items()
+        }
         # (in memory the "transport thread" is the caller's own: never inline there)
         self._inline = system.config.inline_requests and system.transport.kind == "zenoh"
         self.log = logging.getLogger(f"o2ca2.object.{name}")
@@ -293,8 +295,8 @@ class Servant:
     def handle_query(self, q: IncomingQuery, root: str | None = None) -> None:
         """Transport callback: never blocks, always replies (or enqueues to reply later)."""
         try:
-            op = self._calls.get(q.key) if root is None else None
-            if op is None:
+            d = self._calls.get(q.key) if root is None else None
+            if d is None:
                 kind, _, rest = q.key[len(root or self.root) + 1 :].partition("/")
                 if kind == "meta":
                     import json
@@ -308,43 +310,44 @@ class Servant:
                     close = difflib.get_close_matches(rest, list(self.spec.operations), n=3)
                     hint = f" (did you mean {', '.join(close)}?)" if close else ""
                     raise errors.NotFound(self.name, rest, f"no such operation{hint}")
+                d = dispatch(op)
             if self.state != "running":
-                raise errors.Stopped(self.name, op.name, "object stopped")
+                raise errors.Stopped(self.name, d.name, "object stopped")
             params = q.parameters
-            if params and params != self._version_param and "v=" in params:
-                self._check_version(op, params)
+            if params != self._version_param and params and "v=" in params:
+                self._check_version(d.name, params)
             if len(q.payload) + len(q.attachment or b"") > MAX_REQUEST_BYTES:
                 raise errors.InvalidArgument(
-                    self.name, op.name, f"request of {len(q.payload)} bytes exceeds the limit"
+                    self.name, d.name, f"request of {len(q.payload)} bytes exceeds the limit"
                 )
             if (
                 self._inline
-                and not op.oneway
+                and not d.oneway
                 and not self._queue.qsize()
                 and self.lock.acquire(blocking=False)
             ):
                 try:  # idle object: run it here, saving the hand-off to the requests thread
-                    self._serve_one((op, q, None, time.perf_counter()))
+                    self._serve_one((d, q, None, time.perf_counter()))
                 finally:
                     self.lock.release()
                 return
             try:
-                self._queue.put_nowait((op, q, None, time.perf_counter()))
+                self._queue.put_nowait((d, q, None, time.perf_counter()))
             except queue.Full:
                 self.stats.busy += 1
                 raise errors.Busy(
-                    self.name, op.name, f"request queue full ({self._queue.maxsize})"
+                    self.name, d.name, f"request queue full ({self._queue.maxsize})"
                 ) from None
         except Exception as exc:
             self._reply_error(q, exc, traceback.format_exc())
 
-    def _check_version(self, op: OperationSpec, params: str) -> None:
+    def _check_version(self, operation: str, params: str) -> None:
         for item in params.split(";"):
             key, _, value = item.partition("=")
             if key == "v" and value and value != self.spec.version_hash:
                 raise errors.InterfaceMismatch(
                     self.name,
-                    op.name,
+                    operation,
                     f"caller has {self.spec.name} version {value[:12]}, object has "
                     f"{self.spec.version_hash[:12]} (regenerate the stub or restart the object)",
                 )
@@ -367,34 +370,33 @@ class Servant:
                 item.run()
 
     def _serve_one(self, req: Request) -> None:
-        op, q, args, enqueued = req
+        d, q, args, enqueued = req
         stats = self.stats
         stats.requests += 1
         replied = False  # (a reply, ok or error, also finalizes the query)
         try:
-            if args is None:
-                assert q is not None
+            if args is None:  # (then q is not None: a remote request)
                 try:  # (_decode, inlined)
-                    args = decode_model(op.args_model, q.payload, q.attachment)
+                    args = d.decode(q.payload, q.attachment)  # type: ignore[union-attr]
                 except ValidationError as exc:
-                    raise invalid_argument(exc, self.name, op.name) from None
+                    raise invalid_argument(exc, self.name, d.name) from None
                 except (ValueError, UnicodeDecodeError) as exc:
                     raise errors.InvalidArgument(
-                        self.name, op.name, f"malformed request: {exc}"
+                        self.name, d.name, f"malformed request: {exc}"
                     ) from None
             if not self.enabled:
-                self._check_enabled(op)
+                self._check_enabled(d.op)
             with self.lock:
-                reply = invoke(self.obj, op, args, self.name)
+                reply = d.run(self.obj, args, self.name)
             if reply is not None and q is not None:  # (None: a oneway operation)
-                payload, attachment = encode_model(reply)
+                payload, attachment = d.encode(reply)
                 q.reply(payload, attachment)
                 replied = True
         except Exception as exc:
             stats.request_errors += 1
             if not isinstance(exc, errors.CallError | errors.IdlException):
-                self.log.warning("%s.%s raised %s: %s", self.name, op.name, type(exc).__name__, exc)
-            if q is not None and not op.oneway and not replied:
+                self.log.warning("%s.%s raised %s: %s", self.name, d.name, type(exc).__name__, exc)
+            if q is not None and not d.oneway and not replied:
                 replied = True
                 self._reply_error(q, exc, traceback.format_exc())
         finally:
@@ -414,7 +416,7 @@ class Servant:
             raise errors.Stopped(self.name, op.name, "object stopped")
         if op.oneway:
             try:
-                self._queue.put_nowait((op, None, args, time.perf_counter()))
+                self._queue.put_nowait((dispatch(op), None, args, time.perf_counter()))
             except queue.Full:
                 self.stats.busy += 1
                 raise errors.Busy(self.name, op.name, "request queue full") from None

@@ -156,6 +156,7 @@ class _Plan:
                 self.encode, self.decode = self._encode_binary, self._decode_binary
                 if self.only_binary and len(names) == 1:  # e.g. {"data": bytes}, {"result": bytes}
                     self.single = (names[0], b"{" + self.binary[0][1] + b'{"$bin":[0,%d]}}')
+                    self.encode = self._encode_single
 
     def _encode_json(self, model: BaseModel) -> tuple[bytes, bytes | None]:
         return self.serializer.to_json(model), None
@@ -193,6 +194,15 @@ class _Plan:
             rest = pydantic_core.to_json(self.serializer.to_python(model, exclude=self.exclude))
             payload = b"{" + head + (b"," + rest[1:] if len(rest) > 2 else b"}")
         return payload, b"".join(blobs)
+
+    def _encode_single(self, model: BaseModel) -> tuple[bytes, bytes | None]:
+        # one bytes field and nothing else: what _encode_binary writes, without its loop
+        name, template = self.single  # type: ignore[misc]
+        value = getattr(model, name)
+        if value is None:
+            return self._encode_binary(model)
+        blob = value if type(value) is bytes else bytes(value)
+        return template % len(blob), blob
 
     def _decode_binary(self, payload: bytes, attachment: bytes | None = None) -> BaseModel:
         blob = attachment or b""
