@@ -13,8 +13,9 @@ transport configuration: peer or client mode, ``tcp/`` or ``unixsock-stream/`` e
 ``transport/unicast/lowlatency`` (with QoS off, as Zenoh requires), tx batching on or off; and per
 request shape: a plain ``get`` answered by a callback queryable (the floor), the same with an
 attachment, with a selector parameter, on a wildcard queryable (``x/**`` and ``x/*``), with the
-first three at once (o2ca2's message shape), a ``get`` answered from a channel by a Python thread,
-and a pub/sub request-reply pair. ``--variants`` picks configurations (comma-separated).
+first three at once (o2ca2's protocol-1 message shape), o2ca2's protocol-2 shape (wildcard,
+parameter, the blob after the JSON in the payload), a ``get`` answered from a channel by a Python
+thread, and a pub/sub request-reply pair. ``--variants`` picks configurations (comma-separated).
 """
 
 from __future__ import annotations
@@ -99,17 +100,8 @@ def serve(endpoint: str, pyro_port: int, mode: str) -> None:
             with q:
                 q.reply(q.key_expr, q.payload.to_bytes() if q.payload is not None else b"")
 
-        def on_shaped(q: zenoh.Query) -> None:
-            with q:
-                att = q.attachment
-                q.reply(
-                    q.key_expr,
-                    q.payload.to_bytes() if q.payload is not None else b"",
-                    attachment=att.to_bytes() if att is not None else None,
-                )
-
         raw.declare_queryable(RAW_KEY, on_query)
-        raw.declare_queryable(SHAPED_KEY + "/**", on_shaped)
+        raw.declare_queryable(SHAPED_KEY + "/**", on_query)  # (the same echo, o2ca2's shape)
         with o2ca2.init(_o2ca2_config(endpoint, mode)):
             o2ca2.serve(Counter(), name="bench_echo")
             print("ready", flush=True)
@@ -117,12 +109,11 @@ def serve(endpoint: str, pyro_port: int, mode: str) -> None:
     daemon.shutdown()
 
 
-def _shaped_get(querier, data: bytes) -> tuple[bytes, bytes]:
-    """A raw get shaped like an o2ca2 call: wildcard queryable, ``v=`` parameter, JSON payload
-    with a binary reference, blob in the attachment; both come back the same way."""
-    payload = b'{"data":{"$bin":[0,%d]}}' % len(data)
-    ok = querier.get(payload=payload, attachment=data, parameters=V_PARAM).recv().ok
-    return ok.payload.to_bytes(), ok.attachment.to_bytes()
+def _shaped_get(querier, data: bytes) -> bytes:
+    """A raw get shaped like an o2ca2 call (protocol 2): wildcard queryable, ``v=`` parameter,
+    a payload of JSON with a binary reference, a NUL and the blob; it comes back the same way."""
+    payload = b'{"data":{"$bin":[0,%d]}}\0' % len(data) + data
+    return querier.get(payload=payload, parameters=V_PARAM).recv().ok.payload.to_bytes()
 
 
 def _measure(cases: dict[str, Callable[[], object]], n: int) -> dict[str, tuple[float, float]]:
@@ -294,7 +285,10 @@ def _floor_cases(s, data: bytes, pyro) -> dict[str, Callable[[], object]]:
         "get, one-chunk wildcard queryable (x/*)": lambda: (
             chunk.get(payload=data).recv().ok.payload.to_bytes()
         ),
-        "get, o2ca2 shape (all three)": lambda: with_attachment(o2, parameters=V_PARAM),
+        "get, o2ca2 protocol-1 shape (all three)": lambda: with_attachment(o2, parameters=V_PARAM),
+        "get, o2ca2 shape (wildcard, parameter, blob in payload)": lambda: (
+            o2.get(payload=body + b"\0" + data, parameters=V_PARAM).recv().ok.payload.to_bytes()
+        ),
         "get, channel queryable + thread": lambda: (
             chan.get(payload=data).recv().ok.payload.to_bytes()
         ),

@@ -162,12 +162,12 @@ class _RemoteOperation:
     def send(self, args: BaseModel, timeout_s: float | None) -> BaseModel | None:
         """Encode ``args``, query the object, decode its reply (None: a oneway operation)."""
         timeout = timeout_s if timeout_s is not None else self.timeout_s
-        payload, attachment = self.encode(args)
+        payload = self.encode(args)
         key, caller = self.key, self.caller
         if self.oneway:
             tr = caller.system.transport
             caller._retry(
-                lambda remaining: tr.send_oneway(key, payload, attachment) or _no_route(),
+                lambda remaining: tr.send_oneway(key, payload, None) or _no_route(),
                 self.name,
                 timeout,
             )
@@ -178,10 +178,10 @@ class _RemoteOperation:
         wall_timeout = self.clock.wall_duration(timeout)
         started = _monotonic()
         try:
-            reply = query(key, payload, attachment, max(wall_timeout, 0.001), params)
+            reply = query(key, payload, None, max(wall_timeout, 0.001), params)
         except NoRoute:
             reply = caller._retry(
-                lambda remaining: query(key, payload, attachment, remaining, params),
+                lambda remaining: query(key, payload, None, remaining, params),
                 self.name,
                 timeout,
                 started,
@@ -191,7 +191,7 @@ class _RemoteOperation:
                 caller.name, self.name, f"no reply within {timeout:g} s"
             ) from None
         if reply.ok:
-            return self.decode(reply.payload, reply.attachment)
+            return self.decode(reply.payload)
         raise decode_error(reply.payload, caller.name, self.name, caller.interface.exceptions)
 
 

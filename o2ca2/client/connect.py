@@ -13,7 +13,7 @@ from o2ca2.client.caller import LocalCaller, RemoteCaller
 from o2ca2.interface import InterfaceSpec, Stub
 from o2ca2.runtime.meta import Description, Notification
 from o2ca2.transport.base import Handle, NoRoute, TransportTimeout
-from o2ca2.transport.codec import decode_model
+from o2ca2.transport.codec import PROTOCOL_VERSION, decode_json, decode_model
 from o2ca2.transport.keyexpr import check_name
 
 if TYPE_CHECKING:
@@ -39,8 +39,16 @@ def did_you_mean(system: System, name: str) -> str:
 
 
 def check_interface(name: str, desc: Description | dict[str, Any], wanted: InterfaceSpec) -> None:
-    """Raise :class:`InterfaceMismatch` unless the object implements ``wanted`` exactly."""
+    """Raise :class:`InterfaceMismatch` unless the object implements ``wanted`` exactly and
+    speaks this o2ca2's protocol version."""
     d = desc if isinstance(desc, Description) else Description.model_validate(desc)
+    if d.protocol != PROTOCOL_VERSION:
+        raise errors.InterfaceMismatch(
+            name,
+            "",
+            f"the object speaks o2ca2 protocol {d.protocol}, this client {PROTOCOL_VERSION} "
+            "(run both with the same o2ca2 version)",
+        )
     if d.interface == wanted.name:
         if d.version_hash != wanted.version_hash:
             raise errors.InterfaceMismatch(
@@ -147,10 +155,8 @@ def watch(
 
         def decode(payload: bytes, attachment: bytes | None) -> Any:
             if op is None:
-                from o2ca2.transport.codec import _paste
-
-                return _paste(json.loads(payload), attachment or b"").get("result")
-            return getattr(decode_model(op.reply_model, payload, attachment), "result", None)
+                return decode_json(payload).get("result")
+            return getattr(decode_model(op.reply_model, payload), "result", None)
 
     def on_sample(_key: str, payload: bytes, attachment: bytes | None) -> None:
         try:

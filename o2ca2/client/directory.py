@@ -9,7 +9,7 @@ from typing import TYPE_CHECKING, Any
 
 from o2ca2 import errors
 from o2ca2.transport.base import Handle, NoRoute, TransportTimeout
-from o2ca2.transport.codec import _paste, decode_error
+from o2ca2.transport.codec import decode_error, decode_json
 
 if TYPE_CHECKING:
     from o2ca2.runtime.system import System
@@ -85,7 +85,7 @@ def raw_call(
         raise errors.CallTimeout(name, operation, f"no reply within {timeout_s:g} s") from None
     if not reply.ok:
         raise decode_error(reply.payload, name, operation)
-    return _binary_summary(_paste(json.loads(reply.payload or b"{}"), reply.attachment or b""))
+    return _binary_summary(decode_json(reply.payload))
 
 
 def raw_watch(
@@ -99,7 +99,7 @@ def raw_watch(
         key = system.keys.attribute(root, topic)
 
     def on_sample(k: str, payload: bytes, attachment: bytes | None) -> None:
-        value = _binary_summary(_paste(json.loads(payload), attachment or b""))
+        value = _binary_summary(decode_json(payload))
         if isinstance(value, dict) and set(value) == {"result"}:
             value = value["result"]
         callback(k, value)

@@ -53,8 +53,8 @@ class Dispatch:
         self.getter = operator.attrgetter(*ins) if ins else None
         self.names = (("result",) if op.has_result else ()) + op.out_names
         self.validate = op.reply_model.__pydantic_validator__.validate_python
-        self.decode = decoder(op.args_model)  # (payload, attachment) -> args model
-        self.encode = encoder(op.reply_model)  # reply model -> (payload, attachment)
+        self.decode = decoder(op.args_model)  # payload -> args model
+        self.encode = encoder(op.reply_model)  # reply model -> payload
 
     def run(self, obj: Any, args: BaseModel, object_name: str) -> BaseModel | None:
         """Call ``obj``'s method with ``args``; return the reply model (None if oneway).

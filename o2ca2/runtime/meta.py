@@ -28,6 +28,7 @@ class Description(BaseModel):
     operations: list[str] = Field(default_factory=list)
     published: list[str] = Field(default_factory=list)
     bases: list[str] = Field(default_factory=list)  # inherited interfaces
+    protocol: int = 1  # docs/protocol.md version the object speaks (absent before version 2)
 
 
 class Status(BaseModel):

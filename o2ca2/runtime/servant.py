@@ -28,7 +28,7 @@ from o2ca2.runtime.priority import apply_thread_priority
 from o2ca2.runtime.requests import BoundedQueue, Request, Stats
 from o2ca2.runtime.telemetry import Telemetry
 from o2ca2.transport.base import Handle, IncomingQuery
-from o2ca2.transport.codec import encode_error
+from o2ca2.transport.codec import PROTOCOL_VERSION, encode_error
 
 if TYPE_CHECKING:
     from o2ca2.runtime.system import System
@@ -200,6 +200,7 @@ class Servant:
             operations=sorted(self.spec.operations),
             published=list(self.spec.published),
             bases=list(self.spec.bases),
+            protocol=PROTOCOL_VERSION,
         )
 
     def status(self) -> Status:
@@ -377,7 +378,7 @@ class Servant:
         try:
             if args is None:  # (then q is not None: a remote request)
                 try:  # (_decode, inlined)
-                    args = d.decode(q.payload, q.attachment)  # type: ignore[union-attr]
+                    args = d.decode(q.payload)  # type: ignore[union-attr]
                 except ValidationError as exc:
                     raise invalid_argument(exc, self.name, d.name) from None
                 except (ValueError, UnicodeDecodeError) as exc:
@@ -389,8 +390,7 @@ class Servant:
             with self.lock:
                 reply = d.run(self.obj, args, self.name)
             if reply is not None and q is not None:  # (None: a oneway operation)
-                payload, attachment = d.encode(reply)
-                q.reply(payload, attachment)
+                q.reply(d.encode(reply))
                 replied = True
         except Exception as exc:
             stats.request_errors += 1

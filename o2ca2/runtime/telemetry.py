@@ -47,9 +47,9 @@ class Telemetry:
         with sv.lock:
             reply = invoke(sv.obj, op, op.args_model(), sv.name)
         assert reply is not None
-        payload, attachment = encode_model(reply)
+        payload = encode_model(reply)
         key = sv.system.keys.attribute(sv.root, attribute)
-        self._publisher(key).put(payload, attachment)
+        self._publisher(key).put(payload)
 
     def publish_all(self) -> None:
         """Publish every ``@published`` attribute (after each step)."""
@@ -81,7 +81,7 @@ class Telemetry:
             object=sv.name, kind=kind, message=message, time_s=sv.clock.now(), data=data
         )
         try:
-            payload, _ = encode_model(note)
+            payload = encode_model(note)
             self._publisher(sv.system.keys.notification(sv.root, kind)).put(payload)
         except Exception:
             sv.log.debug("notification %s not published", kind, exc_info=True)

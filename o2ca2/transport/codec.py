@@ -1,10 +1,12 @@
-"""Message encoding (docs/protocol.md §3–§4): pydantic JSON, raw binary for ``bytes`` fields.
+"""Message encoding (docs/protocol.md §3–§4, protocol version 2): pydantic JSON, raw binary for
+``bytes`` fields.
 
 A message is a pydantic model (an operation's ``args_model`` or ``reply_model``, a published
-attribute, a notification). Its JSON goes in the Zenoh payload. Every ``bytes`` value
+attribute, a notification) and travels as one Zenoh payload. Every ``bytes`` value
 (``sequence<octet>``) is cut out of the JSON and replaced by ``{"$bin": [offset, length]}``, a slice
-of the attachment, which is the concatenation of all such blobs: frames travel raw, never base64.
-Models without ``bytes`` fields take a fast path straight through pydantic's JSON.
+of the *binary area*, the concatenation of all such blobs, which follows the JSON after one NUL
+byte (JSON text never contains a raw NUL): frames travel raw, never base64, and no Zenoh
+attachment is used. Models without ``bytes`` fields are the JSON alone, straight through pydantic.
 
 Errors travel as ``reply_err`` with a JSON object (see :func:`encode_error`).
 """
@@ -25,14 +27,21 @@ from pydantic import BaseModel
 from o2ca2 import errors
 
 __all__ = [
+    "PROTOCOL_VERSION",
     "decode_error",
+    "decode_json",
     "decode_model",
     "decoder",
     "encode_error",
     "encode_model",
     "encoder",
     "has_binary",
+    "split_payload",
 ]
+
+PROTOCOL_VERSION = 2
+"""Version of the message encoding and key scheme of docs/protocol.md (2: the binary area in
+the payload; 1: it was the Zenoh attachment). ``describe`` reports it; stubs check it."""
 
 _BIN = "$bin"
 
@@ -79,17 +88,32 @@ def _cut(value: Any, blobs: list[bytes], offset: list[int]) -> Any:
     return value
 
 
-def _paste(value: Any, attachment: bytes) -> Any:
+def _paste(value: Any, blobs: bytes) -> Any:
     if isinstance(value, dict):
         if len(value) == 1 and _BIN in value:
             start, length = value[_BIN]
-            if not (start >= 0 and length >= 0 and start + length <= len(attachment)):
-                raise ValueError(f"binary reference {value[_BIN]} outside the attachment")
-            return attachment[start : start + length]
-        return {k: _paste(v, attachment) for k, v in value.items()}
+            if not (start >= 0 and length >= 0 and start + length <= len(blobs)):
+                raise ValueError(f"binary reference {value[_BIN]} outside the binary data")
+            return blobs[start : start + length]
+        return {k: _paste(v, blobs) for k, v in value.items()}
     if isinstance(value, list):
-        return [_paste(v, attachment) for v in value]
+        return [_paste(v, blobs) for v in value]
     return value
+
+
+def split_payload(payload: bytes) -> tuple[bytes, bytes]:
+    """``(JSON text, binary area)`` of a message: the binary area follows the first NUL byte
+    (``b""`` when there is none)."""
+    end = payload.find(0)
+    if end < 0:
+        return payload, b""
+    return payload[:end], payload[end + 1 :]
+
+
+def decode_json(payload: bytes) -> Any:
+    """A message as plain JSON data, its binary references replaced by the bytes (no model)."""
+    text, blobs = split_payload(payload)
+    return _paste(json.loads(text or b"{}"), blobs)
 
 
 @lru_cache(maxsize=1024)
@@ -115,8 +139,9 @@ class _Plan:
 
     ``encode`` and ``decode`` are the plan's own methods for the model's shape, chosen here:
     plain pydantic JSON for a model without ``bytes``; the fast path when ``bytes`` sit only in
-    top-level fields (``binary``: those fields as ``(name, b'"name":')``); otherwise the general
-    tree walk (``nested``).
+    top-level fields (``binary``: those fields as ``(name, b'"name":')``; ``single``: the one
+    such field of a model with nothing else, and its whole message with ``%d`` for the length);
+    otherwise the general tree walk (``nested``).
     """
 
     __slots__ = (
@@ -141,8 +166,8 @@ class _Plan:
         self.exclude: frozenset[str] = frozenset()
         self.only_binary = False
         self.single: tuple[str, bytes] | None = None
-        self.encode: Callable[[BaseModel], tuple[bytes, bytes | None]] = self._encode_json
-        self.decode: Callable[[bytes, bytes | None], BaseModel] = self._decode_json
+        self.encode: Callable[[BaseModel], bytes] = self._encode_json
+        self.decode: Callable[[bytes], BaseModel] = self._decode_json
         if has_binary(model):
             fields = _top_level_binary(model)
             if fields is None:
@@ -155,27 +180,28 @@ class _Plan:
                 self.only_binary = len(fields) == len(model.model_fields)
                 self.encode, self.decode = self._encode_binary, self._decode_binary
                 if self.only_binary and len(names) == 1:  # e.g. {"data": bytes}, {"result": bytes}
-                    self.single = (names[0], b"{" + self.binary[0][1] + b'{"$bin":[0,%d]}}')
+                    self.single = (names[0], b"{" + self.binary[0][1] + b'{"$bin":[0,%d]}}\0')
                     self.encode = self._encode_single
 
-    def _encode_json(self, model: BaseModel) -> tuple[bytes, bytes | None]:
-        return self.serializer.to_json(model), None
+    def _encode_json(self, model: BaseModel) -> bytes:
+        return self.serializer.to_json(model)  # type: ignore[no-any-return]
 
-    def _decode_json(self, payload: bytes, attachment: bytes | None = None) -> BaseModel:
+    def _decode_json(self, payload: bytes) -> BaseModel:
         return self.validator.validate_json(payload or b"{}")  # type: ignore[no-any-return]
 
-    def _encode_nested(self, model: BaseModel) -> tuple[bytes, bytes | None]:
+    def _encode_nested(self, model: BaseModel) -> bytes:
         blobs: list[bytes] = []
-        data = _cut(model.model_dump(mode="python"), blobs, [0])
-        return pydantic_core.to_json(data), b"".join(blobs)
+        text = pydantic_core.to_json(_cut(model.model_dump(mode="python"), blobs, [0]))
+        return b"".join((text, b"\0", *blobs)) if blobs else text
 
-    def _decode_nested(self, payload: bytes, attachment: bytes | None = None) -> BaseModel:
-        data = pydantic_core.from_json(payload or b"{}")
-        return self.validator.validate_python(_paste(data, attachment or b""))  # type: ignore[no-any-return]
+    def _decode_nested(self, payload: bytes) -> BaseModel:
+        text, blobs = split_payload(payload)
+        data = pydantic_core.from_json(text or b"{}")
+        return self.validator.validate_python(_paste(data, blobs))  # type: ignore[no-any-return]
 
-    def _encode_binary(self, model: BaseModel) -> tuple[bytes, bytes | None]:
+    def _encode_binary(self, model: BaseModel) -> bytes:
         # bytes only in top-level fields: their references are written first, in declaration
-        # order (so the attachment is still in document order), then the other fields
+        # order (so the binary area is still in document order), then the other fields
         blobs = []
         refs = []
         offset = 0
@@ -189,36 +215,41 @@ class _Plan:
             offset += len(value)
         head = b",".join(refs)
         if self.only_binary:
-            payload = b"{" + head + b"}"
+            text = b"{" + head + b"}"
         else:  # same JSON as before for the other fields (pydantic-core, non-finite as constants)
             rest = pydantic_core.to_json(self.serializer.to_python(model, exclude=self.exclude))
-            payload = b"{" + head + (b"," + rest[1:] if len(rest) > 2 else b"}")
-        return payload, b"".join(blobs)
+            text = b"{" + head + (b"," + rest[1:] if len(rest) > 2 else b"}")
+        return b"".join((text, b"\0", *blobs)) if blobs else text
 
-    def _encode_single(self, model: BaseModel) -> tuple[bytes, bytes | None]:
+    def _encode_single(self, model: BaseModel) -> bytes:
         # one bytes field and nothing else: what _encode_binary writes, without its loop
         name, template = self.single  # type: ignore[misc]
         value = getattr(model, name)
         if value is None:
             return self._encode_binary(model)
         blob = value if type(value) is bytes else bytes(value)
-        return template % len(blob), blob
+        return template % len(blob) + blob
 
-    def _decode_binary(self, payload: bytes, attachment: bytes | None = None) -> BaseModel:
-        blob = attachment or b""
-        single = self.single
-        if single is not None and payload == single[1] % len(blob):
-            # exactly what _encode_binary writes for one bytes field (the whole attachment):
-            # the parse is known, skip it
-            return self.validator.validate_python({single[0]: blob})  # type: ignore[no-any-return]
-        data = pydantic_core.from_json(payload or b"{}")
+    def _decode_binary(self, payload: bytes) -> BaseModel:
+        end = payload.find(0)
+        if end < 0:
+            text, blobs = payload, b""
+        else:
+            blobs = payload[end + 1 :]
+            single = self.single
+            # exactly what _encode_single writes (the first NUL ends the JSON): the parse is
+            # known, skip it
+            if single is not None and payload.startswith(single[1] % len(blobs)):
+                return self.validator.validate_python({single[0]: blobs})  # type: ignore[no-any-return]
+            text = payload[:end]
+        data = pydantic_core.from_json(text or b"{}")
         if isinstance(data, dict):
             for name, _ in self.binary:  # type: ignore[union-attr]
                 ref = data.get(name)
                 if type(ref) is dict:
-                    data[name] = _paste(ref, blob)
+                    data[name] = _paste(ref, blobs)
             return self.validator.validate_python(data)  # type: ignore[no-any-return]
-        return self.validator.validate_python(_paste(data, blob))  # type: ignore[no-any-return]
+        return self.validator.validate_python(_paste(data, blobs))  # type: ignore[no-any-return]
 
 
 _PLANS: dict[type[BaseModel], _Plan] = {}
@@ -231,27 +262,25 @@ def _plan(model: type[BaseModel]) -> _Plan:
     return plan
 
 
-def encoder(model: type[BaseModel]) -> Callable[[BaseModel], tuple[bytes, bytes | None]]:
+def encoder(model: type[BaseModel]) -> Callable[[BaseModel], bytes]:
     """The :func:`encode_model` of instances of ``model``, chosen once (hot paths keep it)."""
     return _plan(model).encode
 
 
-def decoder(model: type[BaseModel]) -> Callable[[bytes, bytes | None], BaseModel]:
-    """The :func:`decode_model` of ``model``, chosen once: ``decoder(m)(payload, attachment)``."""
+def decoder(model: type[BaseModel]) -> Callable[[bytes], BaseModel]:
+    """The :func:`decode_model` of ``model``, chosen once: ``decoder(m)(payload)``."""
     return _plan(model).decode
 
 
-def encode_model(model: BaseModel) -> tuple[bytes, bytes | None]:
-    """``(payload, attachment)`` for ``model``; attachment is None when there is no binary."""
+def encode_model(model: BaseModel) -> bytes:
+    """The payload of ``model``: its JSON, then (when it holds bytes) a NUL and the binary area."""
     return (_PLANS.get(type(model)) or _plan(type(model))).encode(model)
 
 
-def decode_model(
-    model: type[BaseModel], payload: bytes, attachment: bytes | None = None
-) -> BaseModel:
-    """Validate ``payload`` (+ ``attachment``) as ``model``; raises pydantic ``ValidationError``
-    or ``ValueError`` for malformed JSON."""
-    return (_PLANS.get(model) or _plan(model)).decode(payload, attachment)
+def decode_model(model: type[BaseModel], payload: bytes) -> BaseModel:
+    """Validate ``payload`` as ``model``; raises pydantic ``ValidationError`` or ``ValueError``
+    for malformed JSON or binary references."""
+    return (_PLANS.get(model) or _plan(model)).decode(payload)
 
 
 # ---------------------------------------------------------------------------------------- errors

@@ -43,8 +43,7 @@ def _stub(script: list) -> tuple[CounterStub, ScriptedTransport]:
 
 
 def _ok(value: int) -> Reply:
-    payload, attachment = encode_model(COUNTER.operations["add"].reply_model(result=value))
-    return Reply(True, payload, attachment, "k")
+    return Reply(True, encode_model(COUNTER.operations["add"].reply_model(result=value)), None, "k")
 
 
 def test_first_attempt_gets_the_whole_timeout():

@@ -156,6 +156,19 @@ def test_interface_mismatch():
             h.server.connect("c", NamingServerStub)
 
 
+def test_protocol_version_mismatch():
+    from o2ca2.client.connect import check_interface
+
+    with memory_system() as h:
+        servant = h.serve(Counter(), "c")
+        desc = servant.describe().model_dump()
+        assert desc["protocol"] == 2
+        check_interface("c", desc, CounterStub.interface)
+        desc.pop("protocol")  # an object of an o2ca2 before protocol versions
+        with pytest.raises(o2ca2.InterfaceMismatch, match="speaks o2ca2 protocol 1, this client 2"):
+            check_interface("c", desc, CounterStub.interface)
+
+
 def test_meta_services():
     with memory_system() as h:
         h.serve(Counter(), "c")

@@ -72,8 +72,8 @@ def test_a_reply_finalizes_the_query_without_a_separate_drop(servant):
 
 
 def test_binary_reply_goes_out_once(servant):
-    payload, attachment = encode_model(servant.spec.operations["echo"].args_model(data=b"\x01\x02"))
-    q = FakeQuery(f"{servant.root}/call/echo", payload, attachment)
+    payload = encode_model(servant.spec.operations["echo"].args_model(data=b"\x01\x02"))
+    q = FakeQuery(f"{servant.root}/call/echo", payload)
     servant.handle_query(q)
     assert q.done.wait(5)
     time.sleep(0.01)

@@ -8,7 +8,15 @@ from pydantic import BaseModel, ConfigDict
 
 from o2ca2 import errors
 from o2ca2.testing.demo import TooBig
-from o2ca2.transport.codec import decode_error, decode_model, encode_error, encode_model, has_binary
+from o2ca2.transport.codec import (
+    decode_error,
+    decode_json,
+    decode_model,
+    encode_error,
+    encode_model,
+    has_binary,
+    split_payload,
+)
 
 
 class Frame(BaseModel):
@@ -30,37 +38,45 @@ class Plain(BaseModel):
     names: list[str]
 
 
-def test_plain_model_is_json_without_attachment():
-    payload, attachment = encode_model(Plain(x=1.5, names=["a"]))
-    assert attachment is None
+def test_plain_model_is_json_alone():
+    payload = encode_model(Plain(x=1.5, names=["a"]))
+    assert b"\0" not in payload
     assert json.loads(payload) == {"x": 1.5, "names": ["a"]}
     assert decode_model(Plain, payload) == Plain(x=1.5, names=["a"])
     assert not has_binary(Plain)
 
 
-def test_bytes_travel_raw_in_the_attachment():
+def test_bytes_travel_raw_after_the_json():
     frame = bytes(range(256)) * 1296  # 384 x 288 x 3
     msg = Batch(
         frames=[Frame(width=384, height=288, data=frame), Frame(width=1, height=1, data=b"\x00")],
         label="x",
         meta={"k": b"\xff\xfe"},
     )
-    payload, attachment = encode_model(msg)
+    payload = encode_model(msg)
     assert has_binary(Batch)
-    assert len(payload) < 200  # no base64 in the JSON
-    assert attachment is not None and len(attachment) == len(frame) + 3
-    body = json.loads(payload)
+    text, blobs = split_payload(payload)
+    assert len(text) < 200  # no base64 in the JSON
+    assert payload == text + b"\0" + blobs and len(blobs) == len(frame) + 3
+    body = json.loads(text)
     assert body["frames"][0]["data"] == {"$bin": [0, len(frame)]}
-    assert decode_model(Batch, payload, attachment) == msg
+    assert blobs[: len(frame)] == frame  # raw, in document order
+    assert decode_model(Batch, payload) == msg
 
 
 def test_bad_binary_reference_is_rejected():
     with pytest.raises(ValueError):
-        decode_model(Frame, b'{"width":1,"height":1,"data":{"$bin":[0,10]}}', b"abc")
+        decode_model(Frame, b'{"width":1,"height":1,"data":{"$bin":[0,10]}}\0abc')
+
+
+def test_decode_json_pastes_the_binary_data():
+    payload = encode_model(Frame(width=2, height=1, data=b"\x00\x01"))
+    assert decode_json(payload) == {"width": 2, "height": 1, "data": b"\x00\x01"}
+    assert decode_json(b'{"a":1}') == {"a": 1}
 
 
 def test_non_finite_floats_round_trip():
-    payload, _ = encode_model(Plain(x=math.inf, names=[]))
+    payload = encode_model(Plain(x=math.inf, names=[]))
     assert decode_model(Plain, payload).x == math.inf
 
 
@@ -103,12 +119,10 @@ from hypothesis import strategies as st  # noqa: E402
 )
 def test_binary_round_trip_property(frames, label, meta):
     msg = Batch(frames=frames, label=label, meta=meta)
-    payload, attachment = encode_model(msg)
-    assert decode_model(Batch, payload, attachment) == msg
+    assert decode_model(Batch, encode_model(msg)) == msg
 
 
 @settings(max_examples=60, deadline=None)
 @given(data=st.binary(max_size=2000))
 def test_top_level_bytes_round_trip_property(data):
-    payload, attachment = encode_model(Frame(width=1, height=2, data=data))
-    assert decode_model(Frame, payload, attachment).data == data
+    assert decode_model(Frame, encode_model(Frame(width=1, height=2, data=data))).data == data

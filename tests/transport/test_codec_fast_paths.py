@@ -8,7 +8,7 @@ import math
 import pytest
 from pydantic import BaseModel, ConfigDict
 
-from o2ca2.transport.codec import _cut, _paste, decode_model, encode_model
+from o2ca2.transport.codec import _cut, _paste, decode_model, encode_model, split_payload
 
 
 class Mixed(BaseModel):
@@ -41,31 +41,35 @@ def _walked(model: BaseModel) -> tuple[dict, bytes]:
     ],
 )
 def test_fast_path_equals_tree_walk(msg):
-    payload, attachment = encode_model(msg)
-    body = json.loads(payload)
-    ref_body, ref_attachment = _walked(msg)
+    payload = encode_model(msg)
+    text, blobs = split_payload(payload)
+    body = json.loads(text)
+    ref_body, ref_blobs = _walked(msg)
     if math.isinf(msg.gain):
-        assert b"Infinity" in payload  # non-finite floats as constants, as before
+        assert b"Infinity" in text  # non-finite floats as constants, as before
         body["gain"] = ref_body["gain"] = None
     assert body == ref_body  # same members (the binary references are written first)
-    assert attachment == ref_attachment  # blobs in declaration order
-    assert decode_model(Mixed, payload, attachment) == msg
+    assert blobs == ref_blobs  # blobs in declaration order
+    assert decode_model(Mixed, payload) == msg
 
 
 def test_only_binary_fields():
-    payload, attachment = encode_model(OnlyBinary(data=b"12345"))
-    assert payload == b'{"data":{"$bin":[0,5]}}'
-    assert attachment == b"12345"
-    assert decode_model(OnlyBinary, payload, attachment).data == b"12345"
+    payload = encode_model(OnlyBinary(data=b"12345"))
+    assert payload == b'{"data":{"$bin":[0,5]}}\x0012345'
+    assert decode_model(OnlyBinary, payload).data == b"12345"
+    assert decode_model(OnlyBinary, encode_model(OnlyBinary(data=b""))).data == b""
+    # the same message written another way (spaces, another blob layout) decodes the same
+    spaced = b'{ "data" : {"$bin": [1, 3]} }\x00x\x00\x01\x02y'
+    assert decode_model(OnlyBinary, spaced).data == b"\x00\x01\x02"
 
 
 @pytest.mark.parametrize(
     "ref",
     ['{"$bin":[0,10]}', '{"$bin":[-1,2]}', '{"$bin":[2,-1]}', '{"$bin":[4,1]}'],
 )
-def test_reference_outside_the_attachment_is_rejected(ref):
+def test_reference_outside_the_binary_data_is_rejected(ref):
     with pytest.raises(ValueError):
-        decode_model(OnlyBinary, f'{{"data":{ref}}}'.encode(), b"abc")
+        decode_model(OnlyBinary, f'{{"data":{ref}}}'.encode() + b"\0abc")
 
 
 def _outcome(fn):
@@ -78,7 +82,7 @@ def _outcome(fn):
 @pytest.mark.parametrize("ref", ['{"$bin":[true,1]}', '{"$bin":["0",1]}', '{"$bin":[0]}'])
 def test_odd_references_behave_as_the_general_walk(ref):
     # not two integers: handed to the general walk (_paste), with its outcome unchanged
-    fast = _outcome(lambda: decode_model(OnlyBinary, f'{{"data":{ref}}}'.encode(), b"abc").data)
+    fast = _outcome(lambda: decode_model(OnlyBinary, f'{{"data":{ref}}}\0abc'.encode()).data)
     walked = _outcome(lambda: _paste(json.loads(ref), b"abc"))
     assert fast == walked or (isinstance(fast, type) and isinstance(walked, type))
 

@@ -36,7 +36,7 @@ def _malformed(rng: random.Random, op: str) -> tuple[str, bytes, bytes | None]:
     if kind == 5:
         return op, b"{}" if COUNTER.operations[op].parameters else b'{"extra": 1}', None
     if kind == 6:
-        return op, b'{"data": {"$bin": [5, 999999]}}', b"abc"
+        return op, b'{"data": {"$bin": [5, 999999]}}\x00abc', None
     return op, bytes(rng.randrange(256) for _ in range(64)), None
 
 

@@ -49,12 +49,13 @@ def test_raw_zenoh_client_follows_the_protocol():
             assert json.loads(r.ok.payload.to_bytes()) == {"result": 4}
             r = _get(s, f"{root}/call/divide", b'{"a": 7, "b": 2}')
             assert json.loads(r.ok.payload.to_bytes()) == {"result": 3.0, "remainder": 1.0}
-            # binary: {"$bin": [offset, length]} into the attachment
+            # binary: {"$bin": [offset, length]} into the bytes after the JSON's NUL terminator
             blob = bytes(range(256)) * 10
-            r = _get(s, f"{root}/call/echo", b'{"data": {"$bin": [0, 2560]}}', blob)
-            body = json.loads(r.ok.payload.to_bytes())
-            start, length = body["result"]["$bin"]
-            assert r.ok.attachment.to_bytes()[start : start + length] == blob
+            r = _get(s, f"{root}/call/echo", b'{"data": {"$bin": [0, 2560]}}\x00' + blob)
+            text, _, blobs = r.ok.payload.to_bytes().partition(b"\x00")
+            start, length = json.loads(text)["result"]["$bin"]
+            assert blobs[start : start + length] == blob
+            assert r.ok.attachment is None  # (protocol 2: no attachment)
             # errors
             r = _get(s, f"{root}/call/add", b'{"n": 5000}')
             err = json.loads(r.err.payload.to_bytes())
@@ -73,6 +74,7 @@ def test_raw_zenoh_client_follows_the_protocol():
             # meta-services
             d = json.loads(_get(s, f"{root}/meta/describe").ok.payload.to_bytes())
             assert d["interface"] == "demo::Counter" and d["key_prefix"] == root
+            assert d["protocol"] == 2
             st = json.loads(_get(s, f"{root}/meta/status").ok.payload.to_bytes())
             assert st["state"] == "running" and st["requests"] >= 5
             # telemetry and liveliness
