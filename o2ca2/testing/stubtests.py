@@ -22,6 +22,7 @@ round trip, e.g. for an operation that needs peers).
 from __future__ import annotations
 
 import contextlib
+import inspect
 import json
 import re
 import time
@@ -74,6 +75,11 @@ class StubCase:
     # ---------------------------------------------------------------------------- kinds
 
     def _call(self, stub: Stub, args: dict[str, Any], timeout: float | None = None) -> Any:
+        # the stub's own method (what generated code offers); _invoke for a hand-written stub
+        # that maps the operation to something else (e.g. an attribute to a property)
+        method = inspect.getattr_static(type(stub), self.op.method, None)
+        if inspect.isfunction(method):
+            return getattr(stub, self.op.method)(**args, timeout=timeout)
         return stub._invoke(self.op.name, timeout, **args)
 
     def _args(self, impl: Any) -> dict[str, Any]:

@@ -62,7 +62,10 @@ class _ZQuery:
         if q is not None:
             self._q = None
             try:
-                q.reply(self._key_expr, payload, attachment=attachment)
+                if attachment is None:  # (o2ca2's own replies: protocol 2 sends none)
+                    q.reply(self._key_expr, payload)
+                else:
+                    q.reply(self._key_expr, payload, attachment=attachment)
             finally:
                 try:  # (_finalize, inlined: the common path of every call)  # noqa: SIM105
                     q.drop()
@@ -200,9 +203,12 @@ class ZenohTransport:
             querier = self._hot.get((key, timeout_s))
             if querier is None:
                 querier = self._querier(key, timeout_s)
-            handler = querier.get(
-                payload=payload, attachment=attachment, parameters=parameters or None
-            )
+            if attachment is None:  # (o2ca2's own calls: protocol 2 sends none)
+                handler = querier.get(payload=payload, parameters=parameters or None)
+            else:
+                handler = querier.get(
+                    payload=payload, attachment=attachment, parameters=parameters or None
+                )
         else:  # the tail of a retried call: one-off get
             handler = self.session.get(
                 f"{key}?{parameters}" if parameters else key,
