@@ -42,6 +42,7 @@ class Dispatch:
         "names",
         "oneway",
         "op",
+        "run",
         "validate",
     )
 
@@ -55,8 +56,20 @@ class Dispatch:
         self.validate = op.reply_model.__pydantic_validator__.validate_python
         self.decode = decoder(op.args_model)  # payload -> args model
         self.encode = encoder(op.reply_model)  # reply model -> payload
+        # run(obj, args, object_name): the shortest form for this operation's shape
+        self.run = self._run_one if self.n_in == 1 and len(self.names) == 1 else self._run_any
+        if self.oneway:
+            self.run = self._run_any
 
-    def run(self, obj: Any, args: BaseModel, object_name: str) -> BaseModel | None:
+    def _run_one(self, obj: Any, args: BaseModel, object_name: str) -> BaseModel | None:
+        # one argument, one value back (e.g. ``long add(in long n)``): _run_any, in short
+        returned = getattr(obj, self.method)(self.getter(args))  # type: ignore[misc]
+        try:
+            return self.validate({self.names[0]: returned})  # type: ignore[no-any-return]
+        except ValidationError as exc:
+            raise self._bad_value(exc, object_name) from None
+
+    def _run_any(self, obj: Any, args: BaseModel, object_name: str) -> BaseModel | None:
         """Call ``obj``'s method with ``args``; return the reply model (None if oneway).
 
         Exceptions from the method propagate unchanged; a return value that does not fit the
@@ -88,13 +101,16 @@ class Dispatch:
         try:
             return self.validate(fields)  # type: ignore[no-any-return]
         except ValidationError as exc:
-            raise errors.RemoteError(
-                object_name,
-                self.name,
-                f"{self.method}() returned a bad value: {exc.errors()[0].get('msg')}",
-                "ValidationError",
-                traceback.format_exc(),
-            ) from None
+            raise self._bad_value(exc, object_name) from None
+
+    def _bad_value(self, exc: ValidationError, object_name: str) -> errors.RemoteError:
+        return errors.RemoteError(
+            object_name,
+            self.name,
+            f"{self.method}() returned a bad value: {exc.errors()[0].get('msg')}",
+            "ValidationError",
+            traceback.format_exc(),
+        )
 
 
 _DISPATCH: dict[int, Dispatch] = {}
@@ -111,7 +127,7 @@ def dispatch(op: OperationSpec) -> Dispatch:
 def invoke(obj: Any, op: OperationSpec, args: BaseModel, object_name: str) -> BaseModel | None:
     """Call ``obj``'s method for ``op`` with ``args``; return the reply model (None if oneway).
 
-    See :meth:`Dispatch.run`."""
+    See :meth:`Dispatch._run_any`."""
     found = _DISPATCH.get(id(op))
     if found is None or found.op is not op:
         found = dispatch(op)

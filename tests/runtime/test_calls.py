@@ -214,3 +214,25 @@ def test_replaced_object_with_another_version_answers_mismatch():
         h.serve(NewerCounter(), "c")
         with pytest.raises(o2ca2.InterfaceMismatch, match=r"c\.add: caller has demo::Counter"):
             stub.add(1)
+
+
+class _BadReturns(Counter):
+    """Returns values that do not fit the reply models (a bug in an object)."""
+
+    def add(self, n: int) -> int:
+        return "many"  # type: ignore[return-value]
+
+    def divide(self, a: float, b: float) -> tuple[float, float]:
+        return a / b  # type: ignore[return-value]
+
+
+@pytest.mark.parametrize("where", ["local", "memory"])
+def test_bad_return_values_are_remote_errors(where):
+    with memory_system() as h:
+        h.serve(_BadReturns(), "c")
+        stub = (h.server if where == "local" else h.client).connect("c", CounterStub)
+        with pytest.raises(o2ca2.RemoteError, match=r"c\.add: add\(\) returned a bad value"):
+            stub.add(1)
+        with pytest.raises(o2ca2.RemoteError, match=r"divide\(\) must return a tuple of 2"):
+            stub.divide(1.0, 2.0)
+        assert stub.echo(b"ok") == b"ok"  # the object keeps serving
