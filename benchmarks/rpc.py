@@ -7,6 +7,7 @@ client. Every call echoes its payload (64 B and 64 KiB). Prints a table of media
     python benchmarks/rpc.py            # full run (about 1 minute)
     python benchmarks/rpc.py --quick    # smoke run
     python benchmarks/rpc.py --floor    # raw zenoh floor per transport configuration (see below)
+    python benchmarks/rpc.py --warm     # warm Python cost of the call path, transport faked
 
 ``--floor`` measures only raw zenoh-python (and Pyro5 beside it, in the same processes), once per
 transport configuration: peer or client mode, ``tcp/`` or ``unixsock-stream/`` endpoints,
@@ -375,6 +376,135 @@ def floor_main(variants: list[str], sizes: list[tuple[int, int]]) -> int:
     return 0
 
 
+# ------------------------------------------------------------------------------------------ warm
+
+
+class _FakeTransport:
+    """Answers every query with one canned reply (the warm client path) and declares nothing."""
+
+    kind = "fake"
+
+    def __init__(self) -> None:
+        self.reply = None
+
+    def query(self, key, payload, attachment, timeout_s, parameters=""):
+        return self.reply
+
+    def declare_queryable(self, key, handler, direct=False):
+        return self
+
+    def declare_token(self, key):
+        return self
+
+    def declare_publisher(self, key, telemetry=True):
+        return self
+
+    def liveliness_list(self, key, timeout_s=0.5):
+        return []
+
+    def put(self, payload, attachment=None) -> None:
+        pass
+
+    def undeclare(self) -> None:
+        pass
+
+    def close(self) -> None:
+        pass
+
+
+class _FakeQuery:
+    """An incoming query as the Zenoh transport hands it to a servant."""
+
+    __slots__ = ("attachment", "key", "out", "parameters", "payload")
+
+    def __init__(self, key: str, payload: bytes, parameters: str) -> None:
+        self.key, self.payload, self.parameters, self.attachment = key, payload, parameters, None
+
+    def reply(self, payload: bytes, attachment: bytes | None = None) -> None:
+        self.out = payload
+
+    def reply_err(self, payload: bytes) -> None:
+        raise RuntimeError(payload)
+
+
+def _bytecodes(fn: Callable[[], object]) -> tuple[int, int]:
+    """(bytecodes, Python calls) one ``fn()`` executes (``sys.settrace`` opcode events)."""
+    fn()
+    counts = [0, 0]
+
+    def tracer(frame, event, arg):
+        if event == "call":
+            counts[1] += 1
+            frame.f_trace_opcodes = True
+        elif event == "opcode":
+            counts[0] += 1
+        return tracer
+
+    sys.settrace(tracer)
+    try:
+        fn()
+    finally:
+        sys.settrace(None)
+    return counts[0], counts[1]
+
+
+def warm_main(n: int) -> int:
+    """The warm Python cost of a 64 B echo, transport faked: the client (``stub.echo`` to its
+    result) and the server (a query handed to the servant, to its reply, on this thread)."""
+    import o2ca2
+    from o2ca2.client.caller import RemoteCaller
+    from o2ca2.testing.demo import Counter, CounterStub
+    from o2ca2.transport.base import Reply
+    from o2ca2.transport.codec import encode_model
+
+    data = os.urandom(64)
+    op = CounterStub.interface.operations["echo"]
+    tr = _FakeTransport()
+    system = o2ca2.System(o2ca2.SystemConfig(priorities="off"), transport=tr)
+    try:
+        tr.reply = Reply(True, encode_model(op.reply_model(result=data)), None, "k")
+        caller = RemoteCaller(system, "x", system.keys.object_root("x"), CounterStub.interface)
+        stub = CounterStub(caller, "x")
+        servant = system.serve(Counter(), "srv")
+        servant._queue.put_nowait(None)  # the requests thread ends: this thread serves instead
+        servant._requests.join()
+        key = system.keys.call(servant.root, "echo")
+        payload = encode_model(op.args_model(data=data))
+        params = f"v={CounterStub.interface.version_hash}"
+
+        def client() -> object:
+            return stub.echo(data)
+
+        def server() -> object:
+            q = _FakeQuery(key, payload, params)
+            servant.handle_query(q)
+            servant._serve_one(servant._queue.get())
+            return q.out
+
+        assert client() == data and server() == tr.reply.payload
+        print(f"warm Python cost, transport faked, 64 B echo, {n} calls x 7, load {_load()}")
+        print(f"{'path':28} {'median µs':>10} {'min µs':>8} {'bytecodes':>10} {'py calls':>9}")
+        for name, fn in (("client: stub.echo", client), ("server: query to reply", server)):
+            per_call = []
+            for _ in range(7):
+                t0 = time.perf_counter()
+                for _ in range(n):
+                    fn()
+                per_call.append((time.perf_counter() - t0) / n * 1e6)
+            codes, calls = _bytecodes(fn)
+            print(
+                f"{name:28} {statistics.median(per_call):10.2f} {min(per_call):8.2f}"
+                f" {codes:10d} {calls:9d}"
+            )
+    finally:
+        system.close()
+    return 0
+
+
+def _load() -> str:
+    return f"{os.getloadavg()[0]:.1f}"
+
+
 def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--quick", action="store_true", help="few samples (smoke test)")
@@ -396,6 +526,11 @@ def main() -> int:
     parser.add_argument(
         "--variants", default=FLOOR_VARIANTS, help="--floor: comma-separated variants"
     )
+    parser.add_argument(
+        "--warm",
+        action="store_true",
+        help="only the warm Python cost of the call path, transport faked (one process)",
+    )
     parser.add_argument("--floor-variant", default="", help=argparse.SUPPRESS)
     parser.add_argument("--listen", default="", help=argparse.SUPPRESS)
     args = parser.parse_args()
@@ -405,6 +540,8 @@ def main() -> int:
     if args.role == "floor-server":
         floor_server(args.floor_variant, args.listen, args.endpoint, args.pyro_port)
         return 0
+    if args.warm:
+        return warm_main(2000 if args.quick else 20000)
     if args.floor:
         sizes = [(64, 100), (65536, 30)] if args.quick else [(64, 2000), (65536, 400)]
         return floor_main(args.variants.split(","), sizes)
