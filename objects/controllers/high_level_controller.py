@@ -190,9 +190,7 @@ class HighLevelController(HighLevelControllerSkeleton):
             ages["target_received"] = ages["target"] - (now - self._target.arrived_s)
             ages["setpoint"] = ages["target"] + (self._sent_at - now)
         ages["step"] = time.perf_counter() - t0
-        line = self._timing.add(ages)
-        if line:
-            self.log.info("%s: %s", self.object_name, line)
+        self._timing.log(ages, self.log, self.object_name)
 
     def on_stop(self) -> None:
         self._localization.close()

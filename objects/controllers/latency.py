@@ -11,6 +11,7 @@ which :func:`objects.supervision.deployed.latency_breakdown` reads back from the
 
 from __future__ import annotations
 
+import logging
 import math
 import re
 from collections.abc import Mapping
@@ -48,6 +49,13 @@ class LatencyLog:
         line = f"last {self._count} {self._unit}: " + ", ".join(parts)
         self._values, self._count = {}, 0
         return line
+
+    def log(self, values: Mapping[str, float], logger: logging.Logger, name: str) -> None:
+        """:meth:`add`, then write the summary line (if one is due) to ``logger`` as
+        ``"<name>: <line>"``."""
+        line = self.add(values)
+        if line:
+            logger.info("%s: %s", name, line)
 
 
 def parse_line(text: str) -> dict[str, tuple[float, float, int]]:

@@ -185,16 +185,16 @@ class LowLevelController(LowLevelControllerSkeleton):
         result = self._law.step(now, velocity, leak)
         details += self._send(result.rpm)
         if self._setpoint_at is not None:
-            line = self._latency.add(
+            self._latency.log(
                 {
                     "wait": now - self._setpoint_at,
                     "thrusters": self.clock.now() - now,
                     "feedback": self._feedback_age_s,
-                }
+                },
+                self.log,
+                self.object_name,
             )
             self._setpoint_at = None
-            if line:
-                self.log.info("%s: %s", self.object_name, line)
         self._finish(result, velocity, details)
 
     # ------------------------------------------------------------------ requests thread

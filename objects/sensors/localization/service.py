@@ -94,14 +94,14 @@ class LocalizationObject(LocalizationSkeleton):
             estimate = self._localizer.process(grab.image, grab.stamp_s)
             self._valid += estimate.valid
             self._state = self._to_state(estimate)
-            line = self._latency.add(
+            self._latency.log(
                 {
                     "received": grab.received_s - grab.stamp_s,
                     "result": self.clock.now() - grab.stamp_s,
-                }
+                },
+                self.log,
+                self.object_name,
             )
-            if line:
-                self.log.info("%s: %s", self.object_name, line)
         return bool(grabs)
 
     def on_stop(self) -> None:
