@@ -48,6 +48,11 @@ class Grab:
     number: int
     received_s: float = math.nan
 
+    def ages_s(self, now_s: float) -> dict[str, float]:
+        """How old the frame was when it arrived and is at ``now_s`` (its result) [s]: the
+        vision objects' latency line."""
+        return {"received": self.received_s - self.stamp_s, "result": now_s - self.stamp_s}
+
 
 def _field(reply: Any, *names: str, default: Any = None) -> Any:
     for name in names:

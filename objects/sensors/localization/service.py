@@ -94,14 +94,7 @@ class LocalizationObject(LocalizationSkeleton):
             estimate = self._localizer.process(grab.image, grab.stamp_s)
             self._valid += estimate.valid
             self._state = self._to_state(estimate)
-            self._latency.log(
-                {
-                    "received": grab.received_s - grab.stamp_s,
-                    "result": self.clock.now() - grab.stamp_s,
-                },
-                self.log,
-                self.object_name,
-            )
+            self._latency.log(grab.ages_s(self.clock.now()), self.log, self.object_name)
         return bool(grabs)
 
     def on_stop(self) -> None:

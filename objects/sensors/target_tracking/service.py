@@ -83,14 +83,7 @@ class TargetTrackingObject(TargetTrackingSkeleton):
             m = self._tracker.process(grab.image, grab.stamp_s)
             self._detections += m.detected
             self._state = self._to_state(m)
-            self._latency.log(
-                {
-                    "received": grab.received_s - grab.stamp_s,
-                    "result": self.clock.now() - grab.stamp_s,
-                },
-                self.log,
-                self.object_name,
-            )
+            self._latency.log(grab.ages_s(self.clock.now()), self.log, self.object_name)
         return bool(grabs)
 
     def on_stop(self) -> None:

@@ -17,6 +17,7 @@ import o2ca2
 from idl.devices.camera import CameraInfo, CameraSkeleton, Frame
 from idl.sensors.target_tracking import TargetTrackingStub
 from o2ca2.testing import memory_system
+from objects.sensors.camera_source import Grab
 from objects.sensors.target_tracking.service import TargetTrackingObject
 
 WIDTH, HEIGHT = 384, 288
@@ -126,3 +127,10 @@ def test_grabbed_camera_gives_each_frame_once() -> None:
     assert source.new_frames() == []  # the same frame again
     device.number = 1
     assert [g.number for g in source.new_frames()] == [1]
+
+
+def test_grab_ages_are_arrival_and_result_minus_the_stamp() -> None:
+    grab = Grab(np.zeros((2, 2), np.uint8), stamp_s=10.0, number=3, received_s=10.015)
+    ages = grab.ages_s(10.040)
+    assert ages["received"] == pytest.approx(0.015)
+    assert ages["result"] == pytest.approx(0.040)
