@@ -8,7 +8,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from objects.controllers.sonql import SONQL, SONQLConfig
+from objects.controllers.sonql import SONQLConfig
 from objects.controllers.sonql.envs import mountain_car_jit as J
 from objects.controllers.sonql.envs.mountain_car import random_starts
 from objects.controllers.sonql.kernels import PHI_A, PHI_B
@@ -53,18 +53,12 @@ def test_pack_unpack_round_trip(hidden: tuple[int, ...]) -> None:
     assert np.all(P[1:-1] % 4 == 0) and np.all(P[1:-1] >= lay.sizes[1:-1])
 
 
-def test_agent_simd_kernel_option() -> None:
+def test_agent_simd_kernel_option(kernel_pair) -> None:  # type: ignore[no-untyped-def]
     """``kernel="simd"`` learns like the default kernel; a bad kernel name is rejected."""
-    base = dict(state_low=(-1.2, -0.07), state_high=(0.5, 0.07), actions=(-1.0, 0.0, 1.0), seed=1)
-    a = SONQL(SONQLConfig(**base))  # type: ignore[arg-type]
-    b = SONQL(SONQLConfig(**base, kernel="simd"))  # type: ignore[arg-type]
-    rng = np.random.default_rng(0)
-    for _ in range(60):
-        s = (float(rng.uniform(-1.2, 0.5)), float(rng.uniform(-0.07, 0.07)))
-        a.step(s, -1.0)
-        b.step(s, -1.0)
+    a, b = kernel_pair(None, "simd")
     assert a.updates == b.updates > 0
     np.testing.assert_allclose(a.params, b.params, rtol=0, atol=1e-12)
+    base = dict(state_low=(-1.2, -0.07), state_high=(0.5, 0.07), actions=(-1.0, 0.0, 1.0), seed=1)
     with pytest.raises(ValueError, match="kernel"):
         SONQLConfig(**base, kernel="cuda")  # type: ignore[arg-type]
 

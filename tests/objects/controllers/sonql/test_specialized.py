@@ -13,7 +13,7 @@ import pytest
 import torch
 from numba import njit
 
-from objects.controllers.sonql import SONQL, SONQLConfig
+from objects.controllers.sonql import SONQLConfig
 from objects.controllers.sonql.envs import mountain_car_jit as J
 from objects.controllers.sonql.envs.mountain_car import random_starts
 from objects.controllers.sonql.envs.mountain_car_specialized import (
@@ -175,16 +175,9 @@ def test_bad_kernel_names_and_shapes_rejected() -> None:
 
 
 @pytest.mark.parametrize(("kernel", "atol"), [("specialized", 0.0), ("specialized_f32", 1e-5)])
-def test_agent_kernel_option(kernel: str, atol: float) -> None:
+def test_agent_kernel_option(kernel: str, atol: float, kernel_pair) -> None:  # type: ignore[no-untyped-def]
     """The agent with a specialized kernel learns like the SIMD kernel (float64: exactly)."""
-    base = dict(state_low=(-1.2, -0.07), state_high=(0.5, 0.07), actions=(-1.0, 0.0, 1.0), seed=1)
-    a = SONQL(SONQLConfig(**base, kernel="simd"))  # type: ignore[arg-type]
-    b = SONQL(SONQLConfig(**base, kernel=kernel))  # type: ignore[arg-type]
-    rng = np.random.default_rng(0)
-    for _ in range(60):
-        s = (float(rng.uniform(-1.2, 0.5)), float(rng.uniform(-0.07, 0.07)))
-        a.step(s, -1.0)
-        b.step(s, -1.0)
+    a, b = kernel_pair("simd", kernel)
     assert a.updates == b.updates > 0
     np.testing.assert_allclose(b.params, a.params, rtol=0, atol=atol)
 
