@@ -14,13 +14,14 @@ The same control code as the deployed objects, stepped by hand on simulated time
   learners get their new state and the executed action, then the behaviour layer coordinates;
 * every 50 ms: one learning step of each learner (their periodic thread).
 
-Latency of the deployed system (docs/results/target-following-deployed.md, section 4), default off
+Latency of the deployed system (docs/results/target-following-deployed.md, section 7), default off
 (:data:`DEPLOYED_LATENCY` turns it on): ``target_delay_s`` and ``pose_delay_s`` make a target
 measurement and a pose estimate (with its body velocity, which the low-level law also feeds back)
 available that much later than they were measured, on top of the 0–60 ms the 80 ms frame period
-gives here; ``setpoint_delay_s`` runs the low-level law that long after the high-level step, so
-a new set-point waits for the next low-level step. Each record carries the ages the high-level
-step saw.
+gives here; ``camera_phase_s`` exposes the frames that long after the high-level step's grid
+(the deployed threads start at an arbitrary phase); ``setpoint_delay_s`` runs the low-level law
+that long after the high-level step, so a new set-point waits for the next low-level step. Each
+record carries the ages the high-level step saw.
 
 Ground truth is read only to log the run (:class:`StepRecord`), never by the control code.
 """
@@ -62,16 +63,23 @@ class LoopConfig:
     target_delay_s: float = 0.0  # extra age of a target measurement when it becomes available
     pose_delay_s: float = 0.0  # extra age of a pose and body-velocity estimate (HL and LLC)
     setpoint_delay_s: float = 0.0  # the low-level step runs this long after the high-level step
+    camera_phase_s: float = 0.0  # frames (target and pose) are exposed this long after the grid
 
 
 DEPLOYED_LATENCY: dict[str, float] = {
-    "target_delay_s": 0.055,
-    "pose_delay_s": 0.06,
-    "setpoint_delay_s": 0.05,
+    "target_delay_s": 0.02,
+    "pose_delay_s": 0.02,
+    "setpoint_delay_s": 0.01,
+    "camera_phase_s": 0.01,
 }
-"""Latency options that reproduce the deployed system's mean ages (target 71–101 ms, pose
-73–111 ms per run, set-point wait 0–100 ms: the middle of each range, on top of the fast loop's
-own 0–60 ms)."""
+"""Latency options that reproduce the deployed system's ages after its latency work
+(docs/results/target-following-deployed.md section 7, runs of 11:17, 11:46 and 12:23): a
+measurement reaches the high-level controller 16–34 ms after exposure (here 20 ms for the target
+and the pose), the 0.3 s step samples the 12.5 Hz results at a phase fixed per run (here frames
+10 ms after the step's grid), so the step uses a target 54–65 ms and a pose 56–70 ms old on
+average (here 60 ms both: 10, 30, 50, 70 ms plus the frames missed by the 20 ms transit); a
+set-point is applied on arrival (wait 0) by a low-level step of 10–15 ms (here the low-level law
+runs 10 ms after the high-level step, its 0.1 s grid re-phased to the set-points as deployed)."""
 
 
 @dataclass(frozen=True)
@@ -123,7 +131,7 @@ class ClosedLoop:
         self._target: TargetObservation | None = None
         self._ticks = 0
         self.records: list[StepRecord] = []
-        for name in ("target_delay_s", "pose_delay_s", "setpoint_delay_s"):
+        for name in ("target_delay_s", "pose_delay_s", "setpoint_delay_s", "camera_phase_s"):
             value = getattr(c, name)
             if not (0.0 <= value < 1.0):
                 raise ValueError(f"ClosedLoop: {name} must be in [0, 1) s, got {value}")
@@ -131,6 +139,12 @@ class ClosedLoop:
         if self._llc_phase >= 10:
             raise ValueError(
                 f"ClosedLoop: setpoint_delay_s must be < 0.1 s, got {c.setpoint_delay_s}"
+            )
+        self._camera_phase = round(c.camera_phase_s / 0.01)
+        if self._camera_phase >= 8:
+            raise ValueError(
+                f"ClosedLoop: camera_phase_s must be < 0.08 s (the frame period), "
+                f"got {c.camera_phase_s}"
             )
         # measurements in flight: (time available [s], time measured [s], value)
         self._target_queue: deque[tuple[float, float, TargetObservation]] = deque()
@@ -254,7 +268,7 @@ class ClosedLoop:
         new: list[StepRecord] = []
         for _ in range(n * self.CONTROL_TICKS):
             k = self._ticks
-            if k % 8 == 0:
+            if k % 8 == self._camera_phase:
                 self._camera()
             self._deliver()
             if k % self.CONTROL_TICKS == 0:

@@ -28,7 +28,19 @@ def test_measurement_ages_follow_the_latency_options() -> None:
     extra_pose = np.mean([r.pose_age_s for r in late]) - np.mean([r.pose_age_s for r in plain])
     assert extra_target == pytest.approx(DEPLOYED_LATENCY["target_delay_s"], abs=0.02)
     assert extra_pose == pytest.approx(DEPLOYED_LATENCY["pose_delay_s"], abs=0.02)
+    # the deployed system's mean ages at the high-level step (after its latency work):
+    # target 54-65 ms, pose 56-70 ms
+    assert 0.054 <= np.mean([r.target_age_s for r in late]) <= 0.065
+    assert 0.056 <= np.mean([r.pose_age_s for r in late]) <= 0.070
     assert all(r.detected for r in late)  # the target is still seen, only later
+
+
+@pytest.mark.timeout(60)
+def test_the_camera_phase_shifts_the_frames_against_the_step() -> None:
+    """Frames exposed 10 ms after the step's grid: every age seen by the step is 10 ms off the
+    0/20/40/60 ms of the aligned grid."""
+    ages_ms = {round(1000 * r.target_age_s) for r in _loop(camera_phase_s=0.01).run_steps(20)[5:]}
+    assert ages_ms == {10, 30, 50, 70}
 
 
 @pytest.mark.timeout(60)
@@ -53,3 +65,5 @@ def test_latency_options_are_checked() -> None:
         ClosedLoop(LoopConfig(setpoint_delay_s=0.1, vision=False))
     with pytest.raises(ValueError, match="target_delay_s"):
         ClosedLoop(LoopConfig(target_delay_s=-0.01, vision=False))
+    with pytest.raises(ValueError, match="camera_phase_s"):
+        ClosedLoop(LoopConfig(camera_phase_s=0.08, vision=False))
