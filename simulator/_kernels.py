@@ -13,7 +13,7 @@ import numpy as np
 __all__ = ["background_rays", "sphere_patch"]
 
 
-@numba.njit(cache=True, fastmath=True)
+@numba.njit(cache=True, fastmath=True, nogil=True)
 def _bilinear(tex: np.ndarray, col: float, row: float) -> float:
     n0, n1 = tex.shape
     if col < 0.0:
@@ -31,7 +31,7 @@ def _bilinear(tex: np.ndarray, col: float, row: float) -> float:
     return top * (1.0 - fr) + bot * fr
 
 
-@numba.njit(cache=True, fastmath=True)
+@numba.njit(cache=True, fastmath=True, nogil=True)
 def background_rays(
     rays: np.ndarray,  # (n, 3) ray directions in {C}, not normalized
     r_tc: np.ndarray,  # (3, 3)
@@ -102,7 +102,7 @@ def background_rays(
         out[k, 2] = ex * (r2 * tr + veil[2] * (1.0 - tr))
 
 
-@numba.njit(cache=True, fastmath=True)
+@numba.njit(cache=True, fastmath=True, nogil=True)
 def sphere_patch(
     rx: np.ndarray,  # (h, w) ray slopes X/Z of the patch's pixels
     ry: np.ndarray,  # (h, w) ray slopes Y/Z
