@@ -120,7 +120,7 @@ class CameraSource:
             key = (grab.number, grab.stamp_s)
             if key != self._last_key:
                 self._last_key = key
-                self._gaps.add(grab.stamp_s, self._owner)
+                self._gaps.add(grab.stamp_s, self._owner, grab.number, self._feed.received)
                 fresh.append(grab)
         return fresh
 
@@ -185,32 +185,68 @@ class CameraSource:
 class FrameGaps:
     """Counts frames whose stamp follows the previous one by more than ``1.5 × period_s`` (a
     frame the vision object never processed); logs a line every ``every`` frames (how late the
-    frames were is the vision object's latency line)."""
+    frames were is the vision object's latency line).
+
+    The line also says where a missed frame was lost: ``unsent`` (the camera published no frame
+    for that exposure: the frame numbers are consecutive across the gap) or ``published and not
+    taken`` (the camera's frame numbers skip); of the latter, ``arrived`` counts the frames that
+    did reach the object but were replaced in the feed's queue before it took them (samples
+    received minus frames taken, when the feed's ``received`` count is given): the rest never
+    arrived (lost in transit).
+    """
 
     def __init__(self, period_s: float = 0.08, every: int = 375) -> None:
         self._period_s = period_s
         self._every = every
         self._last_s: float | None = None
+        self._last_number: int | None = None
+        self._last_received: int | None = None
+        self._start_received: int | None = None
         self._frames = 0
         self._gaps = 0
+        self._unsent = 0
+        self._lost = 0
         self._largest_s = 0.0
 
-    def add(self, stamp_s: float, owner: Any) -> None:
+    def add(
+        self, stamp_s: float, owner: Any, number: int = -1, received: int | None = None
+    ) -> None:
         if self._last_s is not None:
             step = stamp_s - self._last_s
             self._gaps += step > 1.5 * self._period_s
             self._largest_s = max(self._largest_s, step)
+            if self._last_number is not None and number >= 0:
+                skipped = number - self._last_number - 1
+                if skipped > 0:
+                    self._lost += skipped
+                elif skipped == 0 and step > 1.5 * self._period_s:
+                    self._unsent += round(step / self._period_s) - 1
         self._last_s = stamp_s
+        self._last_number = number if number >= 0 else None
+        if received is not None and self._start_received is None:
+            self._start_received = received - 1  # this frame is the first one counted
+        self._last_received = received
         self._frames += 1
         if self._every and self._frames >= self._every:
             log = getattr(owner, "log", None)
             if log is not None:
                 log.info(
-                    "%s: last %d frames: %d gaps (a frame missed), largest step %.0f ms",
+                    "%s: last %d frames: %d gaps (a frame missed), largest step %.0f ms;"
+                    " frames missed: %d unsent by the camera, %d published and not taken"
+                    " (%s of them arrived, overwritten in the feed's queue)",
                     getattr(owner, "object_name", "?"),
                     self._frames,
                     self._gaps,
                     1e3 * self._largest_s,
+                    self._unsent,
+                    self._lost,
+                    self._overwritten(),
                 )
-            self._frames = self._gaps = 0
+            self._frames = self._gaps = self._unsent = self._lost = 0
             self._largest_s = 0.0
+            self._start_received = self._last_received
+
+    def _overwritten(self) -> str:
+        if self._start_received is None or self._last_received is None:
+            return "?"
+        return str(self._last_received - self._start_received - self._frames)
