@@ -16,7 +16,10 @@ Two modes:
   --headless``: every object, three simulated hosts, Zenoh, the headless scenario of
   :mod:`objects.supervision.scenario`), at ``--time-scale`` (a copy of the deployment file with
   that ``system.time_scale``); it measures the CPU use of the whole process tree from /proc and
-  counts the periodic threads' overruns in the logs, and copies the scenario's report.
+  counts the periodic threads' overruns in the logs, and copies the scenario's report. With
+  ``--plan dof_tests`` the scenario is the thesis's learning experiments instead (X alone, then
+  yaw alone, each with its greedy and teleoperation tests; ``objects.supervision.deployed.
+  DOF_TESTS``), once per seed 1..``--seeds``, one launch after another, with a table per seed.
 
 Fast mode ``--latency deployed``: the fast loop with the deployed system's measurement ages and
 set-point wait (:data:`~objects.supervision.closed_loop.DEPLOYED_LATENCY`); ``--latency JSON``:
@@ -25,7 +28,8 @@ any of its fields. ``--sonql JSON``: :class:`SonqlBehaviour` keyword overrides.
 ``--quick``: one seed, short phases, into a temporary directory (the test suite runs it).
 Results: ``docs/results/target-following.md`` quotes the numbers this prints.
 
-Run: ``python benchmarks/target_following.py [--quick] [--mode fast|deployed] [--seeds N]``.
+Run: ``python benchmarks/target_following.py [--quick] [--mode fast|deployed] [--seeds N]
+[--plan main|dof_tests]``.
 """
 
 from __future__ import annotations
@@ -44,7 +48,7 @@ sys.path[:] = [p for p in sys.path if Path(p or ".").resolve() != _HERE]
 import numpy as np  # noqa: E402
 
 from objects.supervision.closed_loop import DEPLOYED_LATENCY, ClosedLoop, StepRecord  # noqa: E402
-from objects.supervision.deployed import run_deployed  # noqa: E402
+from objects.supervision.deployed import dof_tests_over_seeds, run_deployed  # noqa: E402
 from objects.supervision.experiments import (  # noqa: E402
     DofRun,
     follow_circle,
@@ -260,6 +264,13 @@ def main(argv: list[str] | None = None) -> int:
         help="fast mode: 'deployed' (the deployed system's latencies) or LoopConfig fields as JSON",
     )
     parser.add_argument("--time-scale", type=float, default=1.0, help="deployed mode")
+    parser.add_argument(
+        "--plan",
+        choices=("main", "dof_tests"),
+        default="main",
+        help="deployed mode: the main job's scenario once, or the thesis's learning experiments"
+        " (each DOF alone, greedy and teleoperation tests) once per seed 1..--seeds",
+    )
     parser.add_argument("--deployment", type=Path, default=Path("deployments/uris.yaml"))
     parser.add_argument("--out", type=Path, default=None, help="default docs/results")
     args = parser.parse_args(argv)
@@ -267,9 +278,15 @@ def main(argv: list[str] | None = None) -> int:
     out.mkdir(parents=True, exist_ok=True)
     if args.mode == "fast":
         result = fast(args, out)
+    elif args.plan == "dof_tests":
+        seeds = [1] if args.quick else list(range(1, args.seeds + 1))
+        result = dof_tests_over_seeds(
+            args.deployment, args.time_scale, out, seeds, quick=args.quick
+        )
     else:
         result = run_deployed(args.deployment, args.time_scale, out, quick=args.quick)
-    name = f"target-following_{args.mode}{'_quick' if args.quick else ''}.json"
+    plan = "_dof_tests" if args.mode == "deployed" and args.plan == "dof_tests" else ""
+    name = f"target-following_{args.mode}{plan}{'_quick' if args.quick else ''}.json"
     (out / name).write_text(json.dumps(result, indent=2) + "\n")
     print(json.dumps({k: v for k, v in result.items() if k != "runs"}, indent=2))
     print(f"results in {out}")

@@ -9,13 +9,17 @@ periodic-thread overruns from the launch output (the runtime logs every late ste
 latency of the path from a camera frame to the thrusters (:func:`latency_breakdown`) from the
 objects' latency lines (:mod:`objects.controllers.latency`).
 
-``python -m objects.supervision.deployed run --time-scale S --out DIR [--seed N] [--baseline]``
-runs it from the command line (``--seed``: the scenario's simulator seed; ``--baseline``: the
-system as it was before frames and set-points were handled on arrival, :data:`BASELINE`).
+``python -m objects.supervision.deployed run --time-scale S --out DIR [--seed N] [--baseline]
+[--plan dof_tests]`` runs it from the command line (``--seed``: the scenario's simulator seed;
+``--baseline``: the system as it was before frames and set-points were handled on arrival,
+:data:`BASELINE`; ``--plan dof_tests``: the thesis's learning experiments, :data:`DOF_TESTS`).
+:func:`dof_tests_over_seeds` runs that plan once per seed (``benchmarks/target_following.py
+--mode deployed --plan dof_tests --seeds N``).
 """
 
 from __future__ import annotations
 
+import json
 import math
 import os
 import re
@@ -32,7 +36,16 @@ import yaml
 
 from objects.controllers.latency import parse_line
 
-__all__ = ["BASELINE", "count_overruns", "latency_breakdown", "run_deployed", "tree_cpu_s"]
+__all__ = [
+    "BASELINE",
+    "DOF_TESTS",
+    "count_overruns",
+    "dof_tests_over_seeds",
+    "dof_tests_table",
+    "latency_breakdown",
+    "run_deployed",
+    "tree_cpu_s",
+]
 
 _LATE = re.compile(
     r"o2ca2\.object\.(?P<name>[\w.-]+): \S+: step \d+ ended [\d.]+ ms after its deadline"
@@ -56,7 +69,19 @@ _QUICK_PHASES = {
     "learning_x_s": 15.0,
     "return_s": 6.0,
     "following_s": 15.0,
+    "greedy_s": 3.0,
 }
+DOF_TESTS: dict[str, Any] = {
+    "plan": "dof_tests",
+    "learning_x_s": 115.0,
+    "learning_yaw_s": 66.0,
+    "greedy_s": 18.0,
+    "return_s": 18.0,
+}
+"""Scenario parameters of the thesis's learning experiments as deployed (``--plan dof_tests``):
+X learns for 383 iterations and yaw for 220 (the thesis: ≈ 370 and ≈ 200), then each has a
+60-iteration greedy test and a 60-iteration return after its teleoperation command, as in the
+fast mode's :func:`~objects.supervision.experiments.learn_dof`."""
 
 
 def _children(pid: int) -> list[int]:
@@ -128,11 +153,13 @@ def run_deployed(
     base_port: int = 17700,
     seed: int | None = None,
     overrides: dict[str, dict[str, Any]] | None = None,
+    scenario: dict[str, Any] | None = None,
 ) -> dict[str, Any]:
     """Run the headless scenario at ``time_scale``; CPU, overruns, latency and the scenario
     summary. ``seed``: the scenario's simulator seed (its default when None); ``overrides``:
     per object name, ``parameters`` merged into its parameters and any other field (``period``)
-    set on its entry (e.g. :data:`BASELINE`)."""
+    set on its entry (e.g. :data:`BASELINE`); ``scenario``: the scenario's parameters (e.g.
+    :data:`DOF_TESTS`; ``quick`` shortens its phases after them)."""
     spec = yaml.safe_load(deployment.read_text())
     work = Path(tempfile.mkdtemp(prefix="tf-deployed-"))
     spec["system"]["time_scale"] = float(time_scale)
@@ -150,6 +177,7 @@ def run_deployed(
             if obj.get("scenario"):
                 params = obj.setdefault("parameters", {})
                 params["report_dir"] = str(report)
+                params.update(scenario or {})
                 if seed is not None:
                     params["seed"] = int(seed)
                 if quick:
@@ -193,7 +221,16 @@ def run_deployed(
     cpu = _steady_cpu(samples, text)
     cpu_by_process = _steady_cpu_by_process(samples, per_process, labels)
     out.mkdir(parents=True, exist_ok=True)
-    tag = f"deployed-x{time_scale:g}{'-quick' if quick else ''}"
+    plan = (scenario or {}).get("plan", "main")
+    tag = f"deployed-x{time_scale:g}" + "".join(
+        part
+        for part, on in (
+            (f"-{plan}", plan != "main"),
+            (f"-seed{seed}", seed is not None),
+            ("-quick", quick),
+        )
+        if on
+    )
     for name in ("run.png", "policy.png", "summary.md"):
         if (report / name).exists():
             shutil.copy(report / name, out / f"target-following-{tag}-{name}")
@@ -204,6 +241,7 @@ def run_deployed(
         "mode": "deployed",
         "time_scale": time_scale,
         "seed": seed,
+        "plan": plan,
         "overrides": overrides or {},
         "exit_status": proc.returncode,
         "wall_s": round(wall, 1),
@@ -217,6 +255,72 @@ def run_deployed(
         "scenario": summary,
         "log": str(log),
     }
+
+
+def dof_tests_over_seeds(
+    deployment: Path,
+    time_scale: float,
+    out: Path,
+    seeds: list[int],
+    *,
+    quick: bool = False,
+) -> dict[str, Any]:
+    """The ``dof_tests`` plan once per seed (one launch each, one after another); every run's
+    result is also written to ``out`` as it ends (``target-following_deployed_..._seedN.json``),
+    so an interrupted series keeps what it measured."""
+    runs: list[dict[str, Any]] = []
+    for seed in seeds:
+        result = run_deployed(
+            deployment, time_scale, out, quick=quick, seed=seed, scenario=DOF_TESTS
+        )
+        tag = f"x{time_scale:g}_dof_tests_seed{seed}{'_quick' if quick else ''}"
+        (out / f"target-following_deployed_{tag}.json").write_text(
+            json.dumps(result, indent=2) + "\n"
+        )
+        runs.append(result)
+        print(dof_tests_table(runs), flush=True)
+    return {"mode": "deployed", "plan": "dof_tests", "time_scale": time_scale, "runs": runs}
+
+
+def dof_tests_table(runs: list[dict[str, Any]]) -> str:
+    """One row per seed (criterion iterations, greedy mean, return iterations per DOF, wall
+    contacts, overruns at start-up / in the scenario, CPU), then the counts over the seeds."""
+    from objects.supervision.thesis_setup import THESIS_ITERATIONS
+
+    def cell(value: Any, form: str = "{}") -> str:
+        return "—" if value is None else form.format(value)
+
+    rows, tally = [], Counter[str]()
+    for run in runs:
+        tests = (run.get("scenario") or {}).get("dof_tests", {})
+        during = sum(run.get("overruns_during_scenario", {}).values())
+        cells = [str(run.get("seed"))]
+        for dof in ("x", "yaw"):
+            t = tests.get(dof, {})
+            cells += [
+                cell(t.get("iterations_to_criterion")),
+                cell(t.get("greedy_mean"), "{:+.2f}"),
+                cell(t.get("teleop_return_iterations")),
+            ]
+            tally[f"{dof} ≤ thesis"] += bool(t.get("at_or_below_thesis"))
+            tally[f"{dof} greedy ≥ 0.9"] += (t.get("greedy_mean") or -1.0) >= 0.9
+            tally[f"{dof} returns"] += t.get("teleop_return_iterations") is not None
+        contacts = (run.get("scenario") or {}).get("wall_contacts")
+        cells += [
+            cell(contacts),
+            f"{run.get('overruns_total', 0) - during} / {during}",
+            cell(run.get("cpu_cores_mean")),
+        ]
+        tally["no overrun in the scenario"] += during == 0
+        rows.append("| " + " | ".join(cells) + " |")
+    head = (
+        "| seed | X it. | X greedy | X back | yaw it. | yaw greedy | yaw back | wall contacts"
+        " | overruns start-up / scenario | CPU [cores] |\n|---|---|---|---|---|---|---|---|---|---|"
+    )
+    n = len(runs)
+    counts = ", ".join(f"{k} {v}/{n}" for k, v in tally.items())
+    thesis = f"thesis: X ≈ {THESIS_ITERATIONS['x']} it., yaw ≈ {THESIS_ITERATIONS['yaw']} it."
+    return "\n".join([head, *rows, "", f"{counts} ({thesis})"])
 
 
 def _steady_cpu(samples: list[tuple[float, float]], text: str) -> float | None:
@@ -404,6 +508,7 @@ def _run_cli(args: list[str]) -> dict[str, Any]:
     parser.add_argument("--seed", type=int, default=None)
     parser.add_argument("--baseline", action="store_true", help="before on-arrival handling")
     parser.add_argument("--quick", action="store_true")
+    parser.add_argument("--plan", choices=("main", "dof_tests"), default="main")
     parser.add_argument("--deployment", type=Path, default=Path("deployments/uris.yaml"))
     a = parser.parse_args(args)
     result = run_deployed(
@@ -413,11 +518,13 @@ def _run_cli(args: list[str]) -> dict[str, Any]:
         quick=a.quick,
         seed=a.seed,
         overrides=BASELINE if a.baseline else None,
+        scenario=DOF_TESTS if a.plan == "dof_tests" else None,
     )
-    tag = f"x{a.time_scale:g}" + (f"_seed{a.seed}" if a.seed is not None else "")
+    tag = f"x{a.time_scale:g}" + (f"_{a.plan}" if a.plan != "main" else "")
+    tag += f"_seed{a.seed}" if a.seed is not None else ""
     tag += "_baseline" if a.baseline else ""
     (a.out / f"target-following_deployed_{tag}.json").write_text(
-        __import__("json").dumps(result, indent=2)
+        json.dumps(result, indent=2)
     )
     print(latency_table(result["latency_ms"]))
     return result
@@ -427,10 +534,7 @@ def main(argv: list[str] | None = None) -> int:
     """``python -m objects.supervision.deployed quality SAMPLES.json`` (a deployed run's
     samples), ``... fast vision|proj SEED`` (the fast mode, same start and target), ``...
     latency LAUNCH.log`` (the stage-by-stage latency of a run) or ``... run --time-scale S
-    --out DIR [--seed N] [--baseline]`` (a deployed run)."""
-    import json
-    import sys
-
+    --out DIR [--seed N] [--baseline] [--plan main|dof_tests]`` (a deployed run)."""
     args = list(sys.argv[1:] if argv is None else argv)
     if args and args[0] == "run":
         result: Any = _run_cli(args[1:])

@@ -16,7 +16,9 @@ from typing import Any
 
 import numpy as np
 
-__all__ = ["BEHAVIOURS", "Sample", "summarize", "timing", "write_report"]
+from objects.supervision.thesis_setup import THESIS_ITERATIONS, iterations_to_learn
+
+__all__ = ["BEHAVIOURS", "Sample", "dof_test_results", "summarize", "timing", "write_report"]
 
 BEHAVIOURS = ("wall_avoidance", "teleoperation", "target_recovery", "target_following")
 
@@ -106,6 +108,59 @@ def summarize(samples: list[Sample], phase_starts: dict[str, float]) -> dict[str
     }
 
 
+def dof_test_results(
+    samples: list[Sample], held_s: dict[str, float], threshold: float = 0.9
+) -> dict[str, dict[str, Any]]:
+    """Per DOF of the ``dof_tests`` plan (phases ``learning_D``, ``greedy_D``, ``teleop_D``):
+    iterations to the criterion (:func:`~.thesis_setup.iterations_to_learn`; None: not reached),
+    whether that is at or below the thesis's, the mean reward of the learning phase's last 100
+    iterations and of the greedy test, and the iterations after the teleoperation command
+    (held ``held_s[D]`` s) was released until r = 1 again (None: not within the phase; the step
+    that releases it is not counted)."""
+    def rewards(dof: str, rows: list[Sample]) -> list[float]:
+        return [s.reward_x if dof == "x" else s.reward_yaw for s in rows]
+
+    def phase(name: str) -> list[Sample]:
+        return [s for s in samples if s.phase == name]
+
+    out: dict[str, dict[str, Any]] = {}
+    for dof in held_s:
+        learning = rewards(dof, phase(f"learning_{dof}"))
+        if not learning:
+            continue
+        iterations = iterations_to_learn(learning, threshold)
+        teleop = phase(f"teleop_{dof}")
+        released = [s for s in teleop if s.t_s - teleop[0].t_s >= held_s[dof]][1:]
+        back = next((i + 1 for i, r in enumerate(rewards(dof, released)) if r == 1.0), None)
+        out[dof] = {
+            "learning_iterations": len(learning),
+            "iterations_to_criterion": iterations,
+            "at_or_below_thesis": iterations is not None and iterations <= THESIS_ITERATIONS[dof],
+            "thesis_iterations": THESIS_ITERATIONS[dof],
+            "learning_last100_mean": round(_mean(learning[-100:]), 3),
+            "greedy_mean": round(_mean(rewards(dof, phase(f"greedy_{dof}"))), 3),
+            "teleop_return_iterations": back,
+        }
+    return out
+
+
+def _dof_tests_table(tests: dict[str, dict[str, Any]]) -> str:
+    head = (
+        "| DOF | iterations to last-20 mean ≥ 0.9 (thesis) | learning last-100 | greedy mean"
+        " | teleoperation: back to r = 1 after [it.] |\n|---|---|---|---|---|\n"
+    )
+    return head + "".join(
+        f"| {dof} | {_fmt(t['iterations_to_criterion'])} of {t['learning_iterations']}"
+        f" ({t['thesis_iterations']}) | {t['learning_last100_mean']:+.2f} |"
+        f" {t['greedy_mean']:+.2f} | {_fmt(t['teleop_return_iterations'])} |\n"
+        for dof, t in tests.items()
+    )
+
+
+def _fmt(value: int | None) -> str:
+    return "—" if value is None else str(value)
+
+
 def _table(summary: dict[str, Any]) -> str:
     head = (
         "| phase | start [s] | iterations | mean r_x | mean r_yaw | last-20 r_x | last-20 r_yaw"
@@ -185,6 +240,9 @@ def write_report(
         f" {summary['duration_s']} s (o2ca2 clock; {summary['wall_clock_s']} s wall clock);"
         f" wall contacts: {summary['wall_contacts']}.\n\n{_table(summary)}"
     )
+    if summary.get("dof_tests"):
+        text += "\nLearning tests (thesis §7.1.2, each DOF on its own):\n\n"
+        text += _dof_tests_table(summary["dof_tests"])
     if summary["timing"]:
         text += "\nPeriodic threads (runtime status at the end of the run):\n\n"
         text += _timing_table(summary["timing"])

@@ -1,7 +1,10 @@
 """The headless main job's fixed scenario, as an o2ca2 object on the supervision computer.
 
 It drives the deployed URIS system like the thesis's operator drove the real one (§7.1.2–7.1.3),
-one phase after another on the o2ca2 clock (so a deployment time scale applies):
+one phase after another on the o2ca2 clock (so a deployment time scale applies). Two plans
+(``plan``):
+
+``"main"`` — the main job:
 
 1. ``starting`` — simulator reset (robot at the tank centre facing the target), the target
    static next to the wall (x = 2.1 m), the controller disabled (the robot waits); after
@@ -15,15 +18,26 @@ one phase after another on the o2ca2 clock (so a deployment time scale applies):
 5. ``following`` — the target is moved (by hand, as in the thesis) from the wall to the circle's
    start (``circle_radius_m``, 0), then goes round the tank axis on that circle at
    ``circle_speed_m_s``; the robot follows it;
-6. ``report`` — plots and a summary table are written to ``report_dir`` (with the runtime
-   status of every object in ``objects``: steps, overruns, execution and lateness of its
-   periodic thread), in a thread of its own so the periodic step stays short; the object then
-   stops, which ends its process and, in a headless launch, the whole launch.
+6. ``report``.
+
+``"dof_tests"`` — the thesis's learning experiments (Fig. 7.4 and 7.7), each DOF on its own as
+in the fast mode (:mod:`.experiments`): ``starting``; ``learning_x`` (yaw action 0);
+``greedy_x`` (ε = 0 for ``greedy_s``); ``teleop_x`` (still greedy: full astern for 4 s, then
+released for ``return_s``); ``resetting`` (controller off, robot back at the centre with the
+target 20° to starboard, the yaw learner reset, for ``settle_s``); ``learning_yaw`` (X action 0);
+``greedy_yaw``; ``teleop_yaw`` (a full turn for 1.5 s, released); ``report``. The report adds,
+per DOF, the iterations to the criterion (mean of the last 20 rewards ≥ 0.9), the greedy mean
+and the iterations after the release until r = 1 again.
+
+``report`` — plots and a summary table are written to ``report_dir`` (with the runtime status of
+every object in ``objects``: steps, overruns, execution and lateness of its periodic thread), in a
+thread of its own so the periodic step stays short; the object then stops, which ends its process
+and, in a headless launch, the whole launch.
 
 Every step it records the high-level controller's published state (responses, rewards, pose
 estimate) and, for evaluation only, the simulator's ground truth. Progress is printed every
 ``print_every_s``. Nothing here commands the thruster chain directly; all actions go through the
-high-level controller's services, as the console's would.
+high-level controller's and the learners' services, as the console's would.
 """
 
 from __future__ import annotations
@@ -49,11 +63,12 @@ from idl.supervision.target_following_scenario import (
     TargetFollowingScenarioSkeleton,
 )
 from objects.controllers.link import Link, LinkDown
-from objects.supervision.report import Sample, write_report
+from objects.supervision.report import Sample, dof_test_results, write_report
+from objects.supervision.thesis_setup import START_YAW_RAD, TARGET_NEAR_WALL_M, TELEOP
 
 __all__ = ["TargetFollowingScenario"]
 
-TARGET_X_M = 2.1  # [m] the learning target, next to the wall (thesis §7.1.2)
+TARGET_X_M = TARGET_NEAR_WALL_M[0]  # [m] the learning target, next to the wall (thesis §7.1.2)
 URIS_OBJECTS = (
     "simulator",
     "camera_forward",
@@ -69,7 +84,21 @@ URIS_OBJECTS = (
     "localization",
 )
 """Objects whose runtime status (periodic-thread timing) the report lists by default."""
-PHASES = ("starting", "learning_x", "learning_yaw", "teleoperation", "following", "report")
+PLANS: dict[str, tuple[str, ...]] = {
+    "main": ("starting", "learning_x", "learning_yaw", "teleoperation", "following", "report"),
+    "dof_tests": (
+        "starting",
+        "learning_x",
+        "greedy_x",
+        "teleop_x",
+        "resetting",
+        "learning_yaw",
+        "greedy_yaw",
+        "teleop_yaw",
+        "report",
+    ),
+}
+"""The phases of each plan, in order (module docstring)."""
 
 
 class TargetFollowingScenario(TargetFollowingScenarioSkeleton):
@@ -88,6 +117,7 @@ class TargetFollowingScenario(TargetFollowingScenarioSkeleton):
         learning_yaw_s: float = 60.0,
         teleop_s: float = 3.0,
         return_s: float = 20.0,
+        greedy_s: float = 18.0,
         following_s: float = 80.0,
         circle_radius_m: float = 1.6,
         circle_speed_m_s: float = 0.05,
@@ -96,7 +126,11 @@ class TargetFollowingScenario(TargetFollowingScenarioSkeleton):
         print_every_s: float = 10.0,
         stop_when_done: bool = True,
         objects: list[str] | None = None,
+        plan: str = "main",
     ) -> None:
+        if plan not in PLANS:
+            known = ", ".join(PLANS)
+            raise ValueError(f"TargetFollowingScenario: unknown plan {plan!r} (known: {known})")
         self._sim: Link[Any] = Link(simulator, SimulationStub, owner=self, connect_timeout_s=1.0)
         self._truth: Link[Any] = Link(ground_truth, GroundTruthStub, owner=self)
         self._hlc: Link[Any] = Link(high_level, HighLevelControllerStub, owner=self)
@@ -104,14 +138,20 @@ class TargetFollowingScenario(TargetFollowingScenarioSkeleton):
             "x": Link(sonql_x, SonqlBehaviourStub, owner=self),
             "yaw": Link(sonql_yaw, SonqlBehaviourStub, owner=self),
         }
+        self._plan = PLANS[plan]
+        self._teleop = {"teleoperation": (-1.0, 0.0, teleop_s)} | {
+            f"teleop_{dof}": command for dof, command in TELEOP.items()
+        }  # phase: (surge, yaw, how long [s]) held, then released
         self._durations = {
             "starting": settle_s,
+            "resetting": settle_s,
             "learning_x": learning_x_s,
             "learning_yaw": learning_yaw_s,
-            "teleoperation": teleop_s + return_s,
+            "greedy_x": greedy_s,
+            "greedy_yaw": greedy_s,
             "following": following_s,
-        }
-        self._teleop_s = teleop_s
+        } | {phase: command[2] + return_s for phase, command in self._teleop.items()}
+        self._epsilon: dict[str, float] = {}  # a learner's ε while its greedy test runs
         self._circle = (circle_radius_m, circle_speed_m_s)
         self._seed = seed
         self._report_dir = Path(report_dir)
@@ -142,7 +182,7 @@ class TargetFollowingScenario(TargetFollowingScenarioSkeleton):
         assert self._t0 is not None
         self._record(now)
         elapsed = now - self._phase_t0
-        if self._phase == "teleoperation":
+        if self._phase in self._teleop:
             self._teleoperate(elapsed)
         if self._phase == "following" and not self._circle_started:
             self._start_circle(elapsed)
@@ -173,7 +213,7 @@ class TargetFollowingScenario(TargetFollowingScenarioSkeleton):
         """Reset the world and the learners; False while a peer is not reachable yet."""
         try:
             self._sim.call("reset", self._seed, 0.0, 0.0, 0.6, 0.0)
-            self._sim.call("set_scenario", "static", TARGET_X_M, 0.0, 0.6, 0.0)
+            self._sim.call("set_scenario", "static", *TARGET_NEAR_WALL_M, 0.0)
             for link in self._sonql.values():
                 link.call("reset")
             self._hlc.call("release_teleoperation")
@@ -195,26 +235,52 @@ class TargetFollowingScenario(TargetFollowingScenarioSkeleton):
         self._say(f"phase {phase}")
 
     def _next_phase(self, now: float) -> None:
-        following = PHASES.index(self._phase) + 1
-        phase = PHASES[following]
+        phase = self._plan[self._plan.index(self._phase) + 1]
         try:
-            if (
-                phase == "learning_x"
-            ):  # learning starts from the thesis's start, with fresh learners
-                for link in self._sonql.values():
-                    link.call("reset")
-                self._hlc.call("enable_controller")
-            elif phase == "learning_yaw":
-                self._hlc.call("set_following_dofs", True, True)
-            elif phase == "following":
-                radius, speed = self._circle
-                self._sim.call("move_target", radius, 0.0, 0.6, speed)
-        except LinkDown as exc:
+            self._prepare(phase)
+        except (LinkDown, o2ca2.IdlException) as exc:
             self._errors.append(f"{phase}: {exc}")
         self._enter(phase, now)
         if phase == "report":
             self._finished = True
             threading.Thread(target=self._finish, name="scenario:report", daemon=True).start()
+
+    def _prepare(self, phase: str) -> None:
+        """What changes in the world, the controller and the learners as ``phase`` begins."""
+        if phase == "learning_x":  # learning starts from the thesis's start, with fresh learners
+            for link in self._sonql.values():
+                link.call("reset")
+            self._hlc.call("enable_controller")
+        elif phase == "learning_yaw" and "resetting" in self._plan:
+            self._hlc.call("enable_controller")  # the yaw DOF alone, from its own start
+        elif phase == "learning_yaw":
+            self._hlc.call("set_following_dofs", True, True)
+        elif phase.startswith("greedy_"):
+            self._set_greedy(phase.removeprefix("greedy_"), True)
+        elif phase == "resetting":
+            self._set_greedy("x", False)
+            self._hlc.call("disable_controller")
+            self._hlc.call("release_teleoperation")
+            self._sim.call("reset", self._seed, 0.0, 0.0, 0.6, START_YAW_RAD["yaw"])
+            self._sim.call("set_scenario", "static", *TARGET_NEAR_WALL_M, 0.0)
+            self._sonql["yaw"].call("reset")
+            self._hlc.call("set_following_dofs", False, True)
+        elif phase == "report" and "yaw" in self._epsilon:
+            self._set_greedy("yaw", False)
+        elif phase == "following":
+            radius, speed = self._circle
+            self._sim.call("move_target", radius, 0.0, 0.6, speed)
+
+    def _set_greedy(self, dof: str, greedy: bool) -> None:
+        """ε = 0 on ``dof``'s learner (its own ε kept), or its ε back; learning goes on."""
+        link = self._sonql[dof]
+        parameters = link.call("get_parameters")
+        if greedy:
+            self._epsilon[dof] = float(parameters.epsilon)
+            epsilon = 0.0
+        else:
+            epsilon = self._epsilon.pop(dof, float(parameters.epsilon))
+        link.call("set_parameters", parameters.model_copy(update={"epsilon": epsilon}))
 
     def _start_circle(self, elapsed_s: float) -> None:
         radius, speed = self._circle
@@ -227,10 +293,11 @@ class TargetFollowingScenario(TargetFollowingScenarioSkeleton):
             self._errors.append(f"circle: {exc}")
 
     def _teleoperate(self, elapsed_s: float) -> None:
+        surge, yaw, held_s = self._teleop[self._phase]
         try:
-            if elapsed_s < self._teleop_s:
-                self._hlc.call("teleoperate", -1.0, 0.0)
-            elif elapsed_s - self._teleop_s < 0.31:
+            if elapsed_s < held_s:
+                self._hlc.call("teleoperate", surge, yaw)
+            elif elapsed_s - held_s < 0.31:
                 self._hlc.call("release_teleoperation")
         except (LinkDown, o2ca2.IdlException) as exc:
             self._errors.append(f"teleoperation: {exc}")
@@ -243,6 +310,8 @@ class TargetFollowingScenario(TargetFollowingScenarioSkeleton):
         except LinkDown as exc:
             self._errors.append(f"policy maps: {exc}")
             maps = {}
+        held_s = {dof: command[2] for dof, command in TELEOP.items()}
+        tests = dof_test_results(self._samples, held_s) if "resetting" in self._plan else {}
         summary = write_report(
             self._report_dir,
             self._samples,
@@ -251,6 +320,7 @@ class TargetFollowingScenario(TargetFollowingScenarioSkeleton):
             wall_s=time.monotonic() - self._wall_time,
             errors=self._errors,
             objects=self._statuses(),
+            extra={"dof_tests": tests} if tests else None,
         )
         self._report_done = True
         self._say("report written to " + str(self._report_dir.resolve()))

@@ -6,6 +6,7 @@ import math
 
 import pytest
 
+from objects.supervision import deployed
 from objects.supervision.deployed import STEP_S, count_overruns, state_quality
 
 
@@ -86,3 +87,42 @@ def test_latency_breakdown_weights_each_line_by_its_samples() -> None:
     table = latency_table(b)
     assert table.index("target tracking, after exposure") < table.index("LLC step")
     assert "camera_forward" not in table  # no line of it in the log
+
+
+def test_dof_tests_table_has_a_row_per_seed_and_the_counts() -> None:
+    def run(seed: int, x_it: int | None, yaw_greedy: float, during: int) -> dict:
+        tests = {
+            "x": {
+                "iterations_to_criterion": x_it,
+                "greedy_mean": 0.95,
+                "teleop_return_iterations": 12,
+                "at_or_below_thesis": x_it is not None,
+            },
+            "yaw": {
+                "iterations_to_criterion": 60,
+                "greedy_mean": yaw_greedy,
+                "teleop_return_iterations": None,
+                "at_or_below_thesis": True,
+            },
+        }
+        return {
+            "seed": seed,
+            "scenario": {"dof_tests": tests, "wall_contacts": 0},
+            "overruns_total": 2 + during,
+            "overruns_during_scenario": {"sim": during},
+            "cpu_cores_mean": 0.5,
+        }
+
+    table = deployed.dof_tests_table([run(1, 80, 1.0, 0), run(2, None, 0.5, 3)])
+    lines = table.splitlines()
+    assert lines[2].startswith("| 1 | 80 | +0.95 | 12 | 60 | +1.00 | — | 0 | 2 / 0 | 0.5 |")
+    assert lines[3].startswith("| 2 | — | +0.95 | 12 | 60 | +0.50 | — | 0 | 2 / 3 |")
+    counts = lines[-1]
+    for part in (
+        "x ≤ thesis 1/2",
+        "yaw ≤ thesis 2/2",
+        "yaw greedy ≥ 0.9 1/2",
+        "yaw returns 0/2",
+        "no overrun in the scenario 1/2",
+    ):
+        assert part in counts

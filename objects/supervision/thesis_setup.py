@@ -1,0 +1,40 @@
+"""The set-up and the criterion of the thesis's learning experiments (§7.1.2, Fig. 7.4 and 7.7).
+
+Shared by the in-process experiments (:mod:`.experiments`) and the deployed scenario
+(:mod:`.scenario`), so both start, test and judge the same way:
+
+* the start: robot at the tank centre, the target static next to the wall (x = 2.1 m); for the
+  X DOF the robot faces it, for the yaw DOF the target starts 20° to starboard (r = −1);
+* the teleoperation test after learning: a command held for a while, then released;
+* the criterion (:func:`iterations_to_learn`): the first iteration at which the mean of the last
+  20 rewards reaches 0.9 — "near 1" — during learning, with ε = 0.3; the thesis's figures are
+  :data:`THESIS_ITERATIONS`.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+
+from objects.supervision.plots import running_mean_20
+
+__all__ = [
+    "START_YAW_RAD",
+    "TARGET_NEAR_WALL_M",
+    "TELEOP",
+    "THESIS_ITERATIONS",
+    "iterations_to_learn",
+]
+
+TARGET_NEAR_WALL_M = (2.1, 0.0, 0.6)  # [m] the thesis's start: target next to the wall
+START_YAW_RAD = {"x": 0.0, "yaw": -0.35}  # robot heading per DOF: yaw starts with r = -1
+TELEOP = {"x": (-1.0, 0.0, 4.0), "yaw": (0.0, 1.0, 1.5)}  # surge, yaw, duration [s] per DOF
+THESIS_ITERATIONS = {"x": 370, "yaw": 200}  # iterations to learn, thesis §7.1.2 (110 s, 60 s)
+
+
+def iterations_to_learn(rewards: Sequence[float], threshold: float = 0.9) -> int | None:
+    """First iteration (1-based) whose mean of the last 20 rewards (20 full) is ≥ threshold."""
+    m = running_mean_20(rewards)
+    for i in range(19, len(m)):
+        if m[i] >= threshold:
+            return i + 1
+    return None

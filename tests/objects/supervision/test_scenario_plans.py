@@ -1,0 +1,175 @@
+"""The scenario's plans, stepped on a fake clock against fake peers (no Zenoh, no processes)."""
+
+from __future__ import annotations
+
+from pathlib import Path
+from types import SimpleNamespace
+from typing import Any
+
+import pytest
+from pydantic import BaseModel
+
+from objects.supervision.report import Sample, dof_test_results
+from objects.supervision.scenario import PLANS, TargetFollowingScenario
+from objects.supervision.thesis_setup import START_YAW_RAD, TELEOP
+
+
+class FakeParameters(BaseModel):
+    epsilon: float = 0.3
+
+
+class FakePeer:
+    """Records every call; answers ``state``, ``get_parameters`` and ``set_parameters``."""
+
+    def __init__(self, name: str, calls: list[tuple[str, str, tuple[Any, ...]]]) -> None:
+        self.object_name = name
+        self.calls = calls
+        self.parameters = FakeParameters()
+        self.reward = -1.0
+
+    def __getattr__(self, operation: str) -> Any:
+        def call(*args: Any) -> Any:
+            self.calls.append((self.object_name, operation, args))
+            if operation == "set_parameters":
+                self.parameters = args[0]
+            if operation == "get_parameters":
+                return self.parameters
+            if operation == "state":
+                return _state(self.reward)
+            return None
+
+        return call
+
+
+def _response() -> SimpleNamespace:
+    return SimpleNamespace(activation=0.0, surge=0.0, yaw=0.0)
+
+
+def _state(reward: float) -> SimpleNamespace:
+    return SimpleNamespace(
+        target_detected=True,
+        f_x=0.0,
+        f_y=0.0,
+        fv_x=0.0,
+        fv_y=0.0,
+        reward_x=reward,
+        reward_yaw=reward,
+        coordinated=_response(),
+        wall_avoidance=_response(),
+        teleoperation=_response(),
+        target_recovery=_response(),
+        target_following=_response(),
+        pose=SimpleNamespace(x=0.0, y=0.0, yaw=0.0),
+        target=SimpleNamespace(x=2.1, y=0.0),
+        contacts=SimpleNamespace(wall=0),
+    )
+
+
+class SteppedScenario(TargetFollowingScenario):
+    now_s = 0.0
+
+    @property
+    def clock(self) -> Any:
+        return SimpleNamespace(now=lambda: self.now_s)
+
+
+def _run(plan: str, tmp_path: Path) -> tuple[SteppedScenario, list[tuple[str, str, tuple]]]:
+    calls: list[tuple[str, str, tuple[Any, ...]]] = []
+    peers = {n: FakePeer(n, calls) for n in ("sim", "truth", "hlc", "sx", "syaw")}
+    scenario = SteppedScenario(
+        simulator=peers["sim"],  # type: ignore[arg-type]
+        ground_truth=peers["truth"],  # type: ignore[arg-type]
+        high_level=peers["hlc"],  # type: ignore[arg-type]
+        sonql_x=peers["sx"],  # type: ignore[arg-type]
+        sonql_yaw=peers["syaw"],  # type: ignore[arg-type]
+        settle_s=0.9,
+        learning_x_s=1.5,
+        learning_yaw_s=1.5,
+        greedy_s=0.9,
+        return_s=0.9,
+        following_s=0.9,
+        plan=plan,
+        report_dir=str(tmp_path),
+        stop_when_done=False,
+        print_every_s=1e9,
+        objects=[],
+    )
+    scenario._finish = lambda: None  # type: ignore[method-assign]  # no plots in this test
+    for _ in range(200):
+        scenario.step(None)  # type: ignore[arg-type]
+        if scenario._phase == "report":
+            break
+        scenario.now_s += 0.3
+    return scenario, calls
+
+
+def _phases_seen(scenario: SteppedScenario) -> list[str]:
+    return list(scenario._phase_starts)
+
+
+@pytest.mark.timeout(20)
+def test_the_main_plan_runs_its_phases_in_order(tmp_path: Path) -> None:
+    scenario, calls = _run("main", tmp_path)
+    assert _phases_seen(scenario) == list(PLANS["main"])
+    assert ("hlc", "set_following_dofs", (True, True)) in calls
+    assert ("hlc", "teleoperate", (-1.0, 0.0)) in calls
+    assert not any(op == "set_parameters" for _, op, _ in calls)
+
+
+@pytest.mark.timeout(20)
+def test_dof_tests_learn_each_dof_alone_with_greedy_and_teleoperation_tests(
+    tmp_path: Path,
+) -> None:
+    scenario, calls = _run("dof_tests", tmp_path)
+    assert _phases_seen(scenario) == list(PLANS["dof_tests"])
+    ops = [(name, op, args) for name, op, args in calls if name != "truth" and op != "state"]
+    # greedy tests: ε = 0 during greedy and teleoperation, then the learner's own ε again
+    epsilons = [(n, a[0].epsilon) for n, op, a in ops if op == "set_parameters"]
+    assert epsilons == [("sx", 0.0), ("sx", 0.3), ("syaw", 0.0), ("syaw", 0.3)]
+    # the yaw test starts again from its own start, with a fresh yaw learner and X off
+    reset = ops.index(("sim", "reset", (1, 0.0, 0.0, 0.6, START_YAW_RAD["yaw"])))
+    assert ("syaw", "reset", ()) in ops[reset:]
+    assert ("hlc", "set_following_dofs", (False, True)) in ops[reset:]
+    assert ops.index(("hlc", "disable_controller", ())) < reset
+    # each DOF's teleoperation command, then released
+    for dof in ("x", "yaw"):
+        surge, yaw, _ = TELEOP[dof]
+        assert ("hlc", "teleoperate", (surge, yaw)) in ops
+    assert sum(op == "release_teleoperation" for _, op, _ in ops) >= 3
+
+
+def test_unknown_plan_is_refused_by_name() -> None:
+    with pytest.raises(ValueError, match=r"unknown plan 'tour'.*main, dof_tests"):
+        TargetFollowingScenario(plan="tour")
+
+
+def _sample(t_s: float, phase: str, reward: float) -> Sample:
+    zero = (0.0, 0.0, 0.0)
+    return Sample(t_s, phase, True, 0.0, 0.0, reward, -reward, {}, zero, 0.0, 0.0, 0.0, 2.1, 0.0, 0)
+
+
+def test_dof_test_results_count_criterion_greedy_and_return() -> None:
+    learning = [-1.0] * 30 + [1.0] * 20  # last-20 mean reaches 0.9 (19 of 20) at iteration 49
+    samples = [_sample(0.3 * i, "learning_x", r) for i, r in enumerate(learning)]
+    samples += [_sample(20.0 + 0.3 * i, "greedy_x", r) for i, r in enumerate([1.0, 0.0])]
+    # held 1.0 s: steps at 0, 0.3, 0.6, 0.9 s are held; the 1.2 s step releases it
+    teleop = [-1.0, -1.0, -1.0, -1.0, -1.0, 0.0, 0.0, 1.0]
+    samples += [_sample(30.0 + 0.3 * i, "teleop_x", r) for i, r in enumerate(teleop)]
+    result = dof_test_results(samples, {"x": 1.0, "yaw": 1.5})
+    assert set(result) == {"x"}  # no yaw phases: no yaw result
+    x = result["x"]
+    assert x["iterations_to_criterion"] == 49
+    assert x["at_or_below_thesis"] is True
+    assert x["greedy_mean"] == 0.5
+    assert x["teleop_return_iterations"] == 3  # 0, 0, then r = 1
+    assert x["learning_last100_mean"] == pytest.approx(-0.2)
+
+
+def test_dof_test_results_say_when_the_criterion_or_the_return_is_not_reached() -> None:
+    samples = [_sample(0.3 * i, "learning_yaw", -0.5) for i in range(300)]
+    result = dof_test_results(
+        [Sample(**{**s.__dict__, "reward_yaw": 0.5}) for s in samples], {"yaw": 1.5}
+    )
+    assert result["yaw"]["iterations_to_criterion"] is None
+    assert result["yaw"]["at_or_below_thesis"] is False
+    assert result["yaw"]["teleop_return_iterations"] is None
