@@ -70,18 +70,14 @@ _QUICK_PHASES = {
     "return_s": 6.0,
     "following_s": 15.0,
     "greedy_s": 3.0,
+    "approach_s": 4.0,
+    "push_s": 6.0,
 }
-DOF_TESTS: dict[str, Any] = {
-    "plan": "dof_tests",
-    "learning_x_s": 115.0,
-    "learning_yaw_s": 66.0,
-    "greedy_s": 18.0,
-    "return_s": 18.0,
-}
-"""Scenario parameters of the thesis's learning experiments as deployed (``--plan dof_tests``):
-X learns for 383 iterations and yaw for 220 (the thesis: ≈ 370 and ≈ 200), then each has a
-60-iteration greedy test and a 60-iteration return after its teleoperation command, as in the
-fast mode's :func:`~objects.supervision.experiments.learn_dof`."""
+DOF_TESTS: dict[str, Any] = {"plan": "dof_tests"}
+"""Scenario parameters of the thesis's learning experiments alone (``--plan dof_tests``): the
+main job's first phases (X learns for 383 iterations and yaw for 220 — the thesis: ≈ 370 and
+≈ 200 —, each then with a 60-iteration greedy test and a 60-iteration return after its
+teleoperation command), without the moving target and the push."""
 
 
 def _children(pid: int) -> list[int]:
@@ -267,7 +263,9 @@ def dof_tests_over_seeds(
 ) -> dict[str, Any]:
     """The ``dof_tests`` plan once per seed (one launch each, one after another); every run's
     result is also written to ``out`` as it ends (``target-following_deployed_..._seedN.json``),
-    so an interrupted series keeps what it measured."""
+    so an interrupted series keeps what it measured. At the end, the convergence curves of the
+    first six seeds per DOF (Fig. 7.10):
+    ``target-following-deployed-xS-convergence-{x,yaw}.png``."""
     runs: list[dict[str, Any]] = []
     for seed in seeds:
         result = run_deployed(
@@ -279,7 +277,22 @@ def dof_tests_over_seeds(
         )
         runs.append(result)
         print(dof_tests_table(runs), flush=True)
+    _plot_convergence(runs[:6], out, f"x{time_scale:g}{'-quick' if quick else ''}")
     return {"mode": "deployed", "plan": "dof_tests", "time_scale": time_scale, "runs": runs}
+
+
+def _plot_convergence(runs: list[dict[str, Any]], out: Path, tag: str) -> None:
+    from objects.supervision.plots import plot_convergence
+
+    for dof, name in (("x", "X"), ("yaw", "yaw")):
+        attempts = [
+            t["learning_rewards"]
+            for run in runs
+            if (t := (run.get("scenario") or {}).get("dof_tests", {}).get(dof))
+        ]
+        if attempts:
+            path = out / f"target-following-deployed-{tag}-convergence-{dof}.png"
+            plot_convergence(attempts, path, f"{name} DOF as deployed, {len(attempts)} attempts")
 
 
 def dof_tests_table(runs: list[dict[str, Any]]) -> str:
@@ -523,9 +536,7 @@ def _run_cli(args: list[str]) -> dict[str, Any]:
     tag = f"x{a.time_scale:g}" + (f"_{a.plan}" if a.plan != "main" else "")
     tag += f"_seed{a.seed}" if a.seed is not None else ""
     tag += "_baseline" if a.baseline else ""
-    (a.out / f"target-following_deployed_{tag}.json").write_text(
-        json.dumps(result, indent=2)
-    )
+    (a.out / f"target-following_deployed_{tag}.json").write_text(json.dumps(result, indent=2))
     print(latency_table(result["latency_ms"]))
     return result
 

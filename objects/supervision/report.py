@@ -83,7 +83,9 @@ def _mean(values: list[float]) -> float:
 
 
 def summarize(samples: list[Sample], phase_starts: dict[str, float]) -> dict[str, Any]:
-    """Per-phase numbers: iterations, mean rewards, detection, distance; wall contacts."""
+    """Per-phase numbers: iterations, mean rewards, detection, distance to the target, the
+    highest wall-avoidance activation and the robot's largest distance from the tank axis;
+    wall contacts."""
     phases: dict[str, dict[str, float]] = {}
     for phase in phase_starts:
         rows = [s for s in samples if s.phase == phase]
@@ -99,6 +101,10 @@ def summarize(samples: list[Sample], phase_starts: dict[str, float]) -> dict[str
             "last20_reward_yaw": round(_mean([s.reward_yaw for s in last]), 3),
             "detected": round(_mean([float(s.detected) for s in rows]), 3),
             "mean_distance_m": round(_mean([s.target_distance for s in rows]), 3),
+            "max_wall_activation": round(
+                max(s.responses.get("wall_avoidance", (0.0,))[0] for s in rows), 3
+            ),
+            "max_radius_m": round(max(math.hypot(s.robot_x, s.robot_y) for s in rows), 3),
         }
     return {
         "iterations": len(samples),
@@ -116,7 +122,8 @@ def dof_test_results(
     whether that is at or below the thesis's, the mean reward of the learning phase's last 100
     iterations and of the greedy test, and the iterations after the teleoperation command
     (held ``held_s[D]`` s) was released until r = 1 again (None: not within the phase; the step
-    that releases it is not counted)."""
+    that releases it is not counted); and the learning phase's rewards, one per iteration."""
+
     def rewards(dof: str, rows: list[Sample]) -> list[float]:
         return [s.reward_x if dof == "x" else s.reward_yaw for s in rows]
 
@@ -140,6 +147,7 @@ def dof_test_results(
             "learning_last100_mean": round(_mean(learning[-100:]), 3),
             "greedy_mean": round(_mean(rewards(dof, phase(f"greedy_{dof}"))), 3),
             "teleop_return_iterations": back,
+            "learning_rewards": learning,
         }
     return out
 
@@ -164,12 +172,14 @@ def _fmt(value: int | None) -> str:
 def _table(summary: dict[str, Any]) -> str:
     head = (
         "| phase | start [s] | iterations | mean r_x | mean r_yaw | last-20 r_x | last-20 r_yaw"
-        " | detected | robot–target [m] |\n|---|---|---|---|---|---|---|---|---|\n"
+        " | detected | robot–target [m] | wall avoidance max a | robot from the axis max [m] |\n"
+        "|---|---|---|---|---|---|---|---|---|---|---|\n"
     )
     rows = "".join(
         f"| {name} | {p['start_s']} | {p['iterations']} | {p['mean_reward_x']:+.2f} |"
         f" {p['mean_reward_yaw']:+.2f} | {p['last20_reward_x']:+.2f} |"
-        f" {p['last20_reward_yaw']:+.2f} | {p['detected']:.2f} | {p['mean_distance_m']:.2f} |\n"
+        f" {p['last20_reward_yaw']:+.2f} | {p['detected']:.2f} | {p['mean_distance_m']:.2f} |"
+        f" {p['max_wall_activation']:.2f} | {p['max_radius_m']:.2f} |\n"
         for name, p in summary["phases"].items()
     )
     return head + rows

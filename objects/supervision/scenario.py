@@ -1,33 +1,38 @@
 """The headless main job's fixed scenario, as an o2ca2 object on the supervision computer.
 
 It drives the deployed URIS system like the thesis's operator drove the real one (§7.1.2–7.1.3),
-one phase after another on the o2ca2 clock (so a deployment time scale applies). Two plans
-(``plan``):
-
-``"main"`` — the main job:
+one phase after another on the o2ca2 clock (so a deployment time scale applies). First the
+learning experiments of Fig. 7.4 and 7.7, each DOF on its own, as the fast mode's
+:func:`~.experiments.learn_dof` runs them (start, tests and criterion from :mod:`.thesis_setup`):
 
 1. ``starting`` — simulator reset (robot at the tank centre facing the target), the target
-   static next to the wall (x = 2.1 m), the controller disabled (the robot waits); after
-   ``settle_s`` (localization and tracking locked) both SONQL learners are reset and the
-   controller enabled;
-2. ``learning_x`` — only the X DOF of target following acts (the yaw DOF's action is 0; the
-   robot faces the target): the X learner learns online;
-3. ``learning_yaw`` — both DOFs act; the yaw learner learns (X keeps learning);
-4. ``teleoperation`` — the operator drives the robot backwards for ``teleop_s``, then releases:
-   the behaviour must bring it back to the maximum reward;
-5. ``following`` — the target is moved (by hand, as in the thesis) from the wall to the circle's
-   start (``circle_radius_m``, 0), then goes round the tank axis on that circle at
-   ``circle_speed_m_s``; the robot follows it;
-6. ``report``.
+   static next to the wall (x = 2.1 m), the controller disabled (the robot waits) for
+   ``settle_s`` (localization and tracking lock);
+2. ``learning_x`` — both SONQL learners reset, the controller enabled; only the X DOF of target
+   following acts (the yaw DOF's action is 0): the X learner learns online for ``learning_x_s``;
+3. ``greedy_x`` — the X learner's ε = 0 (learning goes on) for ``greedy_s``;
+4. ``teleop_x`` — still greedy, the operator drives the robot full astern for 4 s and releases
+   it; the behaviour must bring it back to the maximum reward within ``return_s``;
+5. ``resetting`` — controller off, the X learner's ε back, the robot back at the centre with the
+   target 20° to starboard, the yaw learner reset, only the yaw DOF on, for ``settle_s``;
+6. ``learning_yaw``, ``greedy_yaw``, ``teleop_yaw`` — the same for the yaw DOF (X action 0;
+   the teleoperation command is a full turn for 1.5 s);
 
-``"dof_tests"`` — the thesis's learning experiments (Fig. 7.4 and 7.7), each DOF on its own as
-in the fast mode (:mod:`.experiments`): ``starting``; ``learning_x`` (yaw action 0);
-``greedy_x`` (ε = 0 for ``greedy_s``); ``teleop_x`` (still greedy: full astern for 4 s, then
-released for ``return_s``); ``resetting`` (controller off, robot back at the centre with the
-target 20° to starboard, the yaw learner reset, for ``settle_s``); ``learning_yaw`` (X action 0);
-``greedy_yaw``; ``teleop_yaw`` (a full turn for 1.5 s, released); ``report``. The report adds,
-per DOF, the iterations to the criterion (mean of the last 20 rewards ≥ 0.9), the greedy mean
-and the iterations after the release until r = 1 again.
+then, in the ``"main"`` plan (the main job; ``plan="dof_tests"`` ends here, with the report):
+
+7. ``following`` — both DOFs act, the yaw learner's ε back; the target is moved (by hand, as in
+   the thesis) from the wall to the circle's start (``circle_radius_m``, 0), then goes round the
+   tank axis on that circle at ``circle_speed_m_s`` (Fig. 7.11–7.12); the robot follows it;
+8. ``approaching`` and ``pushing`` — coordination (Fig. 7.13): the robot is put back to the
+   wall (x = −1 m, facing +x) with the target 0.95 m ahead of it and follows it for
+   ``approach_s``; then the target is pushed towards the robot (to x = −1.45 m at
+   ``push_speed_m_s``) for ``push_s``: wall avoidance must stop the robot between target and
+   wall;
+9. ``report``.
+
+The report adds, per DOF, the iterations to the criterion (mean of the last 20 rewards ≥ 0.9),
+the greedy mean and the iterations after the release until r = 1 again
+(:func:`~.report.dof_test_results`).
 
 ``report`` — plots and a summary table are written to ``report_dir`` (with the runtime status of
 every object in ``objects``: steps, overruns, execution and lateness of its periodic thread), in a
@@ -64,7 +69,14 @@ from idl.supervision.target_following_scenario import (
 )
 from objects.controllers.link import Link, LinkDown
 from objects.supervision.report import Sample, dof_test_results, write_report
-from objects.supervision.thesis_setup import START_YAW_RAD, TARGET_NEAR_WALL_M, TELEOP
+from objects.supervision.thesis_setup import (
+    PUSH_ROBOT_START,
+    PUSH_TARGET_END_M,
+    PUSH_TARGET_START_M,
+    START_YAW_RAD,
+    TARGET_NEAR_WALL_M,
+    TELEOP,
+)
 
 __all__ = ["TargetFollowingScenario"]
 
@@ -84,19 +96,19 @@ URIS_OBJECTS = (
     "localization",
 )
 """Objects whose runtime status (periodic-thread timing) the report lists by default."""
+LEARNING_TESTS = (
+    "starting",
+    "learning_x",
+    "greedy_x",
+    "teleop_x",
+    "resetting",
+    "learning_yaw",
+    "greedy_yaw",
+    "teleop_yaw",
+)
 PLANS: dict[str, tuple[str, ...]] = {
-    "main": ("starting", "learning_x", "learning_yaw", "teleoperation", "following", "report"),
-    "dof_tests": (
-        "starting",
-        "learning_x",
-        "greedy_x",
-        "teleop_x",
-        "resetting",
-        "learning_yaw",
-        "greedy_yaw",
-        "teleop_yaw",
-        "report",
-    ),
+    "main": (*LEARNING_TESTS, "following", "approaching", "pushing", "report"),
+    "dof_tests": (*LEARNING_TESTS, "report"),
 }
 """The phases of each plan, in order (module docstring)."""
 
@@ -113,14 +125,16 @@ class TargetFollowingScenario(TargetFollowingScenarioSkeleton):
         sonql_x: str = "sonql_x",
         sonql_yaw: str = "sonql_yaw",
         settle_s: float = 6.0,
-        learning_x_s: float = 100.0,
-        learning_yaw_s: float = 60.0,
-        teleop_s: float = 3.0,
-        return_s: float = 20.0,
+        learning_x_s: float = 115.0,
+        learning_yaw_s: float = 66.0,
+        return_s: float = 18.0,
         greedy_s: float = 18.0,
         following_s: float = 80.0,
         circle_radius_m: float = 1.6,
         circle_speed_m_s: float = 0.05,
+        approach_s: float = 10.0,
+        push_s: float = 30.0,
+        push_speed_m_s: float = 0.05,
         seed: int = 1,
         report_dir: str = "runs/target-following",
         print_every_s: float = 10.0,
@@ -139,9 +153,8 @@ class TargetFollowingScenario(TargetFollowingScenarioSkeleton):
             "yaw": Link(sonql_yaw, SonqlBehaviourStub, owner=self),
         }
         self._plan = PLANS[plan]
-        self._teleop = {"teleoperation": (-1.0, 0.0, teleop_s)} | {
-            f"teleop_{dof}": command for dof, command in TELEOP.items()
-        }  # phase: (surge, yaw, how long [s]) held, then released
+        self._teleop = {f"teleop_{dof}": command for dof, command in TELEOP.items()}
+        # phase: (surge, yaw, how long [s]) held, then released
         self._durations = {
             "starting": settle_s,
             "resetting": settle_s,
@@ -150,9 +163,12 @@ class TargetFollowingScenario(TargetFollowingScenarioSkeleton):
             "greedy_x": greedy_s,
             "greedy_yaw": greedy_s,
             "following": following_s,
+            "approaching": approach_s,
+            "pushing": push_s,
         } | {phase: command[2] + return_s for phase, command in self._teleop.items()}
         self._epsilon: dict[str, float] = {}  # a learner's ε while its greedy test runs
         self._circle = (circle_radius_m, circle_speed_m_s)
+        self._push_speed_m_s = push_speed_m_s
         self._seed = seed
         self._report_dir = Path(report_dir)
         self._print_every_s = print_every_s
@@ -247,29 +263,33 @@ class TargetFollowingScenario(TargetFollowingScenarioSkeleton):
 
     def _prepare(self, phase: str) -> None:
         """What changes in the world, the controller and the learners as ``phase`` begins."""
+        for dof in list(self._epsilon):  # a greedy test ends with its teleoperation test
+            if phase not in (f"greedy_{dof}", f"teleop_{dof}"):
+                self._set_greedy(dof, False)
         if phase == "learning_x":  # learning starts from the thesis's start, with fresh learners
             for link in self._sonql.values():
                 link.call("reset")
             self._hlc.call("enable_controller")
-        elif phase == "learning_yaw" and "resetting" in self._plan:
-            self._hlc.call("enable_controller")  # the yaw DOF alone, from its own start
         elif phase == "learning_yaw":
-            self._hlc.call("set_following_dofs", True, True)
+            self._hlc.call("enable_controller")  # the yaw DOF alone, from its own start
         elif phase.startswith("greedy_"):
             self._set_greedy(phase.removeprefix("greedy_"), True)
         elif phase == "resetting":
-            self._set_greedy("x", False)
             self._hlc.call("disable_controller")
             self._hlc.call("release_teleoperation")
             self._sim.call("reset", self._seed, 0.0, 0.0, 0.6, START_YAW_RAD["yaw"])
             self._sim.call("set_scenario", "static", *TARGET_NEAR_WALL_M, 0.0)
             self._sonql["yaw"].call("reset")
             self._hlc.call("set_following_dofs", False, True)
-        elif phase == "report" and "yaw" in self._epsilon:
-            self._set_greedy("yaw", False)
         elif phase == "following":
+            self._hlc.call("set_following_dofs", True, True)
             radius, speed = self._circle
             self._sim.call("move_target", radius, 0.0, 0.6, speed)
+        elif phase == "approaching":  # as the fast mode's experiments.push_to_wall
+            self._sim.call("reset", self._seed, *PUSH_ROBOT_START)
+            self._sim.call("set_scenario", "static", *PUSH_TARGET_START_M, 0.0)
+        elif phase == "pushing":
+            self._sim.call("move_target", *PUSH_TARGET_END_M, self._push_speed_m_s)
 
     def _set_greedy(self, dof: str, greedy: bool) -> None:
         """ε = 0 on ``dof``'s learner (its own ε kept), or its ε back; learning goes on."""
@@ -311,7 +331,7 @@ class TargetFollowingScenario(TargetFollowingScenarioSkeleton):
             self._errors.append(f"policy maps: {exc}")
             maps = {}
         held_s = {dof: command[2] for dof, command in TELEOP.items()}
-        tests = dof_test_results(self._samples, held_s) if "resetting" in self._plan else {}
+        tests = dof_test_results(self._samples, held_s)
         summary = write_report(
             self._report_dir,
             self._samples,

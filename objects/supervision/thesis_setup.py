@@ -6,6 +6,8 @@ Shared by the in-process experiments (:mod:`.experiments`) and the deployed scen
 * the start: robot at the tank centre, the target static next to the wall (x = 2.1 m); for the
   X DOF the robot faces it, for the yaw DOF the target starts 20° to starboard (r = −1);
 * the teleoperation test after learning: a command held for a while, then released;
+* the coordination test (Fig. 7.13): the robot with its back to the wall follows the target,
+  which is then pushed towards it;
 * the criterion (:func:`iterations_to_learn`): the first iteration at which the mean of the last
   20 rewards reaches 0.9 — "near 1" — during learning, with ε = 0.3; the thesis's figures are
   :data:`THESIS_ITERATIONS`.
@@ -18,6 +20,9 @@ from collections.abc import Sequence
 from objects.supervision.plots import running_mean_20
 
 __all__ = [
+    "PUSH_ROBOT_START",
+    "PUSH_TARGET_END_M",
+    "PUSH_TARGET_START_M",
     "START_YAW_RAD",
     "TARGET_NEAR_WALL_M",
     "TELEOP",
@@ -28,6 +33,9 @@ __all__ = [
 TARGET_NEAR_WALL_M = (2.1, 0.0, 0.6)  # [m] the thesis's start: target next to the wall
 START_YAW_RAD = {"x": 0.0, "yaw": -0.35}  # robot heading per DOF: yaw starts with r = -1
 TELEOP = {"x": (-1.0, 0.0, 4.0), "yaw": (0.0, 1.0, 1.5)}  # surge, yaw, duration [s] per DOF
+PUSH_ROBOT_START = (-1.0, 0.0, 0.6, 0.0)  # x, y, z [m], yaw [rad]: back to the wall, facing +x
+PUSH_TARGET_START_M = (-0.05, 0.0, 0.6)  # 0.95 m ahead of the robot: the learnt distance
+PUSH_TARGET_END_M = (-1.45, 0.0, 0.6)  # pushed to where the robot started, and beyond
 THESIS_ITERATIONS = {"x": 370, "yaw": 200}  # iterations to learn, thesis §7.1.2 (110 s, 60 s)
 
 

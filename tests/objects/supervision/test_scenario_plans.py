@@ -11,7 +11,12 @@ from pydantic import BaseModel
 
 from objects.supervision.report import Sample, dof_test_results
 from objects.supervision.scenario import PLANS, TargetFollowingScenario
-from objects.supervision.thesis_setup import START_YAW_RAD, TELEOP
+from objects.supervision.thesis_setup import (
+    PUSH_ROBOT_START,
+    PUSH_TARGET_END_M,
+    START_YAW_RAD,
+    TELEOP,
+)
 
 
 class FakeParameters(BaseModel):
@@ -108,12 +113,16 @@ def _phases_seen(scenario: SteppedScenario) -> list[str]:
 
 
 @pytest.mark.timeout(20)
-def test_the_main_plan_runs_its_phases_in_order(tmp_path: Path) -> None:
+def test_the_main_plan_adds_the_moving_target_and_the_push(tmp_path: Path) -> None:
     scenario, calls = _run("main", tmp_path)
     assert _phases_seen(scenario) == list(PLANS["main"])
-    assert ("hlc", "set_following_dofs", (True, True)) in calls
-    assert ("hlc", "teleoperate", (-1.0, 0.0)) in calls
-    assert not any(op == "set_parameters" for _, op, _ in calls)
+    assert PLANS["main"][: len(PLANS["dof_tests"]) - 1] == PLANS["dof_tests"][:-1]
+    tests_end = max(i for i, (_, op, _) in enumerate(calls) if op == "set_parameters")
+    after = calls[tests_end:]  # both learners back at their own ε; both DOFs for the task
+    assert ("hlc", "set_following_dofs", (True, True)) in after
+    assert ("sim", "move_target", (1.6, 0.0, 0.6, 0.05)) in after  # to the circle's start
+    push = after.index(("sim", "reset", (1, *PUSH_ROBOT_START)))
+    assert ("sim", "move_target", (*PUSH_TARGET_END_M, 0.05)) in after[push:]
 
 
 @pytest.mark.timeout(20)
