@@ -90,7 +90,7 @@ hosts:
     security: {allow: [command, supervise]}
     objects:                  # the supervision console joins here when it exists
       # `o2ca2 launch deployments/uris.yaml --headless`: the fixed target-following scenario of
-      # the main job (learn yaw, learn X, teleoperation test, follow a moving target, report);
-      # the launch ends when it has written its report (runs/target-following/).
+      # the main job (learn X, then yaw, each with its tests; follow a moving target; the push;
+      # report); the launch ends when it has written its report (runs/target-following/).
       - {name: scenario, class: "objects.supervision.scenario:TargetFollowingScenario",
          scenario: true, depends_on: [high_level_controller, simulator, ground_truth]}
