@@ -1,12 +1,16 @@
-"""FrameGaps: a missed frame is told apart by where it was lost (camera, transit, feed queue)."""
+"""A watched camera: one subscription however many threads look for frames; a missed frame is
+told apart by where it was lost (camera, transit, feed queue)."""
 
 from __future__ import annotations
 
 import logging
+import threading
+import time
+from typing import Any
 
 import pytest
 
-from objects.sensors.camera_source import FrameGaps
+from objects.sensors.camera_source import CameraSource, FrameGaps
 
 PERIOD_S = 0.08
 
@@ -51,3 +55,43 @@ def test_a_frame_replaced_in_the_queue(caplog: pytest.LogCaptureFixture) -> None
     line = _line(caplog, [(0, 0, 1), (1, 1, 2), (3, 3, 4), (4, 4, 5)])
     assert "1 gaps" in line
     assert "0 unsent by the camera, 1 published and not taken (1 of them arrived" in line
+
+
+class _SlowSystem:
+    """Counts subscriptions; each takes a while, like a transport round trip."""
+
+    def __init__(self) -> None:
+        self.watches = 0
+
+    def watch(self, target: str, topic: str, callback: Any, interface: Any) -> Any:
+        self.watches += 1
+        time.sleep(0.05)
+        return self
+
+    def undeclare(self) -> None:
+        pass
+
+
+class _Interface:
+    interface = None
+
+
+class _Servant:
+    def __init__(self, system: _SlowSystem) -> None:
+        self.system = system
+
+
+class _Served:
+    def __init__(self, system: _SlowSystem) -> None:
+        self._o2ca2_servant = _Servant(system)
+        self.log = logging.getLogger("test.frame_gaps")
+
+
+def test_the_frame_thread_and_the_step_subscribe_once() -> None:
+    system = _SlowSystem()
+    camera = CameraSource("camera_downward", _Interface, owner=_Served(system))
+    waiting = threading.Thread(target=camera.wait, args=(0.1,))
+    waiting.start()  # the frame worker's first wait ...
+    assert camera.frames() == []  # ... and the periodic step's first look, at the same time
+    waiting.join()
+    assert system.watches == 1
