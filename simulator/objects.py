@@ -229,7 +229,8 @@ class CameraDevice(CameraSkeleton):
     the frame attribute); the 20 ms periodic step then only stands in for a grabber that is not
     running. ``on_snapshot=False`` leaves the work to the periodic step (up to 20 ms later).
     Every :data:`REPORT_FRAMES` frames the log gets how long after the exposure the frames were
-    published (``published``) and the render time (``render``).
+    published (``published``), the render time (``render``), the time the publication took
+    (``send``: encoding and the transport's put) and how many camera ticks got no frame.
     """
 
     def __init__(
@@ -244,7 +245,9 @@ class CameraDevice(CameraSkeleton):
         self._stop = threading.Event()
         self._grabbing: threading.Thread | None = None
         self._publishing = threading.Lock()  # one frame is published once, by one thread
-        self._timing: dict[str, list[float]] = {"published": [], "render": []}
+        self._timing: dict[str, list[float]] = {"published": [], "render": [], "send": []}
+        self._last_stamp_s: float | None = None
+        self._unpublished = 0  # camera ticks with no frame published, since the last log line
         world(world_name)
 
     def _latest(self) -> Frame | None:
@@ -294,19 +297,30 @@ class CameraDevice(CameraSkeleton):
         if live is None or live.number == self._published:
             return
         self._published = live.number
+        if self._last_stamp_s is not None and live.stamp_s > self._last_stamp_s:
+            ticks = round((live.stamp_s - self._last_stamp_s) / (CAMERA_TICKS * TICK_S))
+            self._unpublished += max(0, ticks - 1)
+        self._last_stamp_s = live.stamp_s
         rendered = self.clock.now()
         self.publish("frame")
+        sent = self.clock.now()
         self._timing["render"].append(rendered - t0)
-        self._timing["published"].append(self.clock.now() - live.stamp_s)
+        self._timing["send"].append(sent - rendered)
+        self._timing["published"].append(sent - live.stamp_s)
         if len(self._timing["published"]) >= REPORT_FRAMES:
             parts = [
                 f"{key} mean {1e3 * sum(v) / len(v):.0f} ms max {1e3 * max(v):.0f} ms (n {len(v)})"
                 for key, v in sorted(self._timing.items())
             ]
             self.log.info(
-                "%s: last %d frames: %s", self.object_name, REPORT_FRAMES, ", ".join(parts)
+                "%s: last %d frames: %s; %d camera ticks without a frame",
+                self.object_name,
+                REPORT_FRAMES,
+                ", ".join(parts),
+                self._unpublished,
             )
-            self._timing = {"published": [], "render": []}
+            self._timing = {"published": [], "render": [], "send": []}
+            self._unpublished = 0
 
     def _grabber(self, servant: Any) -> None:
         """Wait for each snapshot of the shared world; render and publish it at once."""
