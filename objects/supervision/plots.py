@@ -43,37 +43,49 @@ def running_mean_20(values: Sequence[float]) -> np.ndarray:
 
 
 def plot_run(samples: Sequence[Any], phase_starts: dict[str, float], path: Path) -> None:
-    """Rewards, trajectory and activations of one run (samples: :class:`.report.Sample`-like)."""
+    """Rewards, activations, each behaviour's surge and yaw action with the coordinated response
+    (Fig. 7.12), and the trajectory (Fig. 7.11) of one run (samples: :class:`.report.Sample`-like
+    records)."""
     plt = _plt()
     t = np.array([s.t_s for s in samples])
-    fig = plt.figure(figsize=(13, 9))
-    grid = fig.add_gridspec(3, 2, width_ratios=(1.6, 1.0))
+    fig = plt.figure(figsize=(13, 11))
+    grid = fig.add_gridspec(4, 2, width_ratios=(1.6, 1.0))
     ax_r = fig.add_subplot(grid[0, 0])
     ax_r.plot(t, running_mean_20([s.reward_x for s in samples]), label="X DOF")
     ax_r.plot(t, running_mean_20([s.reward_yaw for s in samples]), label="yaw DOF")
     for name, start in phase_starts.items():
         ax_r.axvline(start, color="grey", lw=0.6)
-        ax_r.text(start, 1.05, name, fontsize=7, rotation=0)
-    ax_r.set_ylim(-1.1, 1.2)
+        ax_r.text(start, -1.05, f" {name}", fontsize=7, rotation=90, va="bottom")
+    ax_r.set_ylim(-1.1, 1.1)
     ax_r.set_ylabel("mean of last 20 rewards")
-    ax_r.legend(loc="lower right", fontsize=8)
+    ax_r.legend(loc="upper right", fontsize=8)
     ax_a = fig.add_subplot(grid[1, 0], sharex=ax_r)
     for name in _BEHAVIOURS:
         ax_a.plot(t, [s.responses[name][0] for s in samples], label=name, color=_COLOURS[name])
     ax_a.set_ylabel("activation")
     ax_a.legend(loc="upper right", fontsize=7, ncol=2)
-    ax_v = fig.add_subplot(grid[2, 0], sharex=ax_r)
-    ax_v.plot(t, [s.coordinated[1] for s in samples], label="coordinated surge", color="k")
-    ax_v.plot(t, [s.coordinated[2] for s in samples], label="coordinated yaw", color="tab:blue")
-    ax_v.set_ylabel("normalized action")
-    ax_v.set_xlabel("time [s]")
-    ax_v.legend(loc="upper right", fontsize=7)
+    for row, (axis, dof) in enumerate(((1, "surge"), (2, "yaw")), start=2):
+        ax = fig.add_subplot(grid[row, 0], sharex=ax_r)
+        for name in _BEHAVIOURS:
+            active = [
+                s.responses[name][axis] if s.responses[name][0] > 0 else math.nan for s in samples
+            ]  # a behaviour's action is drawn while it is active
+            ax.plot(t, active, lw=0.7, color=_COLOURS[name], label=name)
+        ax.plot(t, [s.coordinated[axis] for s in samples], color="k", lw=1.0, label="coordinated")
+        ax.set_ylim(-1.1, 1.1)
+        ax.set_ylabel(f"{dof} action")
+        ax.legend(loc="upper right", fontsize=7, ncol=3)
+    ax.set_xlabel("time [s]")
     ax_t = fig.add_subplot(grid[:, 1])
     theta = np.linspace(0.0, 2.0 * math.pi, 200)
     ax_t.plot(2.25 * np.cos(theta), 2.25 * np.sin(theta), color="k", lw=1)
     ax_t.plot(1.75 * np.cos(theta), 1.75 * np.sin(theta), color="tab:red", lw=0.5, ls=":")
-    ax_t.plot([s.robot_x for s in samples], [s.robot_y for s in samples], lw=0.8, label="robot")
-    ax_t.plot([s.target_x for s in samples], [s.target_y for s in samples], lw=0.8, label="target")
+    for who, colour in (("robot", "tab:blue"), ("target", "tab:orange")):
+        x, y = _broken_at_jumps(
+            [getattr(s, f"{who}_x") for s in samples], [getattr(s, f"{who}_y") for s in samples]
+        )
+        ax_t.plot(x, y, lw=0.8, color=colour, label=who)
+        ax_t.plot(x[:1], y[:1], "o", ms=4, color=colour)  # where it started
     ax_t.set_aspect("equal")
     ax_t.set_xlim(-2.4, 2.4)
     ax_t.set_ylim(-2.4, 2.4)
@@ -84,6 +96,16 @@ def plot_run(samples: Sequence[Any], phase_starts: dict[str, float], path: Path)
     path.parent.mkdir(parents=True, exist_ok=True)
     fig.savefig(path, dpi=100)
     plt.close(fig)
+
+
+def _broken_at_jumps(
+    x: Sequence[float], y: Sequence[float], jump_m: float = 0.3
+) -> tuple[np.ndarray, np.ndarray]:
+    """The path with a gap (NaN) wherever it jumps more than ``jump_m`` in one step (a reset
+    puts the robot or the target elsewhere): no line is drawn across the tank there."""
+    xs, ys = np.asarray(x, dtype=float), np.asarray(y, dtype=float)
+    jumps = np.flatnonzero(np.hypot(np.diff(xs), np.diff(ys)) > jump_m) + 1
+    return np.insert(xs, jumps, math.nan), np.insert(ys, jumps, math.nan)
 
 
 def plot_policy_maps(
