@@ -90,6 +90,36 @@ class ForwardRenderer:
             if render.noise_sigma_dn > 0
             else None
         )
+        self._warm_up()
+
+    def _warm_up(self) -> None:
+        """Load (or compile) the sphere kernel for both array layouts a frame can pass it.
+
+        The target's box is a view of the per-pixel arrays: strided when it is narrower than the
+        image, contiguous when it spans the full width (a close target), and numba compiles one
+        version per layout. Compiled lazily, the contiguous one was built during the first frame
+        of a close target: that frame took 1.4 s (measured; the simulator's process held the GIL
+        meanwhile). Two 2-row patches, rendered into scratch, make both exist beforehand.
+        """
+        scratch = np.zeros((2, self._w, 3), dtype=np.float32)
+        centre, up = np.array([0.0, 0.0, 1.0]), np.array([0.0, -1.0, 0.0])
+        for cols in (slice(0, 2), slice(0, self._w)):
+            sphere_patch(
+                self._rx[0:2, cols],
+                self._ry[0:2, cols],
+                centre,
+                0.1,
+                1e-3,
+                up,
+                AMBIENT,
+                DIFFUSE,
+                1.0,
+                self._refl,
+                self._atten,
+                self._veil,
+                self._exp_full[0:2, cols],
+                scratch[:, cols],
+            )
 
     def reseeded(self, rng: np.random.Generator) -> ForwardRenderer:
         """A renderer of the same camera and scene whose sensor noise comes from ``rng`` (what a

@@ -1,4 +1,5 @@
-"""The forward camera's numba kernels let the other threads of the process run while they work.
+"""The forward camera's numba kernels: they let the other threads of the process run while they
+work, and no frame waits for one to be compiled.
 
 The simulator's 10 ms physics thread shares its interpreter with both cameras' renders; a kernel
 holding the GIL would keep it waiting for the whole ray loop. Each test runs a kernel on a large
@@ -17,6 +18,9 @@ import numpy as np
 import pytest
 
 from simulator._kernels import background_rays, sphere_patch
+from simulator.camera_model import default_forward_camera
+from simulator.params import CameraRenderParams, TankParams, TargetParams, WaterParams
+from simulator.render_forward import ForwardRenderer
 
 SWITCH_INTERVAL_S = 30.0
 """Longer than any kernel call here: the interpreter never takes the GIL from a running thread."""
@@ -111,3 +115,23 @@ def test_sphere_patch_lets_other_threads_run(long_switch_interval: None) -> None
     kernel, img = inputs(1500)
     assert _main_thread_ran_during(kernel)
     assert img.max() > 0  # the sphere was drawn
+
+
+def test_no_frame_compiles_a_kernel() -> None:
+    """Built, the forward renderer has every kernel version its frames use: a far target (a
+    strided patch), one filling the image (a contiguous patch) and none compile anything new."""
+    renderer = ForwardRenderer(
+        default_forward_camera(),
+        CameraRenderParams(),
+        WaterParams(),
+        TankParams(),
+        TargetParams(),
+        np.random.default_rng(0),
+    )
+    eta = np.array([0.0, 0.0, 0.6, 0.0, 0.0, 0.0])
+    r_tc, camera_t = renderer.camera.pose_in_tank(eta)
+    before = (len(sphere_patch.signatures), len(background_rays.signatures))
+    renderer.render(eta, None)  # the background only, as at the warm-up of a live world
+    for distance_m in (2.0, 1.0, 0.3, 0.2, 0.16):  # from a small patch to the whole image
+        renderer.render(eta, camera_t + r_tc[:, 2] * distance_m)
+    assert (len(sphere_patch.signatures), len(background_rays.signatures)) == before
