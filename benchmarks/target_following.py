@@ -57,8 +57,7 @@ from objects.supervision.experiments import (  # noqa: E402
 )
 from objects.supervision.plots import plot_convergence, plot_policy_maps, plot_run  # noqa: E402
 from objects.supervision.report import Sample  # noqa: E402
-
-THESIS_ITERATIONS = {"x": 370, "yaw": 200}
+from objects.supervision.thesis_setup import THESIS_ITERATIONS  # noqa: E402
 
 
 def _samples(records: list[StepRecord], phase: str) -> list[Sample]:

@@ -10,8 +10,9 @@
 * :func:`push_to_wall` — coordination (Fig. 7.13): the target is pushed towards the robot, which
   backs off until wall avoidance stops it between target and wall.
 
-Convergence criterion (:func:`iterations_to_learn`): the first iteration at which the mean of the
-last 20 rewards reaches ``threshold`` (0.9) — "near 1" — during learning, with ε = 0.3.
+Start, tests and convergence criterion (:func:`~.thesis_setup.iterations_to_learn`: the first
+iteration at which the mean of the last 20 rewards reaches 0.9 — "near 1" — during learning, with
+ε = 0.3) are :mod:`.thesis_setup`'s, shared with the deployed scenario.
 """
 
 from __future__ import annotations
@@ -22,7 +23,15 @@ from dataclasses import dataclass
 import numpy as np
 
 from objects.supervision.closed_loop import ClosedLoop, LoopConfig, StepRecord
-from objects.supervision.plots import running_mean_20
+from objects.supervision.thesis_setup import (
+    PUSH_ROBOT_START,
+    PUSH_TARGET_END_M,
+    PUSH_TARGET_START_M,
+    START_YAW_RAD,
+    TARGET_NEAR_WALL_M,
+    TELEOP,
+    iterations_to_learn,
+)
 
 __all__ = [
     "DofRun",
@@ -31,10 +40,6 @@ __all__ = [
     "learn_dof",
     "push_to_wall",
 ]
-
-TARGET_NEAR_WALL = (2.1, 0.0, 0.6)  # [m] the thesis's start: target next to the wall
-START_YAW = {"x": 0.0, "yaw": -0.35}  # [rad] yaw: the target starts 20° to starboard (r = -1)
-TELEOP = {"x": (-1.0, 0.0, 4.0), "yaw": (0.0, 1.0, 1.5)}  # surge, yaw, duration [s] per DOF
 
 
 @dataclass
@@ -49,15 +54,6 @@ class DofRun:
     teleop_return_steps: int | None  # iterations after release until r = 1 again
     teleop_rewards: list[float]  # rewards of the teleoperation test (drive away, release)
     loop: ClosedLoop
-
-
-def iterations_to_learn(rewards: list[float], threshold: float = 0.9) -> int | None:
-    """First iteration (1-based) whose mean of the last 20 rewards (20 full) is ≥ threshold."""
-    m = running_mean_20(rewards)
-    for i in range(19, len(m)):
-        if m[i] >= threshold:
-            return i + 1
-    return None
 
 
 def _config(
@@ -103,7 +99,7 @@ def learn_dof(
     the main job (yaw is learnt first); without it the other DOF's action is 0. ``latency``:
     :class:`LoopConfig` latency fields (e.g. :data:`~.closed_loop.DEPLOYED_LATENCY`); ``layer``:
     :class:`~objects.controllers.behaviour_layer.LayerConfig` overrides."""
-    start = (0.0, 0.0, 0.6, 0.0, 0.0, START_YAW[dof])
+    start = (0.0, 0.0, 0.6, 0.0, 0.0, START_YAW_RAD[dof])
     dofs = (dof, "yaw") if yaw_from is not None and dof == "x" else (dof,)
     config = LoopConfig(
         seed=seed,
@@ -118,7 +114,7 @@ def learn_dof(
     if yaw_from is not None:
         loop.learners["yaw"] = yaw_from.loop.learners["yaw"]
         loop.learners["yaw"].forget_episode()
-    x, y, z = TARGET_NEAR_WALL
+    x, y, z = TARGET_NEAR_WALL_M
     loop.sim.set_scenario("static", x=x, y=y, z=z)
     records = loop.run_steps(iterations)
     rewards = [_reward(r, dof) for r in records]
@@ -181,14 +177,16 @@ def push_to_wall(
 ) -> ClosedLoop:
     """The target, followed at the learnt distance, is pushed towards the robot, whose back is to
     the wall (robot at x = -1.0 m facing +x): wall avoidance must stop it before the wall."""
-    start = (-1.0, 0.0, 0.6, 0.0, 0.0, 0.0)
-    loop = ClosedLoop(_config(seed, start, latency, layer))
+    x, y, z, yaw = PUSH_ROBOT_START
+    loop = ClosedLoop(_config(seed, (x, y, z, 0.0, 0.0, yaw), latency, layer))
     loop.learners["x"] = x_run.loop.learners["x"]
     loop.learners["yaw"] = yaw_run.loop.learners["yaw"]
     for learner in loop.learners.values():
         learner.forget_episode()
-    loop.sim.set_scenario("static", x=-0.05, y=0.0, z=0.6)
+    x, y, z = PUSH_TARGET_START_M
+    loop.sim.set_scenario("static", x=x, y=y, z=z)
     loop.run_steps(round(10.0 / 0.3))  # settle at the learnt distance
-    loop.sim.set_scenario("moved", x=-1.45, y=0.0, z=0.6, speed=speed_m_s)
+    x, y, z = PUSH_TARGET_END_M
+    loop.sim.set_scenario("moved", x=x, y=y, z=z, speed=speed_m_s)
     loop.run_steps(round(duration_s / 0.3))
     return loop
