@@ -6,7 +6,8 @@ Per variant and DOF, the same runs as ``benchmarks/target_following.py`` (learni
 thesis's start, greedy test, teleoperation test; identical numbers for the same options) on two
 worker processes, and one summary line: reached / at or below the thesis, median and largest
 iterations to the criterion, greedy tests ≥ 0.9, their median, teleoperation returns, mean
-reward of the last 100 learning iterations; then the per-seed greedy means and iterations.
+reward of the last 100 learning iterations; then the per-seed greedy means, iterations and
+teleoperation return iterations.
 docs/controllers.md ("Learning, what was tried") quotes these lines.
 
 Run: ``python benchmarks/target_following_variants.py VARIANTS.json [--seeds N] [--only a,b]``
@@ -71,6 +72,7 @@ def summary(dof: str, results: list[Result]) -> str:
         f" | last-100 {np.mean([r[6] for r in results]):.2f}"
         f" | greedy {','.join(f'{g:.2f}' for g in greedy)}"
         f" | it. {','.join('—' if i is None else str(i) for i in its)}"
+        f" | back {','.join('—' if r[5] is None else str(r[5]) for r in results)}"
     )
 
 

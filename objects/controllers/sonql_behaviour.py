@@ -64,6 +64,7 @@ from objects.controllers.rewards import X_REWARD, YAW_REWARD, RewardBands
 from objects.controllers.sonql import SONQL, SONQLConfig
 from objects.controllers.sonql import load as load_agent
 from objects.controllers.sonql import save as save_agent
+from objects.controllers.sonql.database import LearningSample
 
 __all__ = ["SonqlBehaviour"]
 
@@ -101,6 +102,7 @@ class SonqlBehaviour(SonqlBehaviourSkeleton):
         limit_normalized: bool = False,
         action_lookahead_s: float = 0.0,
         saturation_edge: float = 1.0,
+        far_group: float = 0.0,
         seed: int | None = None,
     ) -> None:
         if dof not in _REWARDS:
@@ -126,6 +128,11 @@ class SonqlBehaviour(SonqlBehaviourSkeleton):
             raise ValueError(
                 f"SonqlBehaviour.saturation_edge: must be in (0, 1], got {saturation_edge}"
             )
+        if not (far_group == 0.0 or 0.0 < far_group < 2.0):
+            raise ValueError(
+                f"SonqlBehaviour.far_group: must be 0 (off) or in (0, 2), got {far_group}"
+            )
+        self._far_group = float(far_group)
         self._limit_normalized = bool(limit_normalized)
         self._action_lookahead_s = float(action_lookahead_s)
         self._saturation_edge = float(saturation_edge)
@@ -211,15 +218,25 @@ class SonqlBehaviour(SonqlBehaviourSkeleton):
             if executed is not None:
                 agent.record_action([executed])
             # bridge: (s_last, a, -1, s_observed_again); terminal: a new episode starts here
-            agent.update_database(agent.assemble_sample(state, -1.0))
+            self._store(agent.assemble_sample(state, -1.0))
         else:
             if executed is not None:
                 agent.record_action([executed])
-            agent.update_database(agent.assemble_sample(state, reward))
+            self._store(agent.assemble_sample(state, reward))
         self._has_episode = True
         self._last_state = state
         self._last_position, self._last_velocity = float(state[0]), float(state[1])
         return self._act(state)
+
+    def _store(self, sample: LearningSample | None) -> None:
+        """Add ``sample`` to the database; with ``far_group``, a sample whose state lies at least
+        that far from the goal (in f) is in the far-end group, replaced only by far-end samples."""
+        if sample is None:
+            return
+        far = self._far_group > 0.0 and abs(float(sample.state[0]) - self._reward.goal) >= (
+            self._far_group
+        )
+        self._agent.update_database(sample, 1 if far else 0)
 
     def _act(self, state: np.ndarray) -> float:
         """The ε-greedy action for ``state`` (predicted ``action_lookahead_s`` ahead at the
@@ -242,7 +259,7 @@ class SonqlBehaviour(SonqlBehaviourSkeleton):
             agent.record_action([executed])
         if self._parameters.lost_sample == LostSample.LOST_TERMINAL:
             if self._last_state is not None:
-                agent.update_database(agent.assemble_sample(self._last_state, -1.0, terminal=True))
+                self._store(agent.assemble_sample(self._last_state, -1.0, terminal=True))
             agent.reset_episode()
 
     def get_parameters(self) -> SonqlParameters:

@@ -103,12 +103,13 @@ class SONQL:
             self._prev_state = self._prev_action = self._prev_prev_action = None
 
     # -- phase 2 ---------------------------------------------------------------------------
-    def update_database(self, sample: LearningSample | None) -> None:
-        """Phase 2: add ``sample`` with the density replacement rule (no-op for ``None``)."""
+    def update_database(self, sample: LearningSample | None, group: int = 0) -> None:
+        """Phase 2: add ``sample`` with the density replacement rule (no-op for ``None``), which
+        removes only samples of the same ``group`` (see :class:`.database.SampleDatabase`)."""
         if sample is None:
             return
         with self.lock:
-            self._cursor = self.database.add(sample, self._cursor)
+            self._cursor = self.database.add(sample, self._cursor, group)
 
     # -- phase 3 ---------------------------------------------------------------------------
     def _new_order(self) -> None:

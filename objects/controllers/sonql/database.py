@@ -3,7 +3,9 @@
 A sample is (s_t, a_t, r_{t+1}, s_{t+1}, terminal), stored normalized. A new sample removes every
 stored sample whose (s, a, r) vector is closer than the density parameter t (Euclidean distance,
 states and actions in [−1, 1], reward divided by ``reward_scale``); the new sample is always kept.
-Stored samples keep their insertion order, the newest last.
+Stored samples keep their insertion order, the newest last. Each sample may carry a group
+(default 0): the replacement rule then acts within a group only (a new sample never removes one
+of another group); with one group it is the thesis's rule.
 """
 
 from __future__ import annotations
@@ -13,7 +15,7 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import NDArray
 
-from .kernels import db_insert
+from .kernels import db_insert, db_insert_grouped
 
 
 @dataclass(frozen=True)
@@ -61,20 +63,22 @@ class SampleDatabase:
         self.R = np.zeros(capacity)
         self.S2 = np.zeros((capacity, n_state))
         self.T = np.zeros(capacity, dtype=np.bool_)
+        self.G = np.zeros(capacity, dtype=np.int64)
+        self._grouped = False  # a sample of a group other than 0 was stored
 
     def __len__(self) -> int:
         return self.n
 
     def _grow(self) -> None:
         cap = 2 * self.S.shape[0]
-        for name in ("S", "A", "R", "S2", "T"):
+        for name in ("S", "A", "R", "S2", "T", "G"):
             old = getattr(self, name)
             new = np.zeros((cap, *old.shape[1:]), dtype=old.dtype)
             new[: self.n] = old[: self.n]
             setattr(self, name, new)
 
-    def add(self, sample: LearningSample, cursor: int = 0) -> int:
-        """Insert ``sample`` by the replacement rule.
+    def add(self, sample: LearningSample, cursor: int = 0, group: int = 0) -> int:
+        """Insert ``sample`` by the replacement rule, within ``group``.
 
         ``cursor`` is the position of the next sample of an unfinished sweep; the returned value
         is that position after the removals (the caller's sweep resumes there).
@@ -82,15 +86,22 @@ class SampleDatabase:
         if self.n + 1 >= self.S.shape[0]:
             self._grow()
         r = float(sample.reward) / self.reward_scale
-        self.n, cursor = db_insert(
-            self.S, self.A, self.R, self.S2, self.T, self.n,
-            np.asarray(sample.state, np.float64), np.asarray(sample.action, np.float64), r,
-            np.asarray(sample.next_state, np.float64), bool(sample.terminal),
-            self.density, cursor,
-        )  # fmt: skip
+        s, a = np.asarray(sample.state, np.float64), np.asarray(sample.action, np.float64)
+        s2, terminal = np.asarray(sample.next_state, np.float64), bool(sample.terminal)
+        self._grouped = self._grouped or group != 0
+        if self._grouped:
+            self.n, cursor = db_insert_grouped(
+                self.S, self.A, self.R, self.S2, self.T, self.G, self.n,
+                s, a, r, s2, terminal, int(group), self.density, cursor,
+            )  # fmt: skip
+        else:  # one group (G stays 0): the thesis's rule
+            self.n, cursor = db_insert(
+                self.S, self.A, self.R, self.S2, self.T, self.n,
+                s, a, r, s2, terminal, self.density, cursor,
+            )  # fmt: skip
         if self.max_samples is not None and self.n > self.max_samples:
             drop = self.n - self.max_samples
-            for name in ("S", "A", "R", "S2", "T"):
+            for name in ("S", "A", "R", "S2", "T", "G"):
                 arr = getattr(self, name)
                 arr[: self.max_samples] = arr[drop : self.n].copy()
             self.n = self.max_samples
@@ -115,7 +126,7 @@ class SampleDatabase:
         n = self.n
         return {
             "db_S": self.S[:n].copy(), "db_A": self.A[:n].copy(), "db_R": self.R[:n].copy(),
-            "db_S2": self.S2[:n].copy(), "db_T": self.T[:n].copy(),
+            "db_S2": self.S2[:n].copy(), "db_T": self.T[:n].copy(), "db_G": self.G[:n].copy(),
         }  # fmt: skip
 
     def load_state_dict(self, data: dict[str, NDArray]) -> None:
@@ -125,4 +136,6 @@ class SampleDatabase:
             self._grow()
         self.S[:n], self.A[:n], self.R[:n] = data["db_S"], data["db_A"], data["db_R"]
         self.S2[:n], self.T[:n] = data["db_S2"], data["db_T"]
+        self.G[:n] = data.get("db_G", 0)  # files saved before groups: one group
+        self._grouped = bool(self.G[:n].any())
         self.n = n

@@ -212,6 +212,44 @@ def db_insert(S, A, R, S2, T, n, s, a, r, s2, terminal, density, cursor):
     return keep + 1, new_cursor
 
 
+@njit(cache=True)
+def db_insert_grouped(S, A, R, S2, T, G, n, s, a, r, s2, terminal, g, density, cursor):
+    """:func:`db_insert` within a group: only stored samples of group ``g`` (``G[k] == g``) can be
+    removed by the new sample, which is stored with group ``g``. With one group it is
+    :func:`db_insert`. Returns ``(new n, new cursor)``. Capacity must exceed ``n``."""
+    n_s = s.shape[0]
+    m = a.shape[0]
+    t2 = density * density
+    keep = 0
+    new_cursor = cursor
+    for k in range(n):
+        if G[k] == g:
+            d2 = (R[k] - r) ** 2
+            for i in range(n_s):
+                d2 += (S[k, i] - s[i]) ** 2
+            for i in range(m):
+                d2 += (A[k, i] - a[i]) ** 2
+            if d2 < t2:
+                if k < cursor:
+                    new_cursor -= 1
+                continue
+        if keep != k:
+            S[keep] = S[k]
+            A[keep] = A[k]
+            R[keep] = R[k]
+            S2[keep] = S2[k]
+            T[keep] = T[k]
+            G[keep] = G[k]
+        keep += 1
+    S[keep] = s
+    A[keep] = a
+    R[keep] = r
+    S2[keep] = s2
+    T[keep] = terminal
+    G[keep] = g
+    return keep + 1, new_cursor
+
+
 @njit(cache=True, inline="always")
 def phi(v):
     """φ(v) = 1.7159·tanh(0.6667·v) through one exp (about 2× faster than libm's tanh).

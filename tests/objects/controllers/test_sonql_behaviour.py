@@ -149,6 +149,32 @@ def test_a_saturated_position_is_not_learnt_from_but_acted_on() -> None:
     assert _db(plain).sample(len(_db(plain)) - 1).next_state[0] == pytest.approx(1.0)
 
 
+def test_far_end_samples_are_replaced_only_by_far_end_samples() -> None:
+    """With ``far_group`` 0.9, X samples whose state lies ≥ 0.9 from the goal (f_x ≥ 0.65) form
+    their own group: the samples nearer the goal never remove them, while far-end samples still
+    replace each other by the density rule; off by default (one group, the thesis's rule)."""
+
+    def states(learner: SonqlBehaviour) -> list[float]:
+        db = _db(learner)
+        return [round(float(db.sample(k).state[0]), 2) for k in range(len(db))]
+
+    for far_group in (0.9, 0.0):
+        learner = SonqlBehaviour("x", seed=3, far_group=far_group)
+        for position in (0.75, 0.6, 0.5, 0.4, 0.3):  # r = -1, each within t = 0.5 of the last
+            learner.new_sample(position, 0.0, True, 0.0)
+        assert states(learner) == ([0.75, 0.4] if far_group else [0.4])
+    learner.new_sample(0.7, 0.0, True, 0.0)
+    learner.new_sample(0.7, 0.0, True, 0.0)
+    # default: the far sample replaced the near one; grouped: it replaces the far one only
+    assert states(learner) == [0.7]
+    grouped = SonqlBehaviour("x", seed=3, far_group=0.9)
+    for position in (0.75, 0.6, 0.5, 0.4, 0.3, 0.7, 0.7):
+        grouped.new_sample(position, 0.0, True, 0.0)
+    assert states(grouped) == [0.3, 0.7]
+    with pytest.raises(ValueError, match="far_group"):
+        SonqlBehaviour("x", far_group=-0.5)
+
+
 def test_learner_options_are_parameters_through_the_stub() -> None:
     """lost_sample and saturation_unobserved are configured by set_parameters (not only by the
     constructor), and the learner then behaves accordingly."""

@@ -66,3 +66,27 @@ def test_grows_beyond_initial_capacity() -> None:
 def test_negative_density_rejected() -> None:
     with pytest.raises(ValueError, match="density"):
         SampleDatabase(1, 1, density=-0.1)
+
+
+def test_a_sample_replaces_only_samples_of_its_group() -> None:
+    db = SampleDatabase(1, 1, density=0.1)
+    db.add(ls(0.0, 0.0, -1.0), group=1)
+    db.add(ls(0.02, 0.0, -1.0))  # within 0.1, but group 0: the group-1 sample stays
+    assert len(db) == 2
+    db.add(ls(0.03, 0.0, -1.0), group=1)  # replaces the group-1 sample only
+    assert len(db) == 2
+    assert [db.sample(k).state[0] for k in range(2)] == [0.02, 0.03]
+    assert list(db.G[:2]) == [0, 1]
+
+
+def test_groups_are_saved_and_old_files_load_as_one_group() -> None:
+    db = SampleDatabase(1, 1, density=0.1)
+    db.add(ls(0.0, 0.0, -1.0), group=1)
+    db.add(ls(0.5, 0.0, -1.0))
+    data = db.state_dict()
+    copy = SampleDatabase(1, 1, density=0.1)
+    copy.load_state_dict(data)
+    assert list(copy.G[:2]) == [1, 0]
+    old = SampleDatabase(1, 1, density=0.1)
+    old.load_state_dict({k: v for k, v in data.items() if k != "db_G"})
+    assert len(old) == 2 and not old.G[:2].any()
