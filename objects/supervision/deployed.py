@@ -297,7 +297,10 @@ def _plot_convergence(runs: list[dict[str, Any]], out: Path, tag: str) -> None:
 
 def dof_tests_table(runs: list[dict[str, Any]]) -> str:
     """One row per seed (criterion iterations, greedy mean, return iterations per DOF, wall
-    contacts, overruns at start-up / in the scenario, CPU), then the counts over the seeds."""
+    contacts, overruns, CPU), then the counts over the seeds. Overruns: every late step of every
+    object by its runtime status (complete, start-up included), and those the launch log shows
+    from the scenario's first phase on (the log groups late steps per second, so it may count
+    fewer)."""
     from objects.supervision.thesis_setup import THESIS_ITERATIONS
 
     def cell(value: Any, form: str = "{}") -> str:
@@ -307,6 +310,8 @@ def dof_tests_table(runs: list[dict[str, Any]]) -> str:
     for run in runs:
         tests = (run.get("scenario") or {}).get("dof_tests", {})
         during = sum(run.get("overruns_during_scenario", {}).values())
+        timing = (run.get("scenario") or {}).get("timing", {})
+        total = sum(int(t.get("overruns", 0)) for t in timing.values())
         cells = [str(run.get("seed"))]
         for dof in ("x", "yaw"):
             t = tests.get(dof, {})
@@ -321,14 +326,15 @@ def dof_tests_table(runs: list[dict[str, Any]]) -> str:
         contacts = (run.get("scenario") or {}).get("wall_contacts")
         cells += [
             cell(contacts),
-            f"{run.get('overruns_total', 0) - during} / {during}",
+            f"{total} / {during}",
             cell(run.get("cpu_cores_mean")),
         ]
-        tally["no overrun in the scenario"] += during == 0
+        tally["no overrun"] += total == 0 and during == 0
         rows.append("| " + " | ".join(cells) + " |")
     head = (
         "| seed | X it. | X greedy | X back | yaw it. | yaw greedy | yaw back | wall contacts"
-        " | overruns start-up / scenario | CPU [cores] |\n|---|---|---|---|---|---|---|---|---|---|"
+        " | overruns: all (status) / scenario (log) | CPU [cores] |\n"
+        "|---|---|---|---|---|---|---|---|---|---|"
     )
     n = len(runs)
     counts = ", ".join(f"{k} {v}/{n}" for k, v in tally.items())

@@ -107,7 +107,11 @@ def test_dof_tests_table_has_a_row_per_seed_and_the_counts() -> None:
         }
         return {
             "seed": seed,
-            "scenario": {"dof_tests": tests, "wall_contacts": 0},
+            "scenario": {
+                "dof_tests": tests,
+                "wall_contacts": 0,
+                "timing": {"sim": {"overruns": 2 * during}, "hlc": {"overruns": 0}},
+            },
             "overruns_total": 2 + during,
             "overruns_during_scenario": {"sim": during},
             "cpu_cores_mean": 0.5,
@@ -115,14 +119,14 @@ def test_dof_tests_table_has_a_row_per_seed_and_the_counts() -> None:
 
     table = deployed.dof_tests_table([run(1, 80, 1.0, 0), run(2, None, 0.5, 3)])
     lines = table.splitlines()
-    assert lines[2].startswith("| 1 | 80 | +0.95 | 12 | 60 | +1.00 | — | 0 | 2 / 0 | 0.5 |")
-    assert lines[3].startswith("| 2 | — | +0.95 | 12 | 60 | +0.50 | — | 0 | 2 / 3 |")
+    assert lines[2].startswith("| 1 | 80 | +0.95 | 12 | 60 | +1.00 | — | 0 | 0 / 0 | 0.5 |")
+    assert lines[3].startswith("| 2 | — | +0.95 | 12 | 60 | +0.50 | — | 0 | 6 / 3 |")
     counts = lines[-1]
     for part in (
         "x ≤ thesis 1/2",
         "yaw ≤ thesis 2/2",
         "yaw greedy ≥ 0.9 1/2",
         "yaw returns 0/2",
-        "no overrun in the scenario 1/2",
+        "no overrun 1/2",
     ):
         assert part in counts
