@@ -191,6 +191,7 @@ class Feed(Generic[T]):
         self._now = now
         self._next_attempt = 0.0
         self._handle: Any = None
+        self._subscribing = threading.Lock()
         self._lock = threading.Lock()
         self._arrived = threading.Condition(self._lock)
         self._latest: Any = None
@@ -206,6 +207,10 @@ class Feed(Generic[T]):
     def _subscribe(self) -> bool:
         if self._handle is not None:
             return True
+        with self._subscribing:  # two threads reading at once would make two subscriptions
+            return self._handle is not None or self._declare()
+
+    def _declare(self) -> bool:
         now = self._now()
         if now < self._next_attempt:
             return False

@@ -23,7 +23,6 @@ waits for an image to cross the network; :meth:`CameraSource.wait` blocks until 
 from __future__ import annotations
 
 import math
-import threading
 import time
 from dataclasses import dataclass, replace
 from typing import Any
@@ -104,7 +103,6 @@ class CameraSource:
         self._owner = owner
         self._operation = operation
         self._last_key: tuple[int, float] | None = None  # (number, stamp) of the last new frame
-        self._subscribing = threading.Lock()
         self._gaps = FrameGaps()
         self._stale_s = stale_s
         self._last_frame_at: float | None = None
@@ -134,7 +132,6 @@ class CameraSource:
         if not self._feed.watching:
             grab = self.grab()
             return None if grab is None else [grab]
-        self._subscribe()
         now = time.monotonic()
         if self._started_at is None:
             self._started_at = now
@@ -164,19 +161,7 @@ class CameraSource:
     def wait(self, timeout_s: float) -> bool:
         """Block until a frame not yet taken has arrived, at most ``timeout_s`` [s, wall]; True
         if one has (a watched camera only: a called one returns False at once)."""
-        if not self._feed.watching:
-            return False
-        self._subscribe()
-        return self._feed.wait(timeout_s)
-
-    def _subscribe(self) -> None:
-        """Subscribe the feed if it is not yet, one thread at a time: the frame worker's
-        :meth:`wait` and the periodic step's :meth:`frames` start together, and two threads
-        subscribing at once made two subscriptions (every frame arrived twice, measured: the feed
-        received 750 samples per 375 frames). A failed attempt is retried by the feed after its
-        ``retry_s``."""
-        with self._subscribing:
-            self._feed.latest_timed()
+        return self._feed.watching and self._feed.wait(timeout_s)
 
     def close(self) -> None:
         self._feed.close()
