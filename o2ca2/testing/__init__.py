@@ -18,6 +18,7 @@ from o2ca2.testing.harness import (
     MemoryHarness,
     ZenohHarness,
     free_port,
+    free_ports,
     memory_system,
     zenoh_system,
 )
@@ -27,6 +28,7 @@ __all__ = [
     "ZenohHarness",
     "check_object",
     "free_port",
+    "free_ports",
     "memory_system",
     "o2ca2_memory",
     "o2ca2_zenoh",

@@ -19,7 +19,14 @@ from o2ca2.runtime.servant import Servant
 from o2ca2.runtime.system import System
 from o2ca2.transport.memory import MemoryBus
 
-__all__ = ["MemoryHarness", "ZenohHarness", "free_port", "memory_system", "zenoh_system"]
+__all__ = [
+    "MemoryHarness",
+    "ZenohHarness",
+    "free_port",
+    "free_ports",
+    "memory_system",
+    "zenoh_system",
+]
 
 S = TypeVar("S", bound=Stub)
 
@@ -29,6 +36,25 @@ def free_port() -> int:
     with socket.socket() as s:
         s.bind(("127.0.0.1", 0))
         return int(s.getsockname()[1])
+
+
+def free_ports(count: int, attempts: int = 50) -> int:
+    """The first of ``count`` consecutive TCP ports on 127.0.0.1 that are free right now (e.g. a
+    local launch's routers on ``--base-port`` + host index)."""
+    for _ in range(attempts):
+        first = free_port()
+        if first + count <= 65536 and all(_is_free(first + i) for i in range(1, count)):
+            return first
+    raise RuntimeError(f"free_ports: no {count} consecutive free ports on 127.0.0.1")
+
+
+def _is_free(port: int) -> bool:
+    with socket.socket() as s:
+        try:
+            s.bind(("127.0.0.1", port))
+        except OSError:
+            return False
+    return True
 
 
 class _Harness:

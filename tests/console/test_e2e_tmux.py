@@ -32,7 +32,7 @@ from o2ca2.console import control
 from o2ca2.console.backend import Backend
 from o2ca2.console.connection import config_from_deployment
 from o2ca2.runtime.system import System
-from o2ca2.testing.harness import free_port
+from o2ca2.testing import free_ports
 
 ROOT = Path(__file__).resolve().parents[2]
 DEPLOYMENT = ROOT / "deployments" / "uris.yaml"
@@ -43,25 +43,6 @@ pytestmark = [
     pytest.mark.skipif(os.environ.get("O2CA2_E2E") == "0", reason="O2CA2_E2E=0 skips it"),
     pytest.mark.skipif(shutil.which("tmux") is None, reason="needs tmux (apt-get install tmux)"),
 ]
-
-
-def _free_base_port() -> int:
-    for _ in range(50):
-        port = free_port()
-        if port + 2 < 65536 and all(_is_free(port + i) for i in (1, 2)):
-            return port
-    raise RuntimeError("no three consecutive free ports")
-
-
-def _is_free(port: int) -> bool:
-    import socket
-
-    with socket.socket() as s:
-        try:
-            s.bind(("127.0.0.1", port))
-        except OSError:
-            return False
-    return True
 
 
 def _wait(predicate: Callable[[], Any], timeout_s: float, what: str) -> Any:
@@ -120,7 +101,7 @@ def _truth(system: System) -> dict[str, Any]:
 
 @pytest.mark.timeout(420)
 def test_drive_the_robot_with_keys_in_a_real_terminal() -> None:
-    base = _free_base_port()
+    base = free_ports(3)
     logs = tempfile.mkdtemp(prefix="o2ca2-e2e-")
     launch = subprocess.Popen(
         [

@@ -3,35 +3,15 @@ simulated hosts (one launch on loopback), the ``dof_tests`` plan with quick phas
 
 from __future__ import annotations
 
-import socket
 from pathlib import Path
 
 import pytest
 
+from o2ca2.testing import free_ports
 from objects.supervision.deployed import DOF_TESTS, run_deployed
 from objects.supervision.scenario import PLANS
 
 ROOT = Path(__file__).resolve().parents[3]
-
-
-def _free_base_port() -> int:
-    """A port whose next two are free too (the three local routers)."""
-    for _ in range(50):
-        with socket.socket() as s:
-            s.bind(("127.0.0.1", 0))
-            base = s.getsockname()[1]
-        if base + 2 < 65536 and all(_free(base + i) for i in range(3)):
-            return base
-    raise RuntimeError("no three consecutive free ports on 127.0.0.1")
-
-
-def _free(port: int) -> bool:
-    with socket.socket() as s:
-        try:
-            s.bind(("127.0.0.1", port))
-        except OSError:
-            return False
-    return True
 
 
 @pytest.mark.slow
@@ -45,7 +25,7 @@ def test_quick_learning_tests_run_as_deployed_and_report_both_dofs(tmp_path: Pat
         quick=True,
         seed=2,
         scenario=DOF_TESTS,
-        base_port=_free_base_port(),
+        base_port=free_ports(3),
     )
     log = Path(result["log"]).read_text()
     assert result["exit_status"] == 0, log[-3000:]
