@@ -3,33 +3,17 @@
 from __future__ import annotations
 
 import threading
-import time
 from typing import Any
 
 from objects.controllers.link import Feed
-
-
-class SlowSystem:
-    """Counts subscriptions; each takes a while, like a transport round trip."""
-
-    def __init__(self) -> None:
-        self.watches = 0
-
-    def watch(self, target: str, topic: str, callback: Any, interface: Any) -> Any:
-        self.watches += 1
-        time.sleep(0.05)
-        return self
-
-    def undeclare(self) -> None:
-        pass
 
 
 class Interface:
     interface = None
 
 
-def test_threads_reading_a_feed_together_subscribe_once() -> None:
-    system = SlowSystem()
+def test_threads_reading_a_feed_together_subscribe_once(slow_system: Any) -> None:
+    system = slow_system
     feed: Feed[Any] = Feed("localization", "state", Interface, system=system)  # type: ignore[arg-type]
     readers = [threading.Thread(target=feed.latest) for _ in range(3)]
     readers.append(threading.Thread(target=feed.wait, args=(0.1,)))

@@ -5,7 +5,6 @@ from __future__ import annotations
 
 import logging
 import threading
-import time
 from typing import Any
 
 import pytest
@@ -57,38 +56,23 @@ def test_a_frame_replaced_in_the_queue(caplog: pytest.LogCaptureFixture) -> None
     assert "0 unsent by the camera, 1 published and not taken (1 of them arrived" in line
 
 
-class _SlowSystem:
-    """Counts subscriptions; each takes a while, like a transport round trip."""
-
-    def __init__(self) -> None:
-        self.watches = 0
-
-    def watch(self, target: str, topic: str, callback: Any, interface: Any) -> Any:
-        self.watches += 1
-        time.sleep(0.05)
-        return self
-
-    def undeclare(self) -> None:
-        pass
-
-
 class _Interface:
     interface = None
 
 
 class _Servant:
-    def __init__(self, system: _SlowSystem) -> None:
+    def __init__(self, system: Any) -> None:
         self.system = system
 
 
 class _Served:
-    def __init__(self, system: _SlowSystem) -> None:
+    def __init__(self, system: Any) -> None:
         self._o2ca2_servant = _Servant(system)
         self.log = logging.getLogger("test.frame_gaps")
 
 
-def test_the_frame_thread_and_the_step_subscribe_once() -> None:
-    system = _SlowSystem()
+def test_the_frame_thread_and_the_step_subscribe_once(slow_system: Any) -> None:
+    system = slow_system
     camera = CameraSource("camera_downward", _Interface, owner=_Served(system))
     waiting = threading.Thread(target=camera.wait, args=(0.1,))
     waiting.start()  # the frame worker's first wait ...
