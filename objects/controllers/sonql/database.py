@@ -15,7 +15,7 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import NDArray
 
-from .kernels import db_insert, db_insert_grouped
+from .kernels import db_insert_grouped
 
 
 @dataclass(frozen=True)
@@ -64,7 +64,6 @@ class SampleDatabase:
         self.S2 = np.zeros((capacity, n_state))
         self.T = np.zeros(capacity, dtype=np.bool_)
         self.G = np.zeros(capacity, dtype=np.int64)
-        self._grouped = False  # a sample of a group other than 0 was stored
 
     def __len__(self) -> int:
         return self.n
@@ -88,17 +87,10 @@ class SampleDatabase:
         r = float(sample.reward) / self.reward_scale
         s, a = np.asarray(sample.state, np.float64), np.asarray(sample.action, np.float64)
         s2, terminal = np.asarray(sample.next_state, np.float64), bool(sample.terminal)
-        self._grouped = self._grouped or group != 0
-        if self._grouped:
-            self.n, cursor = db_insert_grouped(
-                self.S, self.A, self.R, self.S2, self.T, self.G, self.n,
-                s, a, r, s2, terminal, int(group), self.density, cursor,
-            )  # fmt: skip
-        else:  # one group (G stays 0): the thesis's rule
-            self.n, cursor = db_insert(
-                self.S, self.A, self.R, self.S2, self.T, self.n,
-                s, a, r, s2, terminal, self.density, cursor,
-            )  # fmt: skip
+        self.n, cursor = db_insert_grouped(
+            self.S, self.A, self.R, self.S2, self.T, self.G, self.n,
+            s, a, r, s2, terminal, int(group), self.density, cursor,
+        )  # fmt: skip
         if self.max_samples is not None and self.n > self.max_samples:
             drop = self.n - self.max_samples
             for name in ("S", "A", "R", "S2", "T", "G"):
@@ -137,5 +129,4 @@ class SampleDatabase:
         self.S[:n], self.A[:n], self.R[:n] = data["db_S"], data["db_A"], data["db_R"]
         self.S2[:n], self.T[:n] = data["db_S2"], data["db_T"]
         self.G[:n] = data.get("db_G", 0)  # files saved before groups: one group
-        self._grouped = bool(self.G[:n].any())
         self.n = n

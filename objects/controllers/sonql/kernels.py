@@ -182,34 +182,8 @@ def db_insert(S, A, R, S2, T, n, s, a, r, s2, terminal, density, cursor):
     position of the next sample of an unfinished sweep; it is moved back by the number of
     removed samples before it. Returns ``(new n, new cursor)``. Capacity must exceed ``n``.
     """
-    n_s = s.shape[0]
-    m = a.shape[0]
-    t2 = density * density
-    keep = 0
-    new_cursor = cursor
-    for k in range(n):
-        d2 = (R[k] - r) ** 2
-        for i in range(n_s):
-            d2 += (S[k, i] - s[i]) ** 2
-        for i in range(m):
-            d2 += (A[k, i] - a[i]) ** 2
-        if d2 < t2:
-            if k < cursor:
-                new_cursor -= 1
-            continue
-        if keep != k:
-            S[keep] = S[k]
-            A[keep] = A[k]
-            R[keep] = R[k]
-            S2[keep] = S2[k]
-            T[keep] = T[k]
-        keep += 1
-    S[keep] = s
-    A[keep] = a
-    R[keep] = r
-    S2[keep] = s2
-    T[keep] = terminal
-    return keep + 1, new_cursor
+    no_groups = np.empty(0, dtype=np.int64)
+    return _insert(S, A, R, S2, T, no_groups, n, s, a, r, s2, terminal, 0, density, cursor, False)
 
 
 @njit(cache=True)
@@ -217,13 +191,19 @@ def db_insert_grouped(S, A, R, S2, T, G, n, s, a, r, s2, terminal, g, density, c
     """:func:`db_insert` within a group: only stored samples of group ``g`` (``G[k] == g``) can be
     removed by the new sample, which is stored with group ``g``. With one group it is
     :func:`db_insert`. Returns ``(new n, new cursor)``. Capacity must exceed ``n``."""
+    return _insert(S, A, R, S2, T, G, n, s, a, r, s2, terminal, g, density, cursor, True)
+
+
+@njit(cache=True, inline="always")
+def _insert(S, A, R, S2, T, G, n, s, a, r, s2, terminal, g, density, cursor, grouped):
+    """The replacement rule of :func:`db_insert` (``grouped``: within group ``g`` of ``G``)."""
     n_s = s.shape[0]
     m = a.shape[0]
     t2 = density * density
     keep = 0
     new_cursor = cursor
     for k in range(n):
-        if G[k] == g:
+        if not grouped or G[k] == g:
             d2 = (R[k] - r) ** 2
             for i in range(n_s):
                 d2 += (S[k, i] - s[i]) ** 2
@@ -239,14 +219,16 @@ def db_insert_grouped(S, A, R, S2, T, G, n, s, a, r, s2, terminal, g, density, c
             R[keep] = R[k]
             S2[keep] = S2[k]
             T[keep] = T[k]
-            G[keep] = G[k]
+            if grouped:
+                G[keep] = G[k]
         keep += 1
     S[keep] = s
     A[keep] = a
     R[keep] = r
     S2[keep] = s2
     T[keep] = terminal
-    G[keep] = g
+    if grouped:
+        G[keep] = g
     return keep + 1, new_cursor
 
 
