@@ -93,4 +93,5 @@ hosts:
       # the main job (learn X, then yaw, each with its tests; follow a moving target; the push;
       # report); the launch ends when it has written its report (runs/target-following/).
       - {name: scenario, class: "objects.supervision.scenario:TargetFollowingScenario",
-         scenario: true, depends_on: [high_level_controller, simulator, ground_truth]}
+         scenario: true,
+         depends_on: [high_level_controller, low_level_controller, simulator, ground_truth]}

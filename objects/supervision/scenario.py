@@ -6,14 +6,15 @@ learning experiments of Fig. 7.4 and 7.7, each DOF on its own, as the fast mode'
 :func:`~.experiments.learn_dof` runs them (start, tests and criterion from :mod:`.thesis_setup`):
 
 1. ``starting`` — simulator reset (robot at the tank centre facing the target), the target
-   static next to the wall (x = 2.1 m), the controller disabled (the robot waits) for
-   ``settle_s`` (localization and tracking lock);
-2. ``learning_x`` — both SONQL learners reset, the controller enabled; only the X DOF of target
+   static next to the wall (x = 2.1 m), the controller disabled and the low-level controller's
+   thrusters off (the robot waits, still: with the low-level velocity loop on, the jump of the
+   reset turned it 1–6° before learning began) for ``settle_s`` (localization and tracking lock);
+2. ``learning_x`` — both SONQL learners reset, both controllers enabled; only the X DOF of target
    following acts (the yaw DOF's action is 0): the X learner learns online for ``learning_x_s``;
 3. ``greedy_x`` — the X learner's ε = 0 (learning goes on) for ``greedy_s``;
 4. ``teleop_x`` — still greedy, the operator drives the robot full astern for 4 s and releases
    it; the behaviour must bring it back to the maximum reward within ``return_s``;
-5. ``resetting`` — controller off, the X learner's ε back, the robot back at the centre with the
+5. ``resetting`` — controllers off, the X learner's ε back, the robot back at the centre with the
    target 20° to starboard, the yaw learner reset, only the yaw DOF on, for ``settle_s``;
 6. ``learning_yaw``, ``greedy_yaw``, ``teleop_yaw`` — the same for the yaw DOF (X action 0;
    the teleoperation command is a full turn for 1.5 s);
@@ -60,6 +61,7 @@ import numpy as np
 
 import o2ca2
 from idl.controllers.high_level_controller import HighLevelControllerStub
+from idl.controllers.low_level_controller import LowLevelControllerStub
 from idl.controllers.sonql_behaviour import SonqlBehaviourStub
 from idl.devices.ground_truth import GroundTruthStub
 from idl.devices.simulation import SimulationStub
@@ -122,6 +124,7 @@ class TargetFollowingScenario(TargetFollowingScenarioSkeleton):
         simulator: str = "simulator",
         ground_truth: str = "ground_truth",
         high_level: str = "high_level_controller",
+        low_level: str = "low_level_controller",
         sonql_x: str = "sonql_x",
         sonql_yaw: str = "sonql_yaw",
         settle_s: float = 6.0,
@@ -148,6 +151,7 @@ class TargetFollowingScenario(TargetFollowingScenarioSkeleton):
         self._sim: Link[Any] = Link(simulator, SimulationStub, owner=self, connect_timeout_s=1.0)
         self._truth: Link[Any] = Link(ground_truth, GroundTruthStub, owner=self)
         self._hlc: Link[Any] = Link(high_level, HighLevelControllerStub, owner=self)
+        self._llc: Link[Any] = Link(low_level, LowLevelControllerStub, owner=self)
         self._sonql = {
             "x": Link(sonql_x, SonqlBehaviourStub, owner=self),
             "yaw": Link(sonql_yaw, SonqlBehaviourStub, owner=self),
@@ -228,6 +232,7 @@ class TargetFollowingScenario(TargetFollowingScenarioSkeleton):
     def _setup(self, now: float) -> bool:
         """Reset the world and the learners; False while a peer is not reachable yet."""
         try:
+            self._llc.call("disable_control")  # thrusters off while the robot waits
             self._sim.call("reset", self._seed, 0.0, 0.0, 0.6, 0.0)
             self._sim.call("set_scenario", "static", *TARGET_NEAR_WALL_M, 0.0)
             for link in self._sonql.values():
@@ -269,14 +274,17 @@ class TargetFollowingScenario(TargetFollowingScenarioSkeleton):
         if phase == "learning_x":  # learning starts from the thesis's start, with fresh learners
             for link in self._sonql.values():
                 link.call("reset")
+            self._llc.call("enable_control")
             self._hlc.call("enable_controller")
         elif phase == "learning_yaw":
+            self._llc.call("enable_control")
             self._hlc.call("enable_controller")  # the yaw DOF alone, from its own start
         elif phase.startswith("greedy_"):
             self._set_greedy(phase.removeprefix("greedy_"), True)
         elif phase == "resetting":
             self._hlc.call("disable_controller")
             self._hlc.call("release_teleoperation")
+            self._llc.call("disable_control")
             self._sim.call("reset", self._seed, 0.0, 0.0, 0.6, START_YAW_RAD["yaw"])
             self._sim.call("set_scenario", "static", *TARGET_NEAR_WALL_M, 0.0)
             self._sonql["yaw"].call("reset")

@@ -80,11 +80,12 @@ class SteppedScenario(TargetFollowingScenario):
 
 def _run(plan: str, tmp_path: Path) -> tuple[SteppedScenario, list[tuple[str, str, tuple]]]:
     calls: list[tuple[str, str, tuple[Any, ...]]] = []
-    peers = {n: FakePeer(n, calls) for n in ("sim", "truth", "hlc", "sx", "syaw")}
+    peers = {n: FakePeer(n, calls) for n in ("sim", "truth", "hlc", "llc", "sx", "syaw")}
     scenario = SteppedScenario(
         simulator=peers["sim"],  # type: ignore[arg-type]
         ground_truth=peers["truth"],  # type: ignore[arg-type]
         high_level=peers["hlc"],  # type: ignore[arg-type]
+        low_level=peers["llc"],  # type: ignore[arg-type]
         sonql_x=peers["sx"],  # type: ignore[arg-type]
         sonql_yaw=peers["syaw"],  # type: ignore[arg-type]
         settle_s=0.9,
@@ -182,3 +183,20 @@ def test_dof_test_results_say_when_the_criterion_or_the_return_is_not_reached() 
     assert result["yaw"]["iterations_to_criterion"] is None
     assert result["yaw"]["at_or_below_thesis"] is False
     assert result["yaw"]["teleop_return_iterations"] is None
+
+
+@pytest.mark.timeout(20)
+def test_the_robot_waits_with_its_thrusters_off_after_each_reset(tmp_path: Path) -> None:
+    """Before each DOF learns, the low-level controller is off while the robot waits at its
+    start (its velocity loop would otherwise react to the reset's jump and turn the robot), and
+    it is on again (PIDs reset) when learning begins."""
+    scenario, calls = _run("dof_tests", tmp_path)
+    ops = [(name, op) for name, op, _ in calls if name in ("sim", "llc", "hlc")]
+    resets = [i for i, o in enumerate(ops) if o == ("sim", "reset")]
+    assert len(resets) == 2
+    for reset in resets:
+        before, after = ops[:reset], ops[reset:]
+        assert before[-1] == ("llc", "disable_control")
+        enable = after.index(("llc", "enable_control"))
+        assert ("hlc", "enable_controller") in after[enable:]
+        assert ("llc", "disable_control") not in after[:enable]
