@@ -1,7 +1,9 @@
 """Learner and loop variants of the target-following learning experiment, on 10 seeds (fast mode).
 
 Each variant is a set of keyword overrides: ``sonql`` (:class:`SonqlBehaviour`), ``layer``
-(:class:`LayerConfig`) and ``latency`` (``"deployed"`` or :class:`LoopConfig` latency fields).
+(:class:`LayerConfig`), ``latency`` (``"deployed"`` or :class:`LoopConfig` latency fields) and
+``vision`` (true: rendered frames for the real tracker, as deployed), and ``iterations``
+(learning iterations per DOF, e.g. ``{"x": 383}``; default 500 X and 300 yaw).
 Per variant and DOF, the same runs as ``benchmarks/target_following.py`` (learning from the
 thesis's start, greedy test, teleoperation test; identical numbers for the same options) on two
 worker processes, and one summary line: reached / at or below the thesis, median and largest
@@ -47,10 +49,11 @@ def _run(task: tuple[str, str, int, dict[str, Any]]) -> Result:
     run = learn_dof(
         dof,
         seed,
-        iterations=ITERATIONS[dof],
+        iterations=int(variant.get("iterations", {}).get(dof, ITERATIONS[dof])),
         sonql=variant.get("sonql"),
         latency=latency,
         layer=variant.get("layer"),
+        vision=bool(variant.get("vision", False)),
     )
     last100 = float(np.mean(run.rewards[-100:]))
     return name, dof, seed, run.iterations, run.greedy_mean, run.teleop_return_steps, last100

@@ -33,7 +33,9 @@ unlearnt at the far and near ends), ``saturation_edge`` (with it, act there as a
 ``fill_budget`` (do ``sweep_budget`` updates per periodic step across sweep ends, instead of
 stopping at the end of a sweep), ``action_lookahead_s`` (choose the action for the state
 predicted that far ahead at the observed velocity), ``limit_normalized`` (normalize the action
-input to the ``action_limit`` range, clipping executed actions to it).
+input to the ``action_limit`` range, clipping executed actions to it), ``full_range_beyond``
+(farther than this from the goal, in f, the learner chooses in the whole set-point range [-1, 1]
+at the same spacing; nearer, within ±``action_limit``; learning bootstraps on the whole set).
 
 *Periodic thread* — every ``step`` runs at most ``sweep_budget`` network updates with the database,
 resuming the sweep where the previous step stopped, so learning is continuous and requests are
@@ -103,6 +105,7 @@ class SonqlBehaviour(SonqlBehaviourSkeleton):
         action_lookahead_s: float = 0.0,
         saturation_edge: float = 1.0,
         far_group: float = 0.0,
+        full_range_beyond: float = 0.0,
         seed: int | None = None,
     ) -> None:
         if dof not in _REWARDS:
@@ -132,7 +135,13 @@ class SonqlBehaviour(SonqlBehaviourSkeleton):
             raise ValueError(
                 f"SonqlBehaviour.far_group: must be 0 (off) or in (0, 2), got {far_group}"
             )
+        if not (full_range_beyond == 0.0 or 0.0 < full_range_beyond < 2.0):
+            raise ValueError(
+                f"SonqlBehaviour.full_range_beyond: must be 0 (off) or in (0, 2), "
+                f"got {full_range_beyond}"
+            )
         self._far_group = float(far_group)
+        self._full_range_beyond = float(full_range_beyond)
         self._limit_normalized = bool(limit_normalized)
         self._action_lookahead_s = float(action_lookahead_s)
         self._saturation_edge = float(saturation_edge)
@@ -245,8 +254,17 @@ class SonqlBehaviour(SonqlBehaviourSkeleton):
         if ahead > 0.0:
             f = max(-1.0, min(1.0, float(state[0]) + ahead * float(state[1])))
             state = np.array([f, float(state[1])])
-        self._last_action = float(self._agent.select_action(state)[0])
+        agent = self._agent
+        self._last_action = float(agent.select_action(state, allowed=self._allowed(state))[0])
         return self._last_action
+
+    def _allowed(self, state: np.ndarray) -> np.ndarray | None:
+        """With ``full_range_beyond``, the actions the learner may choose in ``state``: within
+        ±``action_limit`` near the goal, the whole set farther than that from it (in f)."""
+        beyond = self._full_range_beyond
+        if beyond == 0.0 or abs(float(state[0]) - self._reward.goal) >= beyond:
+            return None
+        return np.abs(self._agent.actions[:, 0]) <= self._parameters.action_limit + 1e-9
 
     def _enter_gap(self, executed: float | None) -> None:
         """A step whose state is not observed (target lost, or at the end of the f range)."""
@@ -335,6 +353,9 @@ class SonqlBehaviour(SonqlBehaviourSkeleton):
             for v in np.linspace(velocity_min, velocity_max, n_velocity):
                 state = self._state(float(p), float(v))
                 q = self._agent.q_values(state)
+                allowed = self._allowed(state)
+                if allowed is not None:
+                    q = np.where(allowed, q, -np.inf)
                 k = int(np.argmax(q))
                 actions.append(float(self._agent.actions[k, 0]))
                 values.append(float(q[k]))
@@ -367,10 +388,13 @@ class SonqlBehaviour(SonqlBehaviourSkeleton):
         # distance) spans [-1, 1] (the executed actions of the other behaviours) or, with
         # limit_normalized, [-a_max, a_max] (executed actions are then clipped to it)
         bound = a_max if self._limit_normalized else 1.0
+        count = int(p.action_count)
+        if self._full_range_beyond > 0.0:  # the set spans [-1, 1] at the same spacing
+            a_max, count = 1.0, round((count - 1) / float(p.action_limit)) + 1
         return SONQLConfig(
             state_low=(-1.0, -limit),
             state_high=(1.0, limit),
-            actions=tuple(np.linspace(-a_max, a_max, int(p.action_count)).tolist()),
+            actions=tuple(np.linspace(-a_max, a_max, count).tolist()),
             action_low=(-bound,),
             action_high=(bound,),
             hidden=(int(p.hidden),),

@@ -64,6 +64,7 @@ class LoopConfig:
     pose_delay_s: float = 0.0  # extra age of a pose and body-velocity estimate (HL and LLC)
     setpoint_delay_s: float = 0.0  # the low-level step runs this long after the high-level step
     camera_phase_s: float = 0.0  # frames (target and pose) are exposed this long after the grid
+    pose_noise_scale: float = 1.0  # × the thesis's localization σ (deployed: about 0.02)
 
 
 DEPLOYED_LATENCY: dict[str, float] = {
@@ -170,7 +171,8 @@ class ClosedLoop:
         )
         t = sim.time_s
         self._target_queue.append((t + self.config.target_delay_s, t, target))
-        eta = np.array(sim.ground_truth().eta) + self._rng.normal(0.0, _SIGMA)
+        sigma = _SIGMA * self.config.pose_noise_scale
+        eta = np.array(sim.ground_truth().eta) + self._rng.normal(0.0, sigma)
         self._poses = [*self._poses[-4:], eta]
         if len(self._poses) < 5:
             return

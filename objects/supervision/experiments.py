@@ -92,19 +92,21 @@ def learn_dof(
     yaw_from: DofRun | None = None,
     latency: Mapping[str, float] | None = None,
     layer: Mapping[str, float] | None = None,
+    vision: bool = False,
 ) -> DofRun:
     """Learn ``dof`` ("x" or "yaw") for ``iterations``; greedy test; teleoperation test.
 
     ``yaw_from``: a yaw run whose learner also acts (and keeps learning) while X learns, as in
     the main job (yaw is learnt first); without it the other DOF's action is 0. ``latency``:
     :class:`LoopConfig` latency fields (e.g. :data:`~.closed_loop.DEPLOYED_LATENCY`); ``layer``:
-    :class:`~objects.controllers.behaviour_layer.LayerConfig` overrides."""
+    :class:`~objects.controllers.behaviour_layer.LayerConfig` overrides; ``vision``: render the
+    camera frames for the real tracker and localization instead of projecting the target."""
     start = (0.0, 0.0, 0.6, 0.0, 0.0, START_YAW_RAD[dof])
     dofs = (dof, "yaw") if yaw_from is not None and dof == "x" else (dof,)
     config = LoopConfig(
         seed=seed,
         start=start,
-        vision=False,
+        vision=vision,
         dofs=dofs,
         sonql=dict(sonql or {}),
         layer=dict(layer or {}),

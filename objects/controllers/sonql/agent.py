@@ -178,19 +178,41 @@ class SONQL:
         """V(state) = max_a Q(state, a)."""
         return float(self.q_values(state).max())
 
-    def select_action(self, state: ArrayLike, epsilon: float | None = None) -> NDArray[np.float64]:
+    def select_action(
+        self,
+        state: ArrayLike,
+        epsilon: float | None = None,
+        allowed: NDArray[np.bool_] | None = None,
+    ) -> NDArray[np.float64]:
         """Phase 4: ε-greedy action for ``state``; it is recorded as the executed action.
 
-        Call :meth:`record_action` afterwards if another system executes a different one.
+        ``allowed``: a mask over the discretized set (:attr:`actions`) restricting this choice
+        (random and greedy) to a subset, e.g. smaller actions in some states; learning still
+        bootstraps on the maximum over the whole set. Call :meth:`record_action` afterwards if
+        another system executes a different action.
         """
         eps = self.config.epsilon if epsilon is None else float(epsilon)
         if not 0.0 <= eps <= 1.0:
             raise ValueError(f"epsilon must be in [0, 1], got {eps}")
         with self.lock:
-            if self.rng.random() < eps:
-                a = self.actions[self.rng.integers(self.actions.shape[0])].copy()
+            if allowed is None:
+                if self.rng.random() < eps:
+                    a = self.actions[self.rng.integers(self.actions.shape[0])].copy()
+                else:
+                    a = self.greedy_action(state)
             else:
-                a = self.greedy_action(state)
+                subset = np.flatnonzero(allowed)
+                if allowed.shape != (self.actions.shape[0],) or subset.size == 0:
+                    raise ValueError(
+                        f"select_action: allowed must be a non-empty mask of "
+                        f"{self.actions.shape[0]} actions, got shape {allowed.shape} "
+                        f"with {subset.size} set"
+                    )
+                if self.rng.random() < eps:
+                    k = subset[self.rng.integers(subset.size)]
+                else:
+                    k = subset[int(np.argmax(self.q_values(state)[subset]))]
+                a = self.actions[k].copy()
             self.record_action(a)
             return a
 

@@ -214,3 +214,20 @@ def test_action_limit_bounds_the_actions_and_resets_the_network() -> None:
         assert max(abs(a) for a in actions) == pytest.approx(0.2)
         with pytest.raises(InvalidParameters, match="action_limit"):
             stub.set_parameters(p.model_copy(update={"action_limit": 1.5}))
+
+
+def test_full_range_beyond_widens_the_actions_far_from_the_goal() -> None:
+    """With ``full_range_beyond`` the learner chooses in [-1, 1] (same spacing) farther than that
+    from the goal in f, and within ±action_limit nearer; the policy map follows the same rule."""
+    learner = SonqlBehaviour("x", seed=5, epsilon=1.0, full_range_beyond=0.5)
+    assert len(learner._agent.actions) == 41  # 21 actions over ±0.5 → 41 over ±1
+    with memory_system() as h:
+        stub = h.serve_and_connect(learner, "sonql_x", SonqlBehaviourStub, period_s=PERIOD_S)
+        near = [stub.new_sample(-0.25 + 0.1 * (k % 4), 0.0, True, 0.0) for k in range(80)]
+        far = [stub.new_sample(0.5 + 0.1 * (k % 4), 0.0, True, 0.0) for k in range(80)]
+        assert max(abs(a) for a in near) == pytest.approx(0.5)
+        assert max(abs(a) for a in far) == pytest.approx(1.0)
+        actions, _ = stub.policy_map(-0.4, -0.1, 4, -0.5, 0.5, 3)
+        assert max(abs(a) for a in actions) <= 0.5 + 1e-9
+    with pytest.raises(ValueError, match="full_range_beyond"):
+        SonqlBehaviour("x", full_range_beyond=-0.1)

@@ -88,6 +88,22 @@ def test_select_action_greedy_and_random() -> None:
         agent.select_action(state, epsilon=2.0)
 
 
+def test_select_action_within_an_allowed_subset() -> None:
+    """A mask restricts both the greedy and the random choice to a subset of the actions."""
+    agent = SONQL(mc_config(actions=(-1.0, -0.5, 0.0, 0.5, 1.0)))
+    state = (-0.5, 0.01)
+    q = agent.q_values(state)
+    allowed = np.array([False, True, True, True, False])
+    best = [-0.5, 0.0, 0.5][int(np.argmax(q[1:4]))]
+    assert agent.select_action(state, epsilon=0.0, allowed=allowed)[0] == best
+    seen = {agent.select_action(state, epsilon=1.0, allowed=allowed)[0] for _ in range(200)}
+    assert seen == {-0.5, 0.0, 0.5}
+    with pytest.raises(ValueError, match="allowed"):
+        agent.select_action(state, allowed=np.zeros(5, dtype=bool))
+    with pytest.raises(ValueError, match="allowed"):
+        agent.select_action(state, allowed=np.ones(3, dtype=bool))
+
+
 def test_save_load_round_trip(tmp_path: Path) -> None:
     agent = SONQL(mc_config(hidden=(4, 3)))
     agent.assemble_sample((0.0, 0.0), -1.0)
