@@ -190,7 +190,7 @@ def test_the_robot_waits_with_its_thrusters_off_after_each_reset(tmp_path: Path)
     """Before each DOF learns, the low-level controller is off while the robot waits at its
     start (its velocity loop would otherwise react to the reset's jump and turn the robot), and
     it is on again (PIDs reset) when learning begins."""
-    scenario, calls = _run("dof_tests", tmp_path)
+    _, calls = _run("dof_tests", tmp_path)
     ops = [(name, op) for name, op, _ in calls if name in ("sim", "llc", "hlc")]
     resets = [i for i, o in enumerate(ops) if o == ("sim", "reset")]
     assert len(resets) == 2
