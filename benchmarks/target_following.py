@@ -245,6 +245,9 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--mode", choices=("fast", "deployed"), default="fast")
     parser.add_argument("--quick", action="store_true", help="one short seed (smoke test)")
     parser.add_argument("--seeds", type=int, default=10)
+    parser.add_argument(
+        "--first-seed", type=int, default=1, help="deployed dof_tests: seeds first..first+N-1"
+    )
     parser.add_argument("--yaw-iterations", type=int, default=300)
     parser.add_argument("--x-iterations", type=int, default=500)
     parser.add_argument(
@@ -278,7 +281,8 @@ def main(argv: list[str] | None = None) -> int:
     if args.mode == "fast":
         result = fast(args, out)
     elif args.plan == "dof_tests":
-        seeds = [1] if args.quick else list(range(1, args.seeds + 1))
+        first = args.first_seed
+        seeds = [first] if args.quick else list(range(first, first + args.seeds))
         result = dof_tests_over_seeds(
             args.deployment, args.time_scale, out, seeds, quick=args.quick
         )
