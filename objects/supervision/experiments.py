@@ -100,7 +100,7 @@ def learn_dof(
     the main job (yaw is learnt first); without it the other DOF's action is 0. ``latency``:
     :class:`LoopConfig` latency fields (e.g. :data:`~.closed_loop.DEPLOYED_LATENCY`); ``layer``:
     :class:`~objects.controllers.behaviour_layer.LayerConfig` overrides; ``vision``: render the
-    camera frames for the real tracker and localization instead of projecting the target."""
+    forward camera's frames for the real tracker instead of projecting the target."""
     start = (0.0, 0.0, 0.6, 0.0, 0.0, START_YAW_RAD[dof])
     dofs = (dof, "yaw") if yaw_from is not None and dof == "x" else (dof,)
     config = LoopConfig(
