@@ -10,9 +10,10 @@ latency of the path from a camera frame to the thrusters (:func:`latency_breakdo
 objects' latency lines (:mod:`objects.controllers.latency`).
 
 ``python -m objects.supervision.deployed run --time-scale S --out DIR [--seed N] [--baseline]
-[--plan dof_tests]`` runs it from the command line (``--seed``: the scenario's simulator seed;
-``--baseline``: the system as it was before frames and set-points were handled on arrival,
-:data:`BASELINE`; ``--plan dof_tests``: the thesis's learning experiments, :data:`DOF_TESTS`).
+[--plan dof_tests]`` runs it from the command line (``--seed``: the simulator's and the learners'
+seeds; ``--baseline``: the system as it was before frames and set-points were handled on
+arrival, :data:`BASELINE`; ``--plan dof_tests``: the thesis's learning experiments,
+:data:`DOF_TESTS`).
 :func:`dof_tests_over_seeds` runs that plan once per seed (``benchmarks/target_following.py
 --mode deployed --plan dof_tests --seeds N``).
 """
@@ -44,6 +45,7 @@ __all__ = [
     "dof_tests_table",
     "latency_breakdown",
     "run_deployed",
+    "seed_object",
     "tree_cpu_s",
 ]
 
@@ -140,6 +142,24 @@ def count_overruns(log_text: str) -> dict[str, int]:
     return dict(counts)
 
 
+_LEARNER_SEED_BASE = {"x": 1000, "yaw": 2000}  # as the fast mode's learners (closed_loop.py)
+
+
+def seed_object(obj: dict[str, Any], seed: int) -> None:
+    """Seed one object entry of a deployment file for run ``seed``: the scenario's simulator
+    seed, and each SONQL learner's (network initialisation and exploration), 1000 + seed for X
+    and 2000 + seed for yaw as in the fast mode, so that a seed means the same learners in
+    every series (the threads' timing still varies from run to run)."""
+    if obj.get("scenario"):
+        obj.setdefault("parameters", {})["seed"] = int(seed)
+    elif str(obj.get("class", "")).endswith(":SonqlBehaviour"):
+        params = obj.setdefault("parameters", {})
+        dof = params.get("dof", "x")
+        if dof not in _LEARNER_SEED_BASE:
+            raise ValueError(f"seed_object: {obj.get('name')}: unknown SONQL dof {dof!r}")
+        params["seed"] = _LEARNER_SEED_BASE[dof] + int(seed)
+
+
 def run_deployed(
     deployment: Path,
     time_scale: float,
@@ -152,7 +172,8 @@ def run_deployed(
     scenario: dict[str, Any] | None = None,
 ) -> dict[str, Any]:
     """Run the headless scenario at ``time_scale``; CPU, overruns, latency and the scenario
-    summary. ``seed``: the scenario's simulator seed (its default when None); ``overrides``:
+    summary. ``seed``: the scenario's simulator seed and the learners' (:func:`seed_object`;
+    the deployment file's when None); ``overrides``:
     per object name, ``parameters`` merged into its parameters and any other field (``period``)
     set on its entry (e.g. :data:`BASELINE`); ``scenario``: the scenario's parameters (e.g.
     :data:`DOF_TESTS`; ``quick`` shortens its phases after them)."""
@@ -170,12 +191,12 @@ def run_deployed(
                     obj.setdefault("parameters", {}).update(value)
                 else:
                     obj[key] = value
+            if seed is not None:
+                seed_object(obj, seed)
             if obj.get("scenario"):
                 params = obj.setdefault("parameters", {})
                 params["report_dir"] = str(report)
                 params.update(scenario or {})
-                if seed is not None:
-                    params["seed"] = int(seed)
                 if quick:
                     params.update(_QUICK_PHASES)
     copy = work / "deployment.yaml"
