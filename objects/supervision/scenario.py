@@ -232,9 +232,7 @@ class TargetFollowingScenario(TargetFollowingScenarioSkeleton):
     def _setup(self, now: float) -> bool:
         """Reset the world and the learners; False while a peer is not reachable yet."""
         try:
-            self._llc.call("disable_control")  # thrusters off while the robot waits
-            self._sim.call("reset", self._seed, 0.0, 0.0, 0.6, 0.0)
-            self._sim.call("set_scenario", "static", *TARGET_NEAR_WALL_M, 0.0)
+            self._reset_to_start(START_YAW_RAD["x"])
             for link in self._sonql.values():
                 link.call("reset")
             self._hlc.call("release_teleoperation")
@@ -271,22 +269,18 @@ class TargetFollowingScenario(TargetFollowingScenarioSkeleton):
         for dof in list(self._epsilon):  # a greedy test ends with its teleoperation test
             if phase not in (f"greedy_{dof}", f"teleop_{dof}"):
                 self._set_greedy(dof, False)
-        if phase == "learning_x":  # learning starts from the thesis's start, with fresh learners
-            for link in self._sonql.values():
-                link.call("reset")
-            self._llc.call("enable_control")
+        if phase in ("learning_x", "learning_yaw"):  # from the DOF's own start
+            if phase == "learning_x":  # the thesis's start, with fresh learners
+                for link in self._sonql.values():
+                    link.call("reset")
+            self._llc.call("enable_control")  # PIDs reset
             self._hlc.call("enable_controller")
-        elif phase == "learning_yaw":
-            self._llc.call("enable_control")
-            self._hlc.call("enable_controller")  # the yaw DOF alone, from its own start
         elif phase.startswith("greedy_"):
             self._set_greedy(phase.removeprefix("greedy_"), True)
         elif phase == "resetting":
             self._hlc.call("disable_controller")
             self._hlc.call("release_teleoperation")
-            self._llc.call("disable_control")
-            self._sim.call("reset", self._seed, 0.0, 0.0, 0.6, START_YAW_RAD["yaw"])
-            self._sim.call("set_scenario", "static", *TARGET_NEAR_WALL_M, 0.0)
+            self._reset_to_start(START_YAW_RAD["yaw"])
             self._sonql["yaw"].call("reset")
             self._hlc.call("set_following_dofs", False, True)
         elif phase == "following":
@@ -298,6 +292,14 @@ class TargetFollowingScenario(TargetFollowingScenarioSkeleton):
             self._sim.call("set_scenario", "static", *PUSH_TARGET_START_M, 0.0)
         elif phase == "pushing":
             self._sim.call("move_target", *PUSH_TARGET_END_M, self._push_speed_m_s)
+
+    def _reset_to_start(self, yaw_rad: float) -> None:
+        """The robot at the tank centre heading ``yaw_rad``, the target static next to the wall;
+        the thrusters off while the robot waits (with the low-level velocity loop on, the reset's
+        jump turned it 1–6° before learning began)."""
+        self._llc.call("disable_control")
+        self._sim.call("reset", self._seed, 0.0, 0.0, 0.6, yaw_rad)
+        self._sim.call("set_scenario", "static", *TARGET_NEAR_WALL_M, 0.0)
 
     def _set_greedy(self, dof: str, greedy: bool) -> None:
         """ε = 0 on ``dof``'s learner (its own ε kept), or its ε back; learning goes on."""
