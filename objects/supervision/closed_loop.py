@@ -136,6 +136,8 @@ class ClosedLoop:
             value = getattr(c, name)
             if not (0.0 <= value < 1.0):
                 raise ValueError(f"ClosedLoop: {name} must be in [0, 1) s, got {value}")
+        if not (c.pose_noise_scale >= 0.0 and math.isfinite(c.pose_noise_scale)):
+            raise ValueError(f"ClosedLoop: pose_noise_scale must be >= 0, got {c.pose_noise_scale}")
         self._llc_phase = round(c.setpoint_delay_s / 0.01)
         if self._llc_phase >= 10:
             raise ValueError(
