@@ -35,7 +35,7 @@ stopping at the end of a sweep), ``action_lookahead_s`` (choose the action for t
 predicted that far ahead at the observed velocity), ``limit_normalized`` (normalize the action
 input to the ``action_limit`` range, clipping executed actions to it), ``full_range_beyond``
 (farther than this from the goal, in f, the learner chooses in the whole set-point range [-1, 1]
-at the same spacing; nearer, within ±``action_limit``; learning bootstraps on the whole set).
+at about the same spacing; nearer, within ±``action_limit``; learning bootstraps on the whole set).
 
 *Periodic thread* — every ``step`` runs at most ``sweep_budget`` network updates with the database,
 resuming the sweep where the previous step stopped, so learning is continuous and requests are
@@ -389,7 +389,7 @@ class SonqlBehaviour(SonqlBehaviourSkeleton):
         # limit_normalized, [-a_max, a_max] (executed actions are then clipped to it)
         bound = a_max if self._limit_normalized else 1.0
         count = int(p.action_count)
-        if self._full_range_beyond > 0.0:  # the set spans [-1, 1] at the same spacing
+        if self._full_range_beyond > 0.0:  # the set spans [-1, 1] at about the same spacing
             a_max, count = 1.0, round((count - 1) / float(p.action_limit)) + 1
         return SONQLConfig(
             state_low=(-1.0, -limit),
