@@ -2,7 +2,8 @@
 
 Each variant is a set of keyword overrides: ``sonql`` (:class:`SonqlBehaviour`), ``layer``
 (:class:`LayerConfig`), ``latency`` (``"deployed"`` or :class:`LoopConfig` latency fields) and
-``vision`` (true: rendered frames for the real tracker, as deployed), and ``iterations``
+``vision`` (true: rendered frames for the real tracker, as deployed), ``tracker``
+(:class:`TrackerConfig` overrides) and ``iterations``
 (learning iterations per DOF, e.g. ``{"x": 383}``; default 500 X and 300 yaw).
 Per variant and DOF, the same runs as ``benchmarks/target_following.py`` (learning from the
 thesis's start, greedy test, teleoperation test; identical numbers for the same options) on two
@@ -54,6 +55,7 @@ def _run(task: tuple[str, str, int, dict[str, Any]]) -> Result:
         latency=latency,
         layer=variant.get("layer"),
         vision=bool(variant.get("vision", False)),
+        tracker=variant.get("tracker"),
     )
     last100 = float(np.mean(run.rewards[-100:]))
     return name, dof, seed, run.iterations, run.greedy_mean, run.teleop_return_steps, last100

@@ -59,6 +59,7 @@ class LoopConfig:
     dofs: tuple[str, ...] = ("x", "yaw")  # DOFs whose learner acts; the others' action is 0
     sonql: dict[str, float] = field(default_factory=dict)  # SonqlBehaviour keyword overrides
     layer: dict[str, float] = field(default_factory=dict)  # LayerConfig overrides
+    tracker: dict[str, object] = field(default_factory=dict)  # TrackerConfig overrides
     vision: bool = True  # render frames for the real tracker; False: projected target (fast)
     target_delay_s: float = 0.0  # extra age of a target measurement when it becomes available
     pose_delay_s: float = 0.0  # extra age of a pose and body-velocity estimate (HL and LLC)
@@ -114,7 +115,7 @@ class ClosedLoop:
         self.sim = Simulator()
         self.sim.reset(seed=c.seed, eta=np.array(c.start))
         cam = self.sim.params.cameras
-        self.tracker = TargetTracker(cam.width_px, cam.height_px)
+        self.tracker = TargetTracker(cam.width_px, cam.height_px, TrackerConfig(**c.tracker))
         self._width_px, self._height_px = cam.width_px, cam.height_px
         self._velocity_filter = VelocityFilter()
         self.law = LowLevelLaw()
@@ -162,9 +163,9 @@ class ClosedLoop:
             m = self.tracker.process(sim.render_forward().image, sim.time_s)
             f, df, detected = m.f, m.df, m.detected
         else:
-            f, detected = self._projected()
+            f, size_px, detected = self._projected()
             if detected:
-                df = self._velocity_filter.update(sim.time_s, f)
+                df = self._velocity_filter.update(sim.time_s, self.tracker.velocity_input(f, size_px))
             else:
                 self._velocity_filter.reset()
                 f, df = np.zeros(3), np.zeros(3)
@@ -196,10 +197,10 @@ class ClosedLoop:
                 self._pose_queue.popleft()
             )
 
-    def _projected(self) -> tuple[np.ndarray, bool]:
-        """f of the target projected through the true forward camera, with 0.5 px noise on its
-        centre and size (the tracker's σ on rendered frames); not detected when less than the
-        whole sphere is in the image or it is out of the tracked size range."""
+    def _projected(self) -> tuple[np.ndarray, float, bool]:
+        """f and size [px] of the target projected through the true forward camera, with 0.5 px
+        noise on its centre and size (the tracker's σ on rendered frames); not detected when less
+        than the whole sphere is in the image or it is out of the tracked size range."""
         sim = self.sim
         truth = sim.ground_truth()
         eta = np.array(truth.eta)
@@ -208,20 +209,16 @@ class ClosedLoop:
         points_c = cam.tank_to_camera(centre, eta)
         distance = float(np.linalg.norm(points_c[0]))
         px, visible = cam.project(points_c)
-        cfg = TrackerConfig()
         size = 2.0 * sim.params.target.diameter_m / 2 * cam.intrinsics.f_mm
         size *= cam.intrinsics.ku_px_per_mm / max(distance, 1e-6)
         size += self._rng.normal(0.0, 0.5)
         u, v = px[0] + self._rng.normal(0.0, 0.5, 2)
         half = size / 2.0
         inside = half <= u <= self._width_px - 1 - half and half <= v <= self._height_px - 1 - half
-        if not (bool(visible[0]) and inside and cfg.size_min_px * 0.8 <= size):
-            return np.zeros(3), False
-        span = cfg.size_max_px - cfg.size_min_px
-        f_x = float(np.clip(1.0 - 2.0 * (size - cfg.size_min_px) / span, -1.0, 1.0))
-        f_y = (u - (self._width_px - 1) / 2.0) / (self._width_px / 2.0)
-        f_z = (v - (self._height_px - 1) / 2.0) / (self._height_px / 2.0)
-        return np.array([f_x, f_y, f_z]), True
+        normalizer = self.tracker.normalizer
+        if not (bool(visible[0]) and inside and normalizer.size_min_px * 0.8 <= size):
+            return np.zeros(3), 0.0, False
+        return normalizer.normalize((float(u), float(v)), size), size, True
 
     # ------------------------------------------------------------------ control
     def teleoperate(self, surge: float, yaw: float) -> None:

@@ -93,6 +93,7 @@ def learn_dof(
     latency: Mapping[str, float] | None = None,
     layer: Mapping[str, float] | None = None,
     vision: bool = False,
+    tracker: Mapping[str, object] | None = None,
 ) -> DofRun:
     """Learn ``dof`` ("x" or "yaw") for ``iterations``; greedy test; teleoperation test.
 
@@ -100,7 +101,8 @@ def learn_dof(
     the main job (yaw is learnt first); without it the other DOF's action is 0. ``latency``:
     :class:`LoopConfig` latency fields (e.g. :data:`~.closed_loop.DEPLOYED_LATENCY`); ``layer``:
     :class:`~objects.controllers.behaviour_layer.LayerConfig` overrides; ``vision``: render the
-    forward camera's frames for the real tracker instead of projecting the target."""
+    forward camera's frames for the real tracker instead of projecting the target; ``tracker``:
+    :class:`~objects.sensors.target_tracking.tracker.TrackerConfig` overrides."""
     start = (0.0, 0.0, 0.6, 0.0, 0.0, START_YAW_RAD[dof])
     dofs = (dof, "yaw") if yaw_from is not None and dof == "x" else (dof,)
     config = LoopConfig(
@@ -110,6 +112,7 @@ def learn_dof(
         dofs=dofs,
         sonql=dict(sonql or {}),
         layer=dict(layer or {}),
+        tracker=dict(tracker or {}),
         **dict(latency or {}),  # type: ignore[arg-type]
     )
     loop = ClosedLoop(config)

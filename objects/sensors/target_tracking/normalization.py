@@ -35,10 +35,13 @@ class Normalizer:
             )
 
     def f_x(self, size_px: float) -> float:
-        """Normalized X coordinate from the target size [px]."""
+        """Normalized X coordinate from the target size [px], clipped to -1…1."""
+        return float(np.clip(self.f_x_unclipped(size_px), -1.0, 1.0))
+
+    def f_x_unclipped(self, size_px: float) -> float:
+        """The same linear map, not clipped: below -1 nearer than the tracked size range."""
         span = self.size_max_px - self.size_min_px
-        value = 1.0 - 2.0 * (size_px - self.size_min_px) / span
-        return float(np.clip(value, -1.0, 1.0))
+        return 1.0 - 2.0 * (size_px - self.size_min_px) / span
 
     def f_yz(self, centre_px: tuple[float, float]) -> tuple[float, float]:
         """Normalized horizontal and vertical angles from the target centre ``(x, y)`` [px]."""

@@ -40,6 +40,9 @@ class TrackerConfig:
     size_max_px: float = 144.4  # target size mapped to f_x = -1 [px]
     sg_window: int = 5  # samples in the Savitzky–Golay velocity filter
     period_s: float = 0.08  # sample period of the velocity filter [s]
+    # differentiate f_x before it is clipped to -1…1: nearer than the size range (f_x = -1),
+    # fv_x still measures the approach instead of being 0 (docs/results/target-following-deployed.md §11)
+    velocity_unclipped: bool = True
 
 
 @dataclass(frozen=True)
@@ -134,8 +137,15 @@ class TargetTracker:
             self._velocity.reset()
             return TargetMeasurement(timestamp_s, False, zeros, zeros.copy())
         f = self.normalizer.normalize(region.centre, region.size)
-        df = self._velocity.update(timestamp_s, f)
+        df = self._velocity.update(timestamp_s, self.velocity_input(f, region.size))
         return TargetMeasurement(timestamp_s, True, f, df, region.centre, region.size, in_window)
+
+    def velocity_input(self, f: NDArray[np.float64], size_px: float) -> NDArray[np.float64]:
+        """What the velocity filter differentiates: ``f`` of a target of ``size_px``, or with
+        ``velocity_unclipped`` the same with f_x not clipped."""
+        if not self.config.velocity_unclipped:
+            return f
+        return np.array([self.normalizer.f_x_unclipped(size_px), f[1], f[2]])
 
     def _frame_ok(self, frame: object) -> bool:
         return (

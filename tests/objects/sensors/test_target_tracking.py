@@ -9,7 +9,9 @@ import pytest
 from objects.sensors.savgol import CausalSavitzkyGolay, causal_coefficients
 from objects.sensors.target_tracking import (
     ColourRange,
+    Normalizer,
     TargetTracker,
+    TrackerConfig,
     grow,
     hls,
     segment,
@@ -118,6 +120,32 @@ def test_velocity_of_a_uniform_motion() -> None:
     expected = speed_px / 0.08 / (W / 2)  # df_y/dt [1/s]
     assert m.df[1] == pytest.approx(expected, rel=0.1)
     assert abs(m.df[2]) < 0.05
+
+
+def test_f_x_is_clipped_but_its_unclipped_value_goes_on_below_minus_one() -> None:
+    normalizer = Normalizer(W, H, size_min_px=20.0, size_max_px=120.0)
+    assert normalizer.f_x(70.0) == pytest.approx(0.0)
+    assert normalizer.f_x(170.0) == -1.0 and normalizer.f_x(5.0) == 1.0
+    assert normalizer.f_x_unclipped(170.0) == pytest.approx(-2.0)
+    assert normalizer.f_x_unclipped(70.0) == pytest.approx(0.0)
+
+
+@pytest.mark.parametrize("unclipped", [True, False])
+def test_velocity_of_a_target_nearer_than_the_size_range(unclipped: bool) -> None:
+    """Nearer than the range f_x stays -1; fv_x goes on measuring the approach only when the
+    velocity filter gets the unclipped f_x."""
+    config = TrackerConfig(size_min_px=10.0, size_max_px=60.0, velocity_unclipped=unclipped)
+    tracker = TargetTracker(W, H, config)
+    m = None
+    for k in range(8):  # the disc grows 3 px in diameter per frame, from 80 px (beyond 60 px)
+        m = tracker.process(scene(192, 144, 40 + int(1.5 * k), seed=k, shadow=False), 0.08 * k)
+        assert m.detected and m.f[0] == -1.0
+    assert m is not None
+    if unclipped:
+        expected = -2.0 * 3.0 / 0.08 / (60.0 - 10.0)  # d f_x/dt [1/s]
+        assert m.df[0] == pytest.approx(expected, rel=0.25)
+    else:
+        assert m.df[0] == pytest.approx(0.0, abs=1e-9)
 
 
 def test_causal_savgol_coefficients_match_the_notes() -> None:
