@@ -35,6 +35,32 @@ class Region:
         """Mean of the two sides of the bounding rectangle [px]."""
         return (self.width + self.height) / 2.0
 
+    def uncut_circle(self, shape: tuple[int, int]) -> tuple[tuple[float, float], float]:
+        """Centre ``(x, y)`` and diameter [px] of the disc this region is, when the border of an
+        image of ``shape`` (rows, cols) cuts it on one side only; otherwise :attr:`centre` and
+        :attr:`size`.
+
+        The side along the cut keeps the disc's extent: its diameter while the disc's centre is
+        inside the image (cut side ≥ half the other), else a chord, from which the diameter is
+        ``cut + along² / (4 · cut)``. The centre is half a diameter from the uncut edge.
+        """
+        rows, cols = shape
+        left, right = self.x <= 0, self.x + self.width >= cols
+        top, bottom = self.y <= 0, self.y + self.height >= rows
+        cut_x, cut_y = left != right, top != bottom  # cut on exactly one side of that axis
+        one_side = (cut_x and not (top or bottom)) or (cut_y and not (left or right))
+        if not one_side:  # whole, or cut on two sides: the bounding rectangle (§6.2.1)
+            return self.centre, self.size
+        cut, along = (self.width, self.height) if cut_x else (self.height, self.width)
+        diameter = float(along) if 2 * cut >= along else cut + along * along / (4.0 * cut)
+        cx, cy = self.centre
+        radius = (diameter - 1) / 2.0
+        if cut_x:
+            cx = self.x + self.width - 1 - radius if left else self.x + radius
+        else:
+            cy = self.y + self.height - 1 - radius if top else self.y + radius
+        return (cx, cy), diameter
+
     def touches_border(self, shape: tuple[int, int]) -> bool:
         """Whether the rectangle touches the border of an image of ``shape`` (rows, cols)."""
         rows, cols = shape

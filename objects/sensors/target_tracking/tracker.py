@@ -43,6 +43,9 @@ class TrackerConfig:
     # differentiate f_x before it is clipped to -1…1: nearer than the size range (f_x = -1),
     # fv_x still measures the approach instead of being 0 (docs/results/target-following-deployed.md §11)
     velocity_unclipped: bool = True
+    # a target cut by one side of the image border is measured as the whole disc it is
+    # (Region.uncut_circle) instead of by its bounding rectangle (§6.2.1), whose size is too small
+    uncut_size: bool = False
 
 
 @dataclass(frozen=True)
@@ -136,9 +139,12 @@ class TargetTracker:
         if region is None:
             self._velocity.reset()
             return TargetMeasurement(timestamp_s, False, zeros, zeros.copy())
-        f = self.normalizer.normalize(region.centre, region.size)
-        df = self._velocity.update(timestamp_s, self.velocity_input(f, region.size))
-        return TargetMeasurement(timestamp_s, True, f, df, region.centre, region.size, in_window)
+        centre, size = region.centre, region.size
+        if self.config.uncut_size:
+            centre, size = region.uncut_circle(self.shape)
+        f = self.normalizer.normalize(centre, size)
+        df = self._velocity.update(timestamp_s, self.velocity_input(f, size))
+        return TargetMeasurement(timestamp_s, True, f, df, centre, size, in_window)
 
     def velocity_input(self, f: NDArray[np.float64], size_px: float) -> NDArray[np.float64]:
         """What the velocity filter differentiates: ``f`` of a target of ``size_px``, or with

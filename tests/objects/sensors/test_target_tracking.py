@@ -10,6 +10,7 @@ from objects.sensors.savgol import CausalSavitzkyGolay, causal_coefficients
 from objects.sensors.target_tracking import (
     ColourRange,
     Normalizer,
+    Region,
     TargetTracker,
     TrackerConfig,
     grow,
@@ -146,6 +147,40 @@ def test_velocity_of_a_target_nearer_than_the_size_range(unclipped: bool) -> Non
         assert m.df[0] == pytest.approx(expected, rel=0.25)
     else:
         assert m.df[0] == pytest.approx(0.0, abs=1e-9)
+
+
+@pytest.mark.parametrize("cx", [-20.0, 10.0, 30.0, 354.0, 373.0, 404.0])
+def test_a_disc_cut_by_the_left_or_right_border_is_measured_whole(cx: float) -> None:
+    """Centre inside the image (the height is the diameter) or outside it (the height is a
+    chord): the uncut estimate gives the disc's diameter and centre; the bounding rectangle
+    (§6.2.1) gives a smaller size."""
+    radius = 40
+    img = scene(cx, 144, radius, shadow=False)
+    region = TargetTracker(W, H).locate(img)[0]
+    assert region is not None and region.touches_border((H, W))
+    (ux, uy), diameter = region.uncut_circle((H, W))
+    assert diameter == pytest.approx(2 * radius + 1, abs=4)
+    assert ux == pytest.approx(cx, abs=2.5) and uy == pytest.approx(144, abs=1.5)
+    assert region.size <= diameter - 2
+
+
+def test_a_disc_cut_by_the_bottom_border_and_an_uncut_or_corner_region() -> None:
+    region = TargetTracker(W, H).locate(scene(192, 270, 30, shadow=False))[0]
+    assert region is not None
+    (ux, uy), diameter = region.uncut_circle((H, W))
+    assert diameter == pytest.approx(61, abs=3) and uy == pytest.approx(270, abs=2)
+    whole = Region(100, 100, 40, 40, 1200)
+    assert whole.uncut_circle((H, W)) == (whole.centre, whole.size)
+    corner = Region(0, 0, 20, 30, 500)  # cut on two sides: the bounding rectangle
+    assert corner.uncut_circle((H, W)) == (corner.centre, corner.size)
+
+
+def test_the_tracker_measures_a_cut_target_whole_only_with_uncut_size() -> None:
+    img = scene(10, 144, 40, shadow=False)
+    thesis = TargetTracker(W, H).process(img, 0.0)
+    uncut = TargetTracker(W, H, TrackerConfig(uncut_size=True)).process(img, 0.0)
+    assert uncut.size_px == pytest.approx(81, abs=4) and thesis.size_px < 70
+    assert uncut.f[0] < thesis.f[0] and uncut.f[1] < thesis.f[1]
 
 
 def test_causal_savgol_coefficients_match_the_notes() -> None:
