@@ -181,7 +181,7 @@ def push_to_wall(
     layer: Mapping[str, float] | None = None,
 ) -> ClosedLoop:
     """The target, followed at the learnt distance, is pushed towards the robot, whose back is to
-    the wall (robot at x = -1.0 m facing +x): wall avoidance must stop it before the wall."""
+    the wall (robot at x = -1.2 m facing +x): wall avoidance must stop it before the wall."""
     x, y, z, yaw = PUSH_ROBOT_START
     loop = ClosedLoop(_config(seed, (x, y, z, 0.0, 0.0, yaw), latency, layer))
     loop.learners["x"] = x_run.loop.learners["x"]

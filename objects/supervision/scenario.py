@@ -25,8 +25,9 @@ then, in the ``"main"`` plan (the main job; ``plan="dof_tests"`` ends here, with
    the thesis) from the wall to the circle's start (``circle_radius_m``, 0), then goes round the
    tank axis on that circle at ``circle_speed_m_s`` (Fig. 7.11–7.12); the robot follows it;
 8. ``approaching`` and ``pushing`` — coordination (Fig. 7.13): the robot is put back to the
-   wall (x = −1 m, facing +x) with the target 0.95 m ahead of it and follows it for
-   ``approach_s``; then the target is pushed towards the robot (to x = −1.45 m at
+   wall (x = −1.2 m, facing +x, over a coded mark so that the localization finds itself again)
+   with the target 0.95 m ahead of it and follows it for
+   ``approach_s``; then the target is pushed towards the robot (to x = −1.65 m at
    ``push_speed_m_s``) for ``push_s``: wall avoidance must stop the robot between target and
    wall;
 9. ``report``.

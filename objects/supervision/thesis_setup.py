@@ -33,9 +33,12 @@ __all__ = [
 TARGET_NEAR_WALL_M = (2.1, 0.0, 0.6)  # [m] the thesis's start: target next to the wall
 START_YAW_RAD = {"x": 0.0, "yaw": -0.35}  # robot heading per DOF: yaw starts with r = -1
 TELEOP = {"x": (-1.0, 0.0, 4.0), "yaw": (0.0, 1.0, 1.5)}  # surge, yaw, duration [s] per DOF
-PUSH_ROBOT_START = (-1.0, 0.0, 0.6, 0.0)  # x, y, z [m], yaw [rad]: back to the wall, facing +x
-PUSH_TARGET_START_M = (-0.05, 0.0, 0.6)  # 0.95 m ahead of the robot: the learnt distance
-PUSH_TARGET_END_M = (-1.45, 0.0, 0.6)  # pushed to where the robot started, and beyond
+# the push's robot start: back to the wall, facing +x, its downward camera over the floor's
+# coded mark at (-1.2, 0): after the simulator's reset (a jump) the localization finds its global
+# position again only from a mark, and the low-level controller drives no thruster until it does
+PUSH_ROBOT_START = (-1.2, 0.0, 0.6, 0.0)  # x, y, z [m], yaw [rad]
+PUSH_TARGET_START_M = (-0.25, 0.0, 0.6)  # 0.95 m ahead of the robot: the learnt distance
+PUSH_TARGET_END_M = (-1.65, 0.0, 0.6)  # pushed to where the robot started, and beyond
 THESIS_ITERATIONS = {"x": 370, "yaw": 200}  # iterations to learn, thesis §7.1.2 (110 s, 60 s)
 
 

@@ -200,3 +200,33 @@ def test_the_robot_waits_with_its_thrusters_off_after_each_reset(tmp_path: Path)
         enable = after.index(("llc", "enable_control"))
         assert ("hlc", "enable_controller") in after[enable:]
         assert ("llc", "disable_control") not in after[:enable]
+
+
+@pytest.mark.parametrize(
+    "name, eta",
+    [
+        ("x start", (0.0, 0.0, 0.6, START_YAW_RAD["x"])),
+        ("yaw start", (0.0, 0.0, 0.6, START_YAW_RAD["yaw"])),
+        ("push start", PUSH_ROBOT_START),
+    ],
+)
+def test_the_localization_finds_itself_at_every_pose_the_scenario_resets_to(
+    name: str, eta: tuple[float, float, float, float]
+) -> None:
+    """After the simulator's reset (a jump) the localization has no track to follow: it needs a
+    coded mark in view, or the low-level controller keeps the thrusters off (the deployed push
+    stood still for 30 s at its old start, x = -1.0 m, where no mark is in view)."""
+    import numpy as np
+
+    from objects.sensors.localization.localizer import Localizer
+    from objects.sensors.localization.service import DEFAULT_CAMERA_FILE, CameraModel
+    from simulator.world import Simulator
+
+    sim = Simulator()
+    x, y, z, yaw = eta
+    sim.reset(seed=0, eta=np.array([x, y, z, 0.0, 0.0, yaw]))
+    estimate = Localizer(CameraModel.load(DEFAULT_CAMERA_FILE)).process(
+        sim.render_downward().image, 0.0
+    )
+    assert estimate.valid, f"{name}: {estimate.reason}"
+    assert estimate.pose[:2] == pytest.approx([x, y], abs=0.02)
