@@ -165,7 +165,8 @@ class ClosedLoop:
         else:
             f, size_px, detected = self._projected()
             if detected:
-                df = self._velocity_filter.update(sim.time_s, self.tracker.velocity_input(f, size_px))
+                position = self.tracker.velocity_input(f, size_px)
+                df = self._velocity_filter.update(sim.time_s, position)
             else:
                 self._velocity_filter.reset()
                 f, df = np.zeros(3), np.zeros(3)

@@ -41,7 +41,8 @@ class TrackerConfig:
     sg_window: int = 5  # samples in the Savitzky–Golay velocity filter
     period_s: float = 0.08  # sample period of the velocity filter [s]
     # differentiate f_x before it is clipped to -1…1: nearer than the size range (f_x = -1),
-    # fv_x still measures the approach instead of being 0 (docs/results/target-following-deployed.md §11)
+    # fv_x still measures the approach instead of being 0
+    # (docs/results/target-following-deployed.md §11)
     velocity_unclipped: bool = True
     # a target cut by one side of the image border is measured as the whole disc it is
     # (Region.uncut_circle) instead of by its bounding rectangle (§6.2.1), whose size is too small

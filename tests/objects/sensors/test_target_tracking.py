@@ -167,7 +167,7 @@ def test_a_disc_cut_by_the_left_or_right_border_is_measured_whole(cx: float) -> 
 def test_a_disc_cut_by_the_bottom_border_and_an_uncut_or_corner_region() -> None:
     region = TargetTracker(W, H).locate(scene(192, 270, 30, shadow=False))[0]
     assert region is not None
-    (ux, uy), diameter = region.uncut_circle((H, W))
+    (_, uy), diameter = region.uncut_circle((H, W))
     assert diameter == pytest.approx(61, abs=3) and uy == pytest.approx(270, abs=2)
     whole = Region(100, 100, 40, 40, 1200)
     assert whole.uncut_circle((H, W)) == (whole.centre, whole.size)

@@ -6,6 +6,7 @@ import time
 from types import SimpleNamespace
 
 import numpy as np
+import pytest
 
 from idl.sensors.localization import LocalizationStub, PositionSource
 from idl.sensors.target_tracking import TargetTrackingStub
@@ -99,3 +100,15 @@ def test_target_tracking_object_through_its_stub(forward_renderer) -> None:
         assert abs(state.velocity.f_y) < 0.2  # static target
         camera.fail = True
         assert wait_for(lambda: not stub.target().detected)
+
+
+def test_target_tracking_takes_its_tracker_config_from_a_deployment_mapping() -> None:
+    """A deployment file gives ``config`` as a mapping of TrackerConfig fields; an unknown or
+    misspelt field is refused by name."""
+    camera = FakeCamera(lambda: None, colour=True, frames=1)
+    obj = TargetTrackingObject(camera=camera, config={"uncut_size": True})
+    assert obj._tracker.config.uncut_size and obj._tracker.config.velocity_unclipped
+    with pytest.raises(ValueError, match=r"unknown TrackerConfig field\(s\) \['uncut'\]"):
+        TargetTrackingObject(camera=camera, config={"uncut": True})
+    with pytest.raises(TypeError, match=r"TargetTrackingObject\.config"):
+        TargetTrackingObject(camera=camera, config=3)  # type: ignore[arg-type]
