@@ -41,6 +41,7 @@ from objects.controllers.low_level_law import BodyVelocity, LowLevelLaw
 from objects.controllers.sonql_behaviour import SonqlBehaviour
 from objects.sensors.target_tracking.filter import VelocityFilter
 from objects.sensors.target_tracking.tracker import TargetTracker, TrackerConfig
+from objects.supervision.thesis_setup import LEARNER_SEED_BASE
 from simulator.world import Simulator
 
 __all__ = ["DEPLOYED_LATENCY", "ClosedLoop", "LoopConfig", "StepRecord"]
@@ -122,8 +123,8 @@ class ClosedLoop:
         self.layer = BehaviourLayer(LayerConfig(**c.layer))
         self.layer.following_dofs = ("x" in c.dofs, "yaw" in c.dofs)
         self.learners = {
-            "x": SonqlBehaviour("x", seed=1000 + c.seed, **c.sonql),  # type: ignore[arg-type]
-            "yaw": SonqlBehaviour("yaw", seed=2000 + c.seed, **c.sonql),  # type: ignore[arg-type]
+            dof: SonqlBehaviour(dof, seed=base + c.seed, **c.sonql)  # type: ignore[arg-type]
+            for dof, base in LEARNER_SEED_BASE.items()
         }
         self._rng = np.random.default_rng(c.seed)
         self._poses: list[np.ndarray] = []

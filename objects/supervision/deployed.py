@@ -36,6 +36,7 @@ from typing import Any
 import yaml
 
 from objects.controllers.latency import parse_line
+from objects.supervision.thesis_setup import LEARNER_SEED_BASE
 
 __all__ = [
     "BASELINE",
@@ -142,22 +143,19 @@ def count_overruns(log_text: str) -> dict[str, int]:
     return dict(counts)
 
 
-_LEARNER_SEED_BASE = {"x": 1000, "yaw": 2000}  # as the fast mode's learners (closed_loop.py)
-
-
 def seed_object(obj: dict[str, Any], seed: int) -> None:
     """Seed one object entry of a deployment file for run ``seed``: the scenario's simulator
-    seed, and each SONQL learner's (network initialisation and exploration), 1000 + seed for X
-    and 2000 + seed for yaw as in the fast mode, so that a seed means the same learners in
-    every series (the threads' timing still varies from run to run)."""
+    seed, and each SONQL learner's (network initialisation and exploration) as in the fast mode,
+    ``LEARNER_SEED_BASE`` + seed (1000 + seed for X, 2000 + seed for yaw), so that a seed means
+    the same learners in every series (the threads' timing still varies from run to run)."""
     if obj.get("scenario"):
         obj.setdefault("parameters", {})["seed"] = int(seed)
     elif str(obj.get("class", "")).endswith(":SonqlBehaviour"):
         params = obj.setdefault("parameters", {})
         dof = params.get("dof", "x")
-        if dof not in _LEARNER_SEED_BASE:
+        if dof not in LEARNER_SEED_BASE:
             raise ValueError(f"seed_object: {obj.get('name')}: unknown SONQL dof {dof!r}")
-        params["seed"] = _LEARNER_SEED_BASE[dof] + int(seed)
+        params["seed"] = LEARNER_SEED_BASE[dof] + int(seed)
 
 
 def run_deployed(

@@ -20,6 +20,7 @@ from collections.abc import Sequence
 from objects.supervision.plots import running_mean_20
 
 __all__ = [
+    "LEARNER_SEED_BASE",
     "PUSH_ROBOT_START",
     "PUSH_TARGET_END_M",
     "PUSH_TARGET_START_M",
@@ -39,6 +40,7 @@ TELEOP = {"x": (-1.0, 0.0, 4.0), "yaw": (0.0, 1.0, 1.5)}  # surge, yaw, duration
 PUSH_ROBOT_START = (-1.2, 0.0, 0.6, 0.0)  # x, y, z [m], yaw [rad]
 PUSH_TARGET_START_M = (-0.25, 0.0, 0.6)  # 0.95 m ahead of the robot: the learnt distance
 PUSH_TARGET_END_M = (-1.65, 0.0, 0.6)  # pushed to where the robot started, and beyond
+LEARNER_SEED_BASE = {"x": 1000, "yaw": 2000}  # run seed N seeds the learners base + N (both modes)
 THESIS_ITERATIONS = {"x": 370, "yaw": 200}  # iterations to learn, thesis §7.1.2 (110 s, 60 s)
 
 
