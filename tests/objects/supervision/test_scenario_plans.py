@@ -6,9 +6,12 @@ from pathlib import Path
 from types import SimpleNamespace
 from typing import Any
 
+import numpy as np
 import pytest
 from pydantic import BaseModel
 
+from objects.sensors.localization.localizer import Localizer
+from objects.sensors.localization.service import DEFAULT_CAMERA_FILE, CameraModel
 from objects.supervision.report import Sample, dof_test_results
 from objects.supervision.scenario import PLANS, TargetFollowingScenario
 from objects.supervision.thesis_setup import (
@@ -17,6 +20,7 @@ from objects.supervision.thesis_setup import (
     START_YAW_RAD,
     TELEOP,
 )
+from simulator.world import Simulator
 
 
 class FakeParameters(BaseModel):
@@ -216,12 +220,6 @@ def test_the_localization_finds_itself_at_every_pose_the_scenario_resets_to(
     """After the simulator's reset (a jump) the localization has no track to follow: it needs a
     coded mark in view, or the low-level controller keeps the thrusters off (the deployed push
     stood still for 30 s at its old start, x = -1.0 m, where no mark is in view)."""
-    import numpy as np
-
-    from objects.sensors.localization.localizer import Localizer
-    from objects.sensors.localization.service import DEFAULT_CAMERA_FILE, CameraModel
-    from simulator.world import Simulator
-
     sim = Simulator()
     x, y, z, yaw = eta
     sim.reset(seed=0, eta=np.array([x, y, z, 0.0, 0.0, yaw]))
