@@ -1,7 +1,6 @@
 """Check each object's ``class`` and ``parameters`` against the object's own parameter model.
 
-The parameter model of a class is its ``Parameters`` attribute when it is a pydantic model, else a
-model made from the signature of its ``__init__`` (annotations and defaults). Errors read like the
+The parameter model is :func:`o2ca2.runtime.parameters.parameter_model`'s. Errors read like the
 schema's: ``uris.yaml: hosts.onboard.objects[1].parameters.max_rpm: input should be a valid number,
 got 'fast'``.
 """
@@ -9,14 +8,12 @@ got 'fast'``.
 from __future__ import annotations
 
 import importlib
-import inspect
-import typing
-from typing import Any
 
-from pydantic import BaseModel, ConfigDict, ValidationError, create_model
+from pydantic import ValidationError
 
 from o2ca2.deploy.loader import LoadedDeployment
 from o2ca2.errors import ConfigError
+from o2ca2.runtime.parameters import parameter_model
 
 __all__ = ["check_parameters", "import_class", "parameter_model"]
 
@@ -26,34 +23,6 @@ def import_class(path: str) -> type:
     module_name, _, class_name = path.partition(":")
     module = importlib.import_module(module_name)
     return getattr(module, class_name)  # type: ignore[no-any-return]
-
-
-def parameter_model(cls: type) -> type[BaseModel]:
-    """The pydantic model of ``cls``'s constructor parameters."""
-    declared = getattr(cls, "Parameters", None)
-    if isinstance(declared, type) and issubclass(declared, BaseModel):
-        return declared
-    try:
-        hints = typing.get_type_hints(cls.__init__, include_extras=True)
-    except Exception:  # an annotation that does not resolve here: check names and presence only
-        hints = {}
-    fields: dict[str, Any] = {}
-    extra = "forbid"
-    for name, param in inspect.signature(cls.__init__).parameters.items():
-        if name == "self" or param.kind is param.VAR_POSITIONAL:
-            continue
-        if param.kind is param.VAR_KEYWORD:
-            extra = "allow"
-            continue
-        annotation = hints.get(name, Any)
-        default = ... if param.default is inspect.Parameter.empty else param.default
-        fields[name] = (annotation, default)
-    config = ConfigDict(extra=extra, arbitrary_types_allowed=True)  # type: ignore[typeddict-item]
-    try:
-        return create_model(f"{cls.__name__}Parameters", __config__=config, **fields)
-    except Exception:  # a type pydantic cannot build a schema for
-        loose = {k: (Any, d) for k, (_, d) in fields.items()}
-        return create_model(f"{cls.__name__}Parameters", __config__=config, **loose)
 
 
 def check_parameters(loaded: LoadedDeployment, hosts: list[str] | None = None) -> list[str]:

@@ -1,6 +1,8 @@
 """The per-process object host: ``python -m o2ca2.runtime.host --config FILE_OR_JSON``.
 
-It imports each object's class (``module:Class``), constructs it with its parameters, serves it on
+It imports each object's class (``module:Class``), constructs it with its parameters (validated by
+the class's parameter model, :mod:`o2ca2.runtime.parameters`, so each arrives as its annotation
+says), serves it on
 one system, and returns when every object has stopped (e.g. through the ``shutdown``
 meta-service), or on SIGTERM / SIGINT, after stopping every object and closing the Zenoh session.
 A parameter written ``{"$connect": "name", "stub": "module:Stub"}`` is replaced by a connected stub.
@@ -31,6 +33,7 @@ from pydantic import BaseModel, ConfigDict, Field
 
 from o2ca2.config import SystemConfig
 from o2ca2.errors import ConfigError
+from o2ca2.runtime.parameters import validated_parameters
 from o2ca2.runtime.system import System
 
 __all__ = ["HostConfig", "ObjectSpec", "load_class", "main", "run_objects"]
@@ -73,14 +76,14 @@ def load_class(path: str) -> Any:
         raise ConfigError(f"cannot import {path!r}: {exc}") from None
 
 
-def _resolve_params(system: System, params: dict[str, Any]) -> dict[str, Any]:
-    out = {}
-    for key, value in params.items():
-        if isinstance(value, dict) and "$connect" in value:
-            stub_cls = load_class(value["stub"])
-            out[key] = system.connect(value["$connect"], stub_cls, value.get("timeout_s", 10.0))
-        else:
-            out[key] = value
+def _resolve_params(system: System, spec: ObjectSpec, cls: type) -> dict[str, Any]:
+    """The constructor arguments of ``spec``: validated values, and connected stubs."""
+    connected = {k: v for k, v in spec.params.items() if isinstance(v, dict) and "$connect" in v}
+    values = {k: v for k, v in spec.params.items() if k not in connected}
+    out = validated_parameters(cls, values, f"object {spec.name!r} ({spec.class_path})")
+    for key, value in connected.items():
+        stub_cls = load_class(value["stub"])
+        out[key] = system.connect(value["$connect"], stub_cls, value.get("timeout_s", 10.0))
     return out
 
 
@@ -104,7 +107,7 @@ def run_objects(
             handles.append(serve_naming(system))
         for spec in specs:
             cls = load_class(spec.class_path)
-            obj = cls(**_resolve_params(system, spec.params))
+            obj = cls(**_resolve_params(system, spec, cls))
             handles.append(
                 system.serve(
                     obj,

@@ -12,8 +12,6 @@ they arrived and when their result was ready (docs/results/target-following-depl
 
 from __future__ import annotations
 
-from collections.abc import Mapping
-from dataclasses import fields
 from typing import Any
 
 import o2ca2
@@ -31,21 +29,6 @@ from objects.sensors.target_tracking.tracker import (
 __all__ = ["TargetTrackingObject"]
 
 
-def _tracker_config(config: TrackerConfig | Mapping[str, Any] | None) -> TrackerConfig | None:
-    """``config``, or a mapping of :class:`TrackerConfig` fields (a deployment file's
-    ``config: {velocity_unclipped: false}``) made into one; an unknown field is refused by name."""
-    if config is None or isinstance(config, TrackerConfig):
-        return config
-    if not isinstance(config, Mapping):
-        raise TypeError(
-            f"TargetTrackingObject.config: a TrackerConfig or a mapping, got {config!r}"
-        )
-    unknown = sorted(set(config) - {f.name for f in fields(TrackerConfig)})
-    if unknown:
-        raise ValueError(f"TargetTrackingObject.config: unknown TrackerConfig field(s) {unknown}")
-    return TrackerConfig(**config)
-
-
 def _vector(f: Any) -> TargetVector:
     return TargetVector(f_x=float(f[0]), f_y=float(f[1]), f_z=float(f[2]))
 
@@ -60,7 +43,7 @@ class TargetTrackingObject(TargetTrackingSkeleton):
         height_px: int = 288,
         camera_stub: str = CAMERA_STUB,
         camera_operation: str = "grab",
-        config: TrackerConfig | Mapping[str, Any] | None = None,
+        config: TrackerConfig | None = None,
         *,
         on_arrival: bool = True,
         report_every: int = 375,
@@ -68,7 +51,7 @@ class TargetTrackingObject(TargetTrackingSkeleton):
         self._camera = CameraSource(camera, camera_stub, camera_operation, owner=self)
         self._worker = FrameWorker(self, self._camera, self._take_frames) if on_arrival else None
         self._latency = LatencyLog(report_every, "frames")
-        self._tracker = TargetTracker(width_px, height_px, _tracker_config(config))
+        self._tracker = TargetTracker(width_px, height_px, config)
         self._frames = 0
         self._detections = 0
         self._state = self._to_state(

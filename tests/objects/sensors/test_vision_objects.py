@@ -10,6 +10,8 @@ import pytest
 
 from idl.sensors.localization import LocalizationStub, PositionSource
 from idl.sensors.target_tracking import TargetTrackingStub
+from o2ca2.errors import ConfigError
+from o2ca2.runtime.parameters import validated_parameters
 from o2ca2.testing import check_object, memory_system
 from objects.sensors.camera_source import decode_frame
 from objects.sensors.localization.service import LocalizationObject
@@ -103,12 +105,10 @@ def test_target_tracking_object_through_its_stub(forward_renderer) -> None:
 
 
 def test_target_tracking_takes_its_tracker_config_from_a_deployment_mapping() -> None:
-    """A deployment file gives ``config`` as a mapping of TrackerConfig fields; an unknown or
-    misspelt field is refused by name."""
-    camera = FakeCamera(lambda: None, colour=True, frames=1)
-    obj = TargetTrackingObject(camera=camera, config={"uncut_size": True})
+    """A deployment file gives ``config`` as a mapping of TrackerConfig fields: the host
+    constructs the object with a TrackerConfig; an unknown or misspelt field is refused by name."""
+    given = validated_parameters(TargetTrackingObject, {"config": {"uncut_size": True}}, "tt")
+    obj = TargetTrackingObject(camera=FakeCamera(lambda: None, colour=True, frames=1), **given)
     assert obj._tracker.config.uncut_size and obj._tracker.config.velocity_unclipped
-    with pytest.raises(ValueError, match=r"unknown TrackerConfig field\(s\) \['uncut'\]"):
-        TargetTrackingObject(camera=camera, config={"uncut": True})
-    with pytest.raises(TypeError, match=r"TargetTrackingObject\.config"):
-        TargetTrackingObject(camera=camera, config=3)  # type: ignore[arg-type]
+    with pytest.raises(ConfigError, match=r"tt: parameter config\.uncut: unexpected keyword"):
+        validated_parameters(TargetTrackingObject, {"config": {"uncut": True}}, "tt")
