@@ -5,8 +5,8 @@
   and tested each DOF on its own, Fig. 7.4 and 7.7). Then a greedy test (ε = 0) and the
   teleoperation test: the operator drives the robot away, releases, and the behaviour must reach
   the maximum reward again.
-* :func:`follow_circle` — task achievement (Fig. 7.11–7.12): both learnt DOFs, learning goes on,
-  the target moves on a circle about the tank axis.
+* :func:`follow_circle` — task achievement (Fig. 7.11–7.12): both learnt DOFs, learning goes on
+  (ε = :data:`~.thesis_setup.TASK_EPSILON`), the target moves on a circle about the tank axis.
 * :func:`push_to_wall` — coordination (Fig. 7.13): the target is pushed towards the robot, which
   backs off until wall avoidance stops it between target and wall.
 
@@ -29,6 +29,7 @@ from objects.supervision.thesis_setup import (
     PUSH_TARGET_START_M,
     START_YAW_RAD,
     TARGET_NEAR_WALL_M,
+    TASK_EPSILON,
     TELEOP,
     iterations_to_learn,
 )
@@ -76,10 +77,29 @@ def _reward(record: StepRecord, dof: str) -> float:
 
 
 def _greedy(loop: ClosedLoop, on: bool) -> None:
+    _set_epsilon(loop, 0.0 if on else loop.config.sonql.get("epsilon", 0.3))
+
+
+def _set_epsilon(loop: ClosedLoop, epsilon: float) -> None:
     for learner in loop.learners.values():
         p = learner.get_parameters()
-        eps = 0.0 if on else loop.config.sonql.get("epsilon", 0.3)
-        learner.set_parameters(p.model_copy(update={"epsilon": eps}))
+        learner.set_parameters(p.model_copy(update={"epsilon": epsilon}))
+
+
+def _task_loop(
+    x_run: DofRun,
+    yaw_run: DofRun,
+    config: LoopConfig,
+    epsilon: float,
+) -> ClosedLoop:
+    """A closed loop with both learnt learners (their episode forgotten) at ε ``epsilon``."""
+    loop = ClosedLoop(config)
+    loop.learners["x"] = x_run.loop.learners["x"]
+    loop.learners["yaw"] = yaw_run.loop.learners["yaw"]
+    for learner in loop.learners.values():
+        learner.forget_episode()
+    _set_epsilon(loop, epsilon)
+    return loop
 
 
 def learn_dof(
@@ -158,14 +178,11 @@ def follow_circle(
     speed_m_s: float = 0.05,
     latency: Mapping[str, float] | None = None,
     layer: Mapping[str, float] | None = None,
+    epsilon: float = TASK_EPSILON,
 ) -> ClosedLoop:
-    """Both learnt DOFs follow a target moving on a circle (learning continues, ε = 0.3)."""
+    """Both learnt DOFs follow a target moving on a circle (learning continues at ``epsilon``)."""
     start = (0.0, 0.0, 0.6, 0.0, 0.0, 1.0)
-    loop = ClosedLoop(_config(seed, start, latency, layer))
-    loop.learners["x"] = x_run.loop.learners["x"]
-    loop.learners["yaw"] = yaw_run.loop.learners["yaw"]
-    for learner in loop.learners.values():
-        learner.forget_episode()
+    loop = _task_loop(x_run, yaw_run, _config(seed, start, latency, layer), epsilon)
     loop.sim.set_scenario("circle", radius=radius_m, depth=0.6, speed=speed_m_s)
     loop.run_steps(round(duration_s / 0.3))
     return loop
@@ -179,15 +196,13 @@ def push_to_wall(
     speed_m_s: float = 0.05,
     latency: Mapping[str, float] | None = None,
     layer: Mapping[str, float] | None = None,
+    epsilon: float = TASK_EPSILON,
 ) -> ClosedLoop:
     """The target, followed at the learnt distance, is pushed towards the robot, whose back is to
     the wall (robot at x = -1.2 m facing +x): wall avoidance must stop it before the wall."""
     x, y, z, yaw = PUSH_ROBOT_START
-    loop = ClosedLoop(_config(seed, (x, y, z, 0.0, 0.0, yaw), latency, layer))
-    loop.learners["x"] = x_run.loop.learners["x"]
-    loop.learners["yaw"] = yaw_run.loop.learners["yaw"]
-    for learner in loop.learners.values():
-        learner.forget_episode()
+    config = _config(seed, (x, y, z, 0.0, 0.0, yaw), latency, layer)
+    loop = _task_loop(x_run, yaw_run, config, epsilon)
     x, y, z = PUSH_TARGET_START_M
     loop.sim.set_scenario("static", x=x, y=y, z=z)
     loop.run_steps(round(10.0 / 0.3))  # settle at the learnt distance

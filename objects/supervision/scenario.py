@@ -21,9 +21,11 @@ learning experiments of Fig. 7.4 and 7.7, each DOF on its own, as the fast mode'
 
 then, in the ``"main"`` plan (the main job; ``plan="dof_tests"`` ends here, with the report):
 
-7. ``following`` — both DOFs act, the yaw learner's ε back; the target is moved (by hand, as in
-   the thesis) from the wall to the circle's start (``circle_radius_m``, 0), then goes round the
-   tank axis on that circle at ``circle_speed_m_s`` (Fig. 7.11–7.12); the robot follows it;
+7. ``following`` — both DOFs act, both learners exploit what they learnt (ε =
+   :data:`~.thesis_setup.TASK_EPSILON` to the end of the push; learning goes on); the target is
+   moved (by hand, as in the thesis) from the wall to the circle's start (``circle_radius_m``,
+   0), then goes round the tank axis on that circle at ``circle_speed_m_s`` (Fig. 7.11–7.12);
+   the robot follows it;
 8. ``approaching`` and ``pushing`` — coordination (Fig. 7.13): the robot is put back to the
    wall (x = −1.2 m, facing +x, over a coded mark so that the localization finds itself again)
    with the target 0.95 m ahead of it and follows it for
@@ -78,6 +80,7 @@ from objects.supervision.thesis_setup import (
     PUSH_TARGET_START_M,
     START_YAW_RAD,
     TARGET_NEAR_WALL_M,
+    TASK_EPSILON,
     TELEOP,
 )
 
@@ -109,8 +112,9 @@ LEARNING_TESTS = (
     "greedy_yaw",
     "teleop_yaw",
 )
+_TASK_PHASES = ("following", "approaching", "pushing")  # both learners at ε = TASK_EPSILON
 PLANS: dict[str, tuple[str, ...]] = {
-    "main": (*LEARNING_TESTS, "following", "approaching", "pushing", "report"),
+    "main": (*LEARNING_TESTS, *_TASK_PHASES, "report"),
     "dof_tests": (*LEARNING_TESTS, "report"),
 }
 """The phases of each plan, in order (module docstring)."""
@@ -268,8 +272,8 @@ class TargetFollowingScenario(TargetFollowingScenarioSkeleton):
     def _prepare(self, phase: str) -> None:
         """What changes in the world, the controller and the learners as ``phase`` begins."""
         for dof in list(self._epsilon):  # a greedy test ends with its teleoperation test
-            if phase not in (f"greedy_{dof}", f"teleop_{dof}"):
-                self._set_greedy(dof, False)
+            if phase not in (f"greedy_{dof}", f"teleop_{dof}", *_TASK_PHASES):
+                self._set_epsilon(dof, None)
         if phase in ("learning_x", "learning_yaw"):  # from the DOF's own start
             if phase == "learning_x":  # the thesis's start, with fresh learners
                 for link in self._sonql.values():
@@ -277,7 +281,7 @@ class TargetFollowingScenario(TargetFollowingScenarioSkeleton):
             self._llc.call("enable_control")  # PIDs reset
             self._hlc.call("enable_controller")
         elif phase.startswith("greedy_"):
-            self._set_greedy(phase.removeprefix("greedy_"), True)
+            self._set_epsilon(phase.removeprefix("greedy_"), 0.0)
         elif phase == "resetting":
             self._hlc.call("disable_controller")
             self._hlc.call("release_teleoperation")
@@ -286,6 +290,8 @@ class TargetFollowingScenario(TargetFollowingScenarioSkeleton):
             self._hlc.call("set_following_dofs", False, True)
         elif phase == "following":
             self._hlc.call("set_following_dofs", True, True)
+            for dof in self._sonql:
+                self._set_epsilon(dof, TASK_EPSILON)
             radius, speed = self._circle
             self._sim.call("move_target", radius, 0.0, 0.6, speed)
         elif phase == "approaching":  # as the fast mode's experiments.push_to_wall
@@ -302,13 +308,13 @@ class TargetFollowingScenario(TargetFollowingScenarioSkeleton):
         self._sim.call("reset", self._seed, 0.0, 0.0, 0.6, yaw_rad)
         self._sim.call("set_scenario", "static", *TARGET_NEAR_WALL_M, 0.0)
 
-    def _set_greedy(self, dof: str, greedy: bool) -> None:
-        """ε = 0 on ``dof``'s learner (its own ε kept), or its ε back; learning goes on."""
+    def _set_epsilon(self, dof: str, epsilon: float | None) -> None:
+        """ε = ``epsilon`` on ``dof``'s learner (its learning ε kept), or, with None, its learning
+        ε back; learning goes on."""
         link = self._sonql[dof]
         parameters = link.call("get_parameters")
-        if greedy:
-            self._epsilon[dof] = float(parameters.epsilon)
-            epsilon = 0.0
+        if epsilon is not None:
+            self._epsilon.setdefault(dof, float(parameters.epsilon))
         else:
             epsilon = self._epsilon.pop(dof, float(parameters.epsilon))
         link.call("set_parameters", parameters.model_copy(update={"epsilon": epsilon}))

@@ -8,6 +8,8 @@ Shared by the in-process experiments (:mod:`.experiments`) and the deployed scen
 * the teleoperation test after learning: a command held for a while, then released;
 * the coordination test (Fig. 7.13): the robot with its back to the wall follows the target,
   which is then pushed towards it;
+* the task (following, Fig. 7.11–7.12, and the coordination test): both learners exploit what
+  they learnt, ε = :data:`TASK_EPSILON`, and go on learning;
 * the criterion (:func:`iterations_to_learn`): the first iteration at which the mean of the last
   20 rewards reaches 0.9 — "near 1" — during learning, with ε = 0.3; the thesis's figures are
   :data:`THESIS_ITERATIONS`.
@@ -26,6 +28,7 @@ __all__ = [
     "PUSH_TARGET_START_M",
     "START_YAW_RAD",
     "TARGET_NEAR_WALL_M",
+    "TASK_EPSILON",
     "TELEOP",
     "THESIS_ITERATIONS",
     "iterations_to_learn",
@@ -42,6 +45,11 @@ PUSH_TARGET_START_M = (-0.25, 0.0, 0.6)  # 0.95 m ahead of the robot: the learnt
 PUSH_TARGET_END_M = (-1.65, 0.0, 0.6)  # pushed to where the robot started, and beyond
 LEARNER_SEED_BASE = {"x": 1000, "yaw": 2000}  # run seed N seeds the learners base + N (both modes)
 THESIS_ITERATIONS = {"x": 370, "yaw": 200}  # iterations to learn, thesis §7.1.2 (110 s, 60 s)
+# ε of both learners while they do the task after learning (following and the push). SONQL is
+# off-policy (§7.1.4), so learning goes on while the greedy actions are taken; with the learning
+# ε (0.3) every third action is random, and in the fast mode the robot lost a target moving at
+# 0.05 m/s or lagged it (docs/controllers.md, "Seventh round")
+TASK_EPSILON = 0.0
 
 
 def iterations_to_learn(rewards: Sequence[float], threshold: float = 0.9) -> int | None:

@@ -18,6 +18,7 @@ from objects.supervision.thesis_setup import (
     PUSH_ROBOT_START,
     PUSH_TARGET_END_M,
     START_YAW_RAD,
+    TASK_EPSILON,
     TELEOP,
 )
 from simulator.world import Simulator
@@ -122,9 +123,19 @@ def test_the_main_plan_adds_the_moving_target_and_the_push(tmp_path: Path) -> No
     scenario, calls = _run("main", tmp_path)
     assert _phases_seen(scenario) == list(PLANS["main"])
     assert PLANS["main"][: len(PLANS["dof_tests"]) - 1] == PLANS["dof_tests"][:-1]
-    tests_end = max(i for i, (_, op, _) in enumerate(calls) if op == "set_parameters")
-    after = calls[tests_end:]  # both learners back at their own ε; both DOFs for the task
-    assert ("hlc", "set_following_dofs", (True, True)) in after
+    tests_end = calls.index(("hlc", "set_following_dofs", (True, True)))
+    after = calls[tests_end:]  # both DOFs for the task
+    # both learners exploit (TASK_EPSILON) from the following to the end of the push, then their
+    # learning ε again at the report
+    epsilons = [(n, a[0].epsilon) for n, op, a in calls if op == "set_parameters"]
+    assert epsilons[3:] == [
+        ("sx", TASK_EPSILON),
+        ("syaw", TASK_EPSILON),
+        ("syaw", 0.3),
+        ("sx", 0.3),
+    ]
+    report = calls.index(("sx", "set_parameters", (FakeParameters(epsilon=0.3),)), tests_end)
+    assert report > calls.index(("sim", "move_target", (*PUSH_TARGET_END_M, 0.05)))
     assert ("sim", "move_target", (1.6, 0.0, 0.6, 0.05)) in after  # to the circle's start
     push = after.index(("sim", "reset", (1, *PUSH_ROBOT_START)))
     assert ("sim", "move_target", (*PUSH_TARGET_END_M, 0.05)) in after[push:]
