@@ -120,6 +120,7 @@ def run(
     sim = Simulator()
     start = (-1.3, 0.0, 0.6, 0.0, 0.0, 0.0) if dof == "surge" else (0.0, 0.0, 0.6, 0.0, 0.0, 0.0)
     sim.reset(seed=seed, eta=np.array(start))
+    sim.set_scenario("static", x=0.0, y=1.5, z=0.6)  # the target off the surge step's path
     law = LowLevelLaw(gains=gains)
     source = VisionFeedback(sim) if feedback == "vision" else FastFeedback(seed)
     index = {"surge": 0, "heave": 2, "yaw": 5}[dof]

@@ -88,6 +88,7 @@ def step_response(kind: str) -> tuple[float, float]:
     sim = Simulator()
     thrusts, index, pose, duration_s, _ = STEPS[kind]
     sim.set_pose(pose)
+    sim.set_scenario("static", x=0.0, y=1.5, z=0.6)  # the target off the surge steps' path
     for name, rpm in thrusts.items():
         sim.set_thruster(name, rpm)
     values = []

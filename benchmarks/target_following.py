@@ -205,6 +205,7 @@ def _task_numbers(loop: ClosedLoop) -> dict[str, float]:
         "recovery_active": round(
             float(np.mean([r.responses["target_recovery"][0] > 0 for r in recs])), 3
         ),
+        "target_contacts": loop.records[-1].target_contacts,
     }
 
 
@@ -224,6 +225,7 @@ def _push_numbers(loop: ClosedLoop) -> dict[str, float]:
             3,
         ),
         "contacts": recs[-1].contacts,
+        "target_contacts": recs[-1].target_contacts,
     }
 
 

@@ -1,9 +1,13 @@
-"""Tank contacts: the hull sphere cannot leave the water volume of the cylindrical tank.
+"""Hull contacts: the hull sphere cannot leave the water volume of the cylindrical tank, nor
+enter the target sphere.
 
 After each physics step the hull centre is clamped into the allowed cylinder
 ``hypot(x, y) ≤ R − r``, ``r ≤ z ≤ depth − r`` ({T}, ``z`` down; ``r`` the hull radius) and
-the velocity component into the boundary is removed (or reversed × restitution). Each
-transition from free to touching a boundary counts as one contact of that boundary.
+the velocity component into the boundary is removed (or reversed × restitution). The target is
+moved by hand (thesis §7.1.3), so it is not pushed back: the hull is put back to the contact
+distance along the line of the centres and its velocity towards the target, relative to the
+target's, is removed likewise. Each transition from free to touching a boundary or the target
+counts as one contact of it.
 """
 
 from __future__ import annotations
@@ -17,22 +21,29 @@ from numpy.typing import NDArray
 from simulator.frames import rotation_tank_from_robot
 from simulator.params import TankParams
 
-__all__ = ["ContactCounter", "Tank"]
+__all__ = ["CONTACTS", "ContactCounter", "Tank"]
 
 BOUNDARIES: tuple[str, ...] = ("wall", "floor", "surface")
+CONTACTS: tuple[str, ...] = (*BOUNDARIES, "target")
 
 
 @dataclass
 class ContactCounter:
-    """Contacts so far, per boundary, and which boundaries are touched now."""
+    """Contacts so far, per boundary and with the target, and which are touched now."""
 
-    counts: dict[str, int] = field(default_factory=lambda: dict.fromkeys(BOUNDARIES, 0))
-    touching: dict[str, bool] = field(default_factory=lambda: dict.fromkeys(BOUNDARIES, False))
+    counts: dict[str, int] = field(default_factory=lambda: dict.fromkeys(CONTACTS, 0))
+    touching: dict[str, bool] = field(default_factory=lambda: dict.fromkeys(CONTACTS, False))
 
     @property
     def total(self) -> int:
         """All contacts [count]."""
         return sum(self.counts.values())
+
+    def update(self, name: str, now: bool) -> None:
+        """``name`` is touched ``now`` or not; a new touch counts one contact."""
+        if now and not self.touching[name]:
+            self.counts[name] += 1
+        self.touching[name] = now
 
 
 class Tank:
@@ -80,7 +91,32 @@ class Tank:
         if any(touching.values()):
             nu[:3] = r_tr.T @ v_t
         for name, now in touching.items():
-            if now and not counter.touching[name]:
-                counter.counts[name] += 1
-            counter.touching[name] = now
+            counter.update(name, now)
+        return x
+
+    def enforce_target(
+        self,
+        x: NDArray,
+        centre_m: NDArray,
+        velocity_m_s: NDArray,
+        radius_m: float,
+        counter: ContactCounter,
+    ) -> NDArray:
+        """Keep the hull of state ``x = (η, ν)`` out of the target sphere (centre and velocity in
+        {T}, ``radius_m``); update ``counter``; returns the state."""
+        eta, nu = x[:6], x[6:]
+        offset = eta[:3] - np.asarray(centre_m, dtype=float)
+        distance = float(np.linalg.norm(offset))
+        contact = self.params.robot_radius_m + radius_m
+        touching = distance < contact
+        if touching:
+            n = offset / distance if distance > 1e-9 else np.array([0.0, 0.0, -1.0])
+            eta[:3] = centre_m + n * contact
+            r_tr = rotation_tank_from_robot(eta[3], eta[4], eta[5])
+            v_t = r_tr @ nu[:3]
+            vn = float((v_t - velocity_m_s) @ n)
+            if vn < 0:
+                v_t -= (1.0 + self.params.restitution) * vn * n
+                nu[:3] = r_tr.T @ v_t
+        counter.update("target", touching)
         return x

@@ -150,7 +150,7 @@ class Simulator:
         return PHYSICS_TICKS * TICK_S
 
     def step(self, n: int = 1) -> None:
-        """Advance ``n`` physics steps of 10 ms: thrusters, hull (RK4), contacts, target."""
+        """Advance ``n`` physics steps of 10 ms: thrusters, hull (RK4), target, contacts."""
         dt = self.dt_s
         water = self.params.water
         sigma, tc = water.umbilical_force_sigma_n, water.umbilical_time_constant_s
@@ -160,8 +160,12 @@ class Simulator:
             if sigma > 0:
                 tau = tau + self._umbilical_tau(sigma, tc, dt)
             self.state = self.dynamics.step(self.state, tau, dt)
-            self.state = self.tank.enforce(self.state, self.contacts)
             self.target.advance(dt)
+            target = self.target
+            self.state = self.tank.enforce_target(
+                self.state, target.position_m, target.velocity_m_s(), target.radius_m, self.contacts
+            )
+            self.state = self.tank.enforce(self.state, self.contacts)
             self.ticks += PHYSICS_TICKS
 
     def _umbilical_tau(self, sigma: float, tc: float, dt: float) -> NDArray:

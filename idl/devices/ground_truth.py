@@ -31,6 +31,8 @@ class Contacts(IdlStruct):
     """hull-wall contacts since the last reset"""
     floor: UInt32 = 0
     surface: UInt32 = 0
+    target: UInt32 = 0
+    """hull-target contacts (the target is moved by hand, not pushed)"""
 
 
 class Point(IdlStruct):
@@ -111,6 +113,7 @@ _GROUND_TRUTH_IDL = (
     "  uint32 wall;\n"
     "  uint32 floor;\n"
     "  uint32 surface;\n"
+    "  uint32 target;\n"
     "};\n"
     "struct devices::Point {\n"
     '  @unit(value="m") double x;\n'
@@ -133,7 +136,7 @@ _GROUND_TRUTH_IDL = (
 GROUND_TRUTH_INTERFACE = InterfaceSpec(
     name="devices::GroundTruth",
     idl_text=_GROUND_TRUTH_IDL,
-    version_hash="b81811df6402fd9e",
+    version_hash="3ccc9fcd0d51be82",
     operations={
         "state": OperationSpec(
             name="state",

@@ -104,6 +104,7 @@ class StepRecord:
     contacts: int  # wall contacts so far
     target_age_s: float = 0.0  # age of the target measurement the step used
     pose_age_s: float = 0.0  # age of the pose estimate the step used
+    target_contacts: int = 0  # hull-target contacts so far
 
 
 class ClosedLoop:
@@ -264,6 +265,7 @@ class ClosedLoop:
             contacts=int(truth.contacts.get("wall", 0)),
             target_age_s=t - self._target_stamp_s,
             pose_age_s=t - self._pose_stamp_s,
+            target_contacts=int(truth.contacts.get("target", 0)),
         )
 
     def run_steps(self, n: int) -> list[StepRecord]:

@@ -44,6 +44,7 @@ class Sample:
     wall_contacts: int
     fv_x: float = 0.0  # target velocity as the controller saw it [1/s]
     fv_y: float = 0.0
+    target_contacts: int = 0  # hull-target contacts so far (evaluation only)
 
     @property
     def target_distance(self) -> float:
@@ -75,6 +76,7 @@ class Sample:
             wall_contacts=int(world.contacts.wall),
             fv_x=float(state.fv_x),
             fv_y=float(state.fv_y),
+            target_contacts=int(world.contacts.target),
         )
 
 
@@ -82,10 +84,21 @@ def _mean(values: list[float]) -> float:
     return float(np.mean(values)) if values else math.nan
 
 
+def _contacts(counts: list[int]) -> int:
+    """All contacts of a run whose counter starts again at each simulator reset."""
+    total = 0
+    previous = 0
+    for count in counts:
+        if count < previous:  # a reset
+            total += previous
+        previous = count
+    return total + previous
+
+
 def summarize(samples: list[Sample], phase_starts: dict[str, float]) -> dict[str, Any]:
     """Per-phase numbers: iterations, mean rewards, detection, distance to the target, the
     highest wall-avoidance activation and the robot's largest distance from the tank axis;
-    wall contacts."""
+    wall and robot–target contacts (counted again from each simulator reset)."""
     phases: dict[str, dict[str, float]] = {}
     for phase in phase_starts:
         rows = [s for s in samples if s.phase == phase]
@@ -109,7 +122,8 @@ def summarize(samples: list[Sample], phase_starts: dict[str, float]) -> dict[str
     return {
         "iterations": len(samples),
         "duration_s": round(samples[-1].t_s, 1) if samples else 0.0,
-        "wall_contacts": samples[-1].wall_contacts if samples else 0,
+        "wall_contacts": _contacts([s.wall_contacts for s in samples]),
+        "target_contacts": _contacts([s.target_contacts for s in samples]),
         "phases": phases,
     }
 
@@ -248,7 +262,8 @@ def write_report(
     text = (
         f"# Target-following run\n\n{summary['iterations']} high-level steps over"
         f" {summary['duration_s']} s (o2ca2 clock; {summary['wall_clock_s']} s wall clock);"
-        f" wall contacts: {summary['wall_contacts']}.\n\n{_table(summary)}"
+        f" wall contacts: {summary['wall_contacts']}; robot–target contacts:"
+        f" {summary['target_contacts']}.\n\n{_table(summary)}"
     )
     if summary.get("dof_tests"):
         text += "\nLearning tests (thesis §7.1.2, each DOF on its own):\n\n"

@@ -33,6 +33,7 @@ def surge_reference(params: SimulatorParams, duration_s: float) -> tuple[float, 
 def test_terminal_surge_speed_and_rise_time_match_parameters() -> None:
     sim = Simulator()
     sim.set_pose((-2.0, 0.0, 0.6, 0.0, 0.0, 0.0))
+    sim.set_scenario("static", x=0.0, y=1.5, z=0.6)  # out of the way
     sim.set_thruster("x1", 1500)
     sim.set_thruster("x2", 1500)
     speeds = []
@@ -117,6 +118,46 @@ def test_walls_floor_and_surface_cannot_be_crossed(yaw: float) -> None:
         sim.set_thruster(name, -1500)
     sim.run_for(4.0)
     assert sim.ground_truth().contacts["surface"] >= 1
+
+
+def _hull_to_target_m(sim: Simulator) -> float:
+    truth = sim.ground_truth()
+    return float(np.linalg.norm(np.array(truth.eta[:3]) - np.array(truth.target_m)))
+
+
+def test_the_hull_cannot_enter_the_target_and_each_touch_counts_once() -> None:
+    sim = Simulator()
+    sim.set_pose((0.0, 0.0, 0.6, 0.0, 0.0, 0.0))
+    sim.set_scenario("static", x=1.0, y=0.0, z=0.6)
+    contact_m = sim.params.tank.robot_radius_m + sim.params.target.diameter_m / 2
+    counts = []
+    for surge_rpm, duration_s in ((1500, 2.5), (-1500, 1.0)):
+        sim.set_thruster("x1", surge_rpm)
+        sim.set_thruster("x2", surge_rpm)
+        nearest_m = math.inf
+        for _ in range(round(duration_s / 0.01)):
+            sim.step()
+            nearest_m = min(nearest_m, _hull_to_target_m(sim))
+            assert nearest_m >= contact_m - 1e-9
+        counts.append(sim.ground_truth().contacts["target"])
+        if surge_rpm > 0:  # it touched the target (and may bounce: restitution)
+            assert nearest_m == pytest.approx(contact_m, abs=1e-6)
+    assert counts[0] >= 1 and counts[1] == counts[0]  # backing off touches nothing
+    assert _hull_to_target_m(sim) > contact_m + 0.05
+
+
+def test_a_target_moved_by_hand_pushes_the_still_hull() -> None:
+    sim = Simulator()
+    sim.set_pose((-0.5, 0.0, 0.6, 0.0, 0.0, 0.0))
+    sim.set_scenario("static", x=0.0, y=0.0, z=0.6)
+    sim.set_scenario("moved", x=-1.0, y=0.0, z=0.6, speed=0.1)
+    contact_m = sim.params.tank.robot_radius_m + sim.params.target.diameter_m / 2
+    for _ in range(100):  # 10 s: the target goes 1 m, through where the hull was
+        sim.run_for(0.1)
+        assert _hull_to_target_m(sim) >= contact_m - 1e-9
+    truth = sim.ground_truth()
+    assert truth.contacts["target"] >= 1
+    assert truth.eta[0] < -1.0  # pushed ahead of the target, which stopped at x = -1.0
 
 
 def test_identical_seeds_give_identical_runs() -> None:

@@ -12,7 +12,7 @@ from pydantic import BaseModel
 
 from objects.sensors.localization.localizer import Localizer
 from objects.sensors.localization.service import DEFAULT_CAMERA_FILE, CameraModel
-from objects.supervision.report import Sample, dof_test_results
+from objects.supervision.report import Sample, dof_test_results, summarize
 from objects.supervision.scenario import PLANS, TargetFollowingScenario
 from objects.supervision.thesis_setup import (
     PUSH_ROBOT_START,
@@ -71,7 +71,7 @@ def _state(reward: float) -> SimpleNamespace:
         target_following=_response(),
         pose=SimpleNamespace(x=0.0, y=0.0, yaw=0.0),
         target=SimpleNamespace(x=2.1, y=0.0),
-        contacts=SimpleNamespace(wall=0),
+        contacts=SimpleNamespace(wall=0, target=0),
     )
 
 
@@ -188,6 +188,25 @@ def test_dof_test_results_count_criterion_greedy_and_return() -> None:
     assert x["greedy_mean"] == 0.5
     assert x["teleop_return_iterations"] == 3  # 0, 0, then r = 1
     assert x["learning_last100_mean"] == pytest.approx(-0.2)
+
+
+def test_contacts_are_summed_over_the_simulator_resets_of_a_run() -> None:
+    """The simulator counts contacts again from 0 after each reset (the scenario resets it
+    before the yaw test and before the push): a run's total adds every reset's count."""
+    walls = [0, 1, 1, 2, 0, 0, 1, 0]  # resets after 2 and after 1
+    targets = [0, 0, 0, 0, 0, 3, 3, 1]  # a reset after 3
+    samples = [
+        Sample(
+            **{
+                **_sample(0.3 * i, "following", 0.0).__dict__,
+                "wall_contacts": w,
+                "target_contacts": t,
+            }
+        )
+        for i, (w, t) in enumerate(zip(walls, targets, strict=True))
+    ]
+    summary = summarize(samples, {"following": 0.0})
+    assert summary["wall_contacts"] == 3 and summary["target_contacts"] == 4
 
 
 def test_dof_test_results_say_when_the_criterion_or_the_return_is_not_reached() -> None:
