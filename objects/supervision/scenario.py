@@ -29,7 +29,7 @@ then, in the ``"main"`` plan (the main job; ``plan="dof_tests"`` ends here, with
 8. ``approaching`` and ``pushing`` — coordination (Fig. 7.13): the robot is put back to the
    wall (x = −1.2 m, facing +x, over a coded mark so that the localization finds itself again)
    with the target 0.95 m ahead of it and follows it for
-   ``approach_s``; then the target is pushed towards the robot (to x = −1.65 m at
+   ``approach_s``; then the target is pushed towards the robot (to x = −1.0 m at
    ``push_speed_m_s``) for ``push_s``: wall avoidance must stop the robot between target and
    wall;
 9. ``report``.

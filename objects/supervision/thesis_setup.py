@@ -42,7 +42,12 @@ TELEOP = {"x": (-1.0, 0.0, 4.0), "yaw": (0.0, 1.0, 1.5)}  # surge, yaw, duration
 # position again only from a mark, and the low-level controller drives no thruster until it does
 PUSH_ROBOT_START = (-1.2, 0.0, 0.6, 0.0)  # x, y, z [m], yaw [rad]
 PUSH_TARGET_START_M = (-0.25, 0.0, 0.6)  # 0.95 m ahead of the robot: the learnt distance
-PUSH_TARGET_END_M = (-1.65, 0.0, 0.6)  # pushed to where the robot started, and beyond
+# the push ends 0.2 m short of the robot's start: to keep its learnt distance (0.95 m) the robot
+# would back off to x = -1.95 m, and wall avoidance stops it at about -1.5 m, 0.5 m from the
+# target (Fig. 7.13). The target is solid and moved by hand (simulator.tank), so a push beyond
+# where wall avoidance holds the robot (the earlier -1.65 m) ends with the target shoving the
+# robot towards the wall, not with the behaviours stopping it
+PUSH_TARGET_END_M = (-1.0, 0.0, 0.6)
 LEARNER_SEED_BASE = {"x": 1000, "yaw": 2000}  # run seed N seeds the learners base + N (both modes)
 THESIS_ITERATIONS = {"x": 370, "yaw": 200}  # iterations to learn, thesis §7.1.2 (110 s, 60 s)
 # ε of both learners while they do the task after learning (following and the push). SONQL is
