@@ -20,6 +20,7 @@ from numpy.typing import NDArray
 
 from simulator.frames import rotation_tank_from_robot
 from simulator.params import TankParams
+from simulator.target import Target
 
 __all__ = ["CONTACTS", "ContactCounter", "Tank"]
 
@@ -94,27 +95,21 @@ class Tank:
             counter.update(name, now)
         return x
 
-    def enforce_target(
-        self,
-        x: NDArray,
-        centre_m: NDArray,
-        velocity_m_s: NDArray,
-        radius_m: float,
-        counter: ContactCounter,
-    ) -> NDArray:
-        """Keep the hull of state ``x = (η, ν)`` out of the target sphere (centre and velocity in
-        {T}, ``radius_m``); update ``counter``; returns the state."""
+    def enforce_target(self, x: NDArray, target: Target, counter: ContactCounter) -> NDArray:
+        """Keep the hull of state ``x = (η, ν)`` out of ``target``'s sphere; update ``counter``;
+        returns the state."""
         eta, nu = x[:6], x[6:]
-        offset = eta[:3] - np.asarray(centre_m, dtype=float)
-        distance = float(np.linalg.norm(offset))
-        contact = self.params.robot_radius_m + radius_m
-        touching = distance < contact
+        offset = eta[:3] - target.position_m
+        contact = self.params.robot_radius_m + target.radius_m
+        distance_sq = float(offset @ offset)
+        touching = distance_sq < contact * contact
         if touching:
+            distance = math.sqrt(distance_sq)
             n = offset / distance if distance > 1e-9 else np.array([0.0, 0.0, -1.0])
-            eta[:3] = centre_m + n * contact
+            eta[:3] = target.position_m + n * contact
             r_tr = rotation_tank_from_robot(eta[3], eta[4], eta[5])
             v_t = r_tr @ nu[:3]
-            vn = float((v_t - velocity_m_s) @ n)
+            vn = float((v_t - target.velocity_m_s()) @ n)
             if vn < 0:
                 v_t -= (1.0 + self.params.restitution) * vn * n
                 nu[:3] = r_tr.T @ v_t

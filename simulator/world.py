@@ -161,10 +161,7 @@ class Simulator:
                 tau = tau + self._umbilical_tau(sigma, tc, dt)
             self.state = self.dynamics.step(self.state, tau, dt)
             self.target.advance(dt)
-            target = self.target
-            self.state = self.tank.enforce_target(
-                self.state, target.position_m, target.velocity_m_s(), target.radius_m, self.contacts
-            )
+            self.state = self.tank.enforce_target(self.state, self.target, self.contacts)
             self.state = self.tank.enforce(self.state, self.contacts)
             self.ticks += PHYSICS_TICKS
 
