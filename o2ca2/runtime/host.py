@@ -2,9 +2,9 @@
 
 It imports each object's class (``module:Class``), constructs it with its parameters (validated by
 the class's parameter model, :mod:`o2ca2.runtime.parameters`, so each arrives as its annotation
-says), serves it on
-one system, and returns when every object has stopped (e.g. through the ``shutdown``
-meta-service), or on SIGTERM / SIGINT, after stopping every object and closing the Zenoh session.
+says), serves it on one system, and returns when every object has stopped (e.g. through the
+``shutdown`` meta-service), or on SIGTERM / SIGINT, after stopping every object and closing the
+Zenoh session.
 A parameter written ``{"$connect": "name", "stub": "module:Stub"}`` is replaced by a connected stub.
 Once everything is served the host prints one line ``o2ca2-host ready: name1 name2`` on stdout.
 
