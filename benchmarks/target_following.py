@@ -19,7 +19,9 @@ Two modes:
   counts the periodic threads' overruns in the logs, and copies the scenario's report. With
   ``--plan dof_tests`` the scenario is the thesis's learning experiments instead (X alone, then
   yaw alone, each with its greedy and teleoperation tests; ``objects.supervision.deployed.
-  DOF_TESTS``), once per seed 1..``--seeds``, one launch after another, with a table per seed.
+  DOF_TESTS``), once per seed ``--first-seed``.. (``--seeds``, default 10), one launch after
+  another, with a table per seed; ``--plan main --seeds N`` runs the main job's scenario so,
+  with a second table for the task after learning (circle and push).
 
 Fast mode ``--latency deployed``: the fast loop with the deployed system's measurement ages and
 set-point wait (:data:`~objects.supervision.closed_loop.DEPLOYED_LATENCY`); ``--latency JSON``:
@@ -48,7 +50,7 @@ sys.path[:] = [p for p in sys.path if Path(p or ".").resolve() != _HERE]
 import numpy as np  # noqa: E402
 
 from objects.supervision.closed_loop import DEPLOYED_LATENCY, ClosedLoop, StepRecord  # noqa: E402
-from objects.supervision.deployed import dof_tests_over_seeds, run_deployed  # noqa: E402
+from objects.supervision.deployed import plan_over_seeds, run_deployed  # noqa: E402
 from objects.supervision.experiments import (  # noqa: E402
     DofRun,
     follow_circle,
@@ -90,7 +92,7 @@ def _fmt(v: float | int | None) -> str:
 def fast(args: argparse.Namespace, out: Path) -> dict[str, object]:
     quick = args.quick
     n_yaw, n_x = (40, 60) if quick else (args.yaw_iterations, args.x_iterations)
-    seeds = [0] if quick else list(range(args.seeds))
+    seeds = [0] if quick else list(range(10 if args.seeds is None else args.seeds))
     rows: list[dict[str, object]] = []
     runs: dict[int, tuple[DofRun, DofRun]] = {}
     contacts = 0
@@ -246,10 +248,14 @@ def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--mode", choices=("fast", "deployed"), default="fast")
     parser.add_argument("--quick", action="store_true", help="one short seed (smoke test)")
-    parser.add_argument("--seeds", type=int, default=10)
     parser.add_argument(
-        "--first-seed", type=int, default=1, help="deployed dof_tests: seeds first..first+N-1"
+        "--seeds",
+        type=int,
+        default=None,
+        help="fast mode: seeds 0..N-1 (default 10); deployed: one launch per seed"
+        " --first-seed..+N-1 (default: dof_tests 10, main one launch at the deployment's seed)",
     )
+    parser.add_argument("--first-seed", type=int, default=1, help="deployed mode: first seed")
     parser.add_argument("--yaw-iterations", type=int, default=300)
     parser.add_argument("--x-iterations", type=int, default=500)
     parser.add_argument(
@@ -272,8 +278,8 @@ def main(argv: list[str] | None = None) -> int:
         "--plan",
         choices=("main", "dof_tests"),
         default="main",
-        help="deployed mode: the main job's scenario once, or the thesis's learning experiments"
-        " (each DOF alone, greedy and teleoperation tests) once per seed 1..--seeds",
+        help="deployed mode: the main job's scenario, or the thesis's learning experiments alone"
+        " (each DOF alone, greedy and teleoperation tests)",
     )
     parser.add_argument("--deployment", type=Path, default=Path("deployments/uris.yaml"))
     parser.add_argument("--out", type=Path, default=None, help="default docs/results")
@@ -282,15 +288,16 @@ def main(argv: list[str] | None = None) -> int:
     out.mkdir(parents=True, exist_ok=True)
     if args.mode == "fast":
         result = fast(args, out)
-    elif args.plan == "dof_tests":
-        first = args.first_seed
-        seeds = [first] if args.quick else list(range(first, first + args.seeds))
-        result = dof_tests_over_seeds(
-            args.deployment, args.time_scale, out, seeds, quick=args.quick
-        )
-    else:
+    elif args.plan == "main" and args.seeds is None:
         result = run_deployed(args.deployment, args.time_scale, out, quick=args.quick)
-    plan = "_dof_tests" if args.mode == "deployed" and args.plan == "dof_tests" else ""
+    else:
+        first, n = args.first_seed, 10 if args.seeds is None else args.seeds
+        seeds = [first] if args.quick else list(range(first, first + n))
+        result = plan_over_seeds(
+            args.deployment, args.time_scale, out, seeds, plan=args.plan, quick=args.quick
+        )
+    series = args.mode == "deployed" and "runs" in result
+    plan = f"_{args.plan}" if series else ""
     name = f"target-following_{args.mode}{plan}{'_quick' if args.quick else ''}.json"
     (out / name).write_text(json.dumps(result, indent=2) + "\n")
     print(json.dumps({k: v for k, v in result.items() if k != "runs"}, indent=2))

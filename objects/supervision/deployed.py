@@ -14,8 +14,8 @@ objects' latency lines (:mod:`objects.controllers.latency`).
 seeds; ``--baseline``: the system as it was before frames and set-points were handled on
 arrival, :data:`BASELINE`; ``--plan dof_tests``: the thesis's learning experiments,
 :data:`DOF_TESTS`).
-:func:`dof_tests_over_seeds` runs that plan once per seed (``benchmarks/target_following.py
---mode deployed --plan dof_tests --seeds N``).
+:func:`plan_over_seeds` runs a plan once per seed (``benchmarks/target_following.py
+--mode deployed --plan dof_tests|main --seeds N``).
 """
 
 from __future__ import annotations
@@ -42,11 +42,12 @@ __all__ = [
     "BASELINE",
     "DOF_TESTS",
     "count_overruns",
-    "dof_tests_over_seeds",
     "dof_tests_table",
     "latency_breakdown",
+    "plan_over_seeds",
     "run_deployed",
     "seed_object",
+    "task_table",
     "tree_cpu_s",
 ]
 
@@ -272,32 +273,74 @@ def run_deployed(
     }
 
 
-def dof_tests_over_seeds(
+def plan_over_seeds(
     deployment: Path,
     time_scale: float,
     out: Path,
     seeds: list[int],
     *,
+    plan: str = "dof_tests",
     quick: bool = False,
 ) -> dict[str, Any]:
-    """The ``dof_tests`` plan once per seed (one launch each, one after another); every run's
+    """The scenario's ``plan`` once per seed (one launch each, one after another); every run's
     result is also written to ``out`` as it ends (``target-following_deployed_..._seedN.json``),
-    so an interrupted series keeps what it measured. At the end, the convergence curves of the
-    first six seeds per DOF (Fig. 7.10):
-    ``target-following-deployed-xS-convergence-{x,yaw}.png``."""
+    so an interrupted series keeps what it measured, and the tables so far are printed
+    (:func:`dof_tests_table`; for the ``main`` plan also :func:`task_table`). At the end, the
+    convergence curves of the first six seeds per DOF (Fig. 7.10):
+    ``target-following-deployed-xS[-main]-convergence-{x,yaw}.png``."""
     runs: list[dict[str, Any]] = []
+    scenario = {"plan": plan}
     for seed in seeds:
         result = run_deployed(
-            deployment, time_scale, out, quick=quick, seed=seed, scenario=DOF_TESTS
+            deployment, time_scale, out, quick=quick, seed=seed, scenario=scenario
         )
-        tag = f"x{time_scale:g}_dof_tests_seed{seed}{'_quick' if quick else ''}"
+        tag = f"x{time_scale:g}_{plan}_seed{seed}{'_quick' if quick else ''}"
         (out / f"target-following_deployed_{tag}.json").write_text(
             json.dumps(result, indent=2) + "\n"
         )
         runs.append(result)
         print(dof_tests_table(runs), flush=True)
-    _plot_convergence(runs[:6], out, f"x{time_scale:g}{'-quick' if quick else ''}")
-    return {"mode": "deployed", "plan": "dof_tests", "time_scale": time_scale, "runs": runs}
+        if plan == "main":
+            print(task_table(runs), flush=True)
+    tag = f"x{time_scale:g}{'-main' if plan == 'main' else ''}{'-quick' if quick else ''}"
+    _plot_convergence(runs[:6], out, tag)
+    return {"mode": "deployed", "plan": plan, "time_scale": time_scale, "runs": runs}
+
+
+def task_table(runs: list[dict[str, Any]]) -> str:
+    """The task after learning (plan ``main``), one row per seed: the circle (detected, mean
+    rewards, mean robot–target distance) and the push (detected, highest wall-avoidance
+    activation, the hull's largest distance from the tank axis), robot–target and wall
+    contacts over the run."""
+
+    def cell(phase: dict[str, Any], key: str, form: str) -> str:
+        value = phase.get(key)
+        return "—" if value is None else form.format(value)
+
+    rows = []
+    for run in runs:
+        summary = run.get("scenario") or {}
+        phases = summary.get("phases", {})
+        circle, push = phases.get("following", {}), phases.get("pushing", {})
+        cells = [
+            str(run.get("seed")),
+            cell(circle, "detected", "{:.2f}"),
+            cell(circle, "mean_reward_x", "{:+.2f}"),
+            cell(circle, "mean_reward_yaw", "{:+.2f}"),
+            cell(circle, "mean_distance_m", "{:.2f}"),
+            cell(push, "detected", "{:.2f}"),
+            cell(push, "max_wall_activation", "{:.2f}"),
+            cell(push, "max_radius_m", "{:.2f}"),
+            cell(summary, "target_contacts", "{}"),
+            cell(summary, "wall_contacts", "{}"),
+        ]
+        rows.append("| " + " | ".join(cells) + " |")
+    head = (
+        "| seed | circle: detected | r_x | r_yaw | distance [m] | push: detected"
+        " | wall avoidance max | hull from the axis max [m] | robot–target contacts"
+        " | wall contacts |\n|---|---|---|---|---|---|---|---|---|---|"
+    )
+    return "\n".join([head, *rows])
 
 
 def _plot_convergence(runs: list[dict[str, Any]], out: Path, tag: str) -> None:

@@ -130,3 +130,20 @@ def test_dof_tests_table_has_a_row_per_seed_and_the_counts() -> None:
         "no overrun 1/2",
     ):
         assert part in counts
+
+
+def test_task_table_gives_the_circle_and_the_push_per_seed() -> None:
+    following = {"detected": 1.0, "mean_reward_x": 0.26, "mean_reward_yaw": 0.98}
+    following["mean_distance_m"] = 1.137
+    pushing = {"detected": 0.9, "max_wall_activation": 0.494, "max_radius_m": 1.596}
+    run = {
+        "seed": 2,
+        "scenario": {
+            "phases": {"following": following, "pushing": pushing},
+            "target_contacts": 3,
+            "wall_contacts": 0,
+        },
+    }
+    lines = deployed.task_table([run, {"seed": 4, "scenario": {}}]).splitlines()
+    assert lines[2] == "| 2 | 1.00 | +0.26 | +0.98 | 1.14 | 0.90 | 0.49 | 1.60 | 3 | 0 |"
+    assert lines[3] == "| 4 | — | — | — | — | — | — | — | — | — |"  # a run that ended early
