@@ -18,7 +18,15 @@ import numpy as np
 
 from objects.supervision.thesis_setup import THESIS_ITERATIONS, iterations_to_learn
 
-__all__ = ["BEHAVIOURS", "Sample", "dof_test_results", "summarize", "timing", "write_report"]
+__all__ = [
+    "BEHAVIOURS",
+    "Sample",
+    "contacts_over_resets",
+    "dof_test_results",
+    "summarize",
+    "timing",
+    "write_report",
+]
 
 BEHAVIOURS = ("wall_avoidance", "teleoperation", "target_recovery", "target_following")
 
@@ -84,7 +92,7 @@ def _mean(values: list[float]) -> float:
     return float(np.mean(values)) if values else math.nan
 
 
-def _contacts(counts: list[int]) -> int:
+def contacts_over_resets(counts: list[int]) -> int:
     """All contacts of a run whose counter starts again at each simulator reset."""
     total = 0
     previous = 0
@@ -122,8 +130,8 @@ def summarize(samples: list[Sample], phase_starts: dict[str, float]) -> dict[str
     return {
         "iterations": len(samples),
         "duration_s": round(samples[-1].t_s, 1) if samples else 0.0,
-        "wall_contacts": _contacts([s.wall_contacts for s in samples]),
-        "target_contacts": _contacts([s.target_contacts for s in samples]),
+        "wall_contacts": contacts_over_resets([s.wall_contacts for s in samples]),
+        "target_contacts": contacts_over_resets([s.target_contacts for s in samples]),
         "phases": phases,
     }
 

@@ -73,7 +73,12 @@ from idl.supervision.target_following_scenario import (
     TargetFollowingScenarioSkeleton,
 )
 from objects.controllers.link import Link, LinkDown
-from objects.supervision.report import Sample, dof_test_results, write_report
+from objects.supervision.report import (
+    Sample,
+    contacts_over_resets,
+    dof_test_results,
+    write_report,
+)
 from objects.supervision.thesis_setup import (
     PUSH_ROBOT_START,
     PUSH_TARGET_END_M,
@@ -190,7 +195,6 @@ class TargetFollowingScenario(TargetFollowingScenarioSkeleton):
         self._phase_starts: dict[str, float] = {}
         self._finished = False  # no more steps: the report is being written
         self._report_done = False
-        self._wall_contacts = 0
         self._wall_time = time.monotonic()
         self._errors: list[str] = []
         self._circle_started = False
@@ -227,7 +231,7 @@ class TargetFollowingScenario(TargetFollowingScenarioSkeleton):
             iterations=len(self._samples),
             mean_reward_x_20=mx,
             mean_reward_yaw_20=my,
-            wall_contacts=self._wall_contacts,
+            wall_contacts=self._wall_contacts(),
             finished=self._report_done,
             report_dir=str(self._report_dir),
         )
@@ -402,8 +406,11 @@ class TargetFollowingScenario(TargetFollowingScenarioSkeleton):
         except LinkDown as exc:
             self._errors.append(f"record at {now:.1f} s: {exc}")
             return
-        self._wall_contacts = int(world.contacts.wall)
         self._samples.append(Sample.of(now - (self._t0 or now), self._phase, state, world))
+
+    def _wall_contacts(self) -> int:
+        """Wall contacts of the run so far, over the simulator's resets."""
+        return contacts_over_resets([s.wall_contacts for s in self._samples])
 
     def _means(self) -> tuple[float, float]:
         last = self._samples[-20:]
@@ -425,7 +432,7 @@ class TargetFollowingScenario(TargetFollowingScenarioSkeleton):
         return (
             f"t={now - (self._t0 or now):6.1f} s  {self._phase:<13} it={len(self._samples):4d}"
             f"  mean r20 x={mx:+.2f} yaw={my:+.2f}  detected={bool(s and s.detected)}{where}"
-            f"  wall contacts={self._wall_contacts}"
+            f"  wall contacts={self._wall_contacts()}"
         )
 
     def _say(self, text: str) -> None:
