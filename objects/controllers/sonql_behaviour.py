@@ -430,15 +430,21 @@ _warmed = False
 
 def _warm_up(config: SONQLConfig) -> None:
     """Run every compiled kernel once on a throwaway learner (numba loads or compiles them on the
-    first call, which can take a second: not something a request or a periodic step should wait
-    for)."""
+    first call: with a warm disk cache it takes milliseconds, on a fresh machine seconds, not
+    something a request or a periodic step should wait for).
+
+    Learning samples need an executed action and, learning with a_{t-1}, the one before it, so
+    the throwaway learner acts at four states before its database has a sample to sweep."""
     global _warmed
     if _warmed:
         return
     agent = SONQL(config)
-    for position in (0.0, 0.5):
-        agent.update_database(agent.assemble_sample(np.array([position, 0.0]), 0.0))
-        agent.select_action(np.array([position, 0.0]))
-    agent.learn_step(4)
+    for position in (0.0, 0.25, 0.5, 0.75):
+        state = np.array([position, 0.0])
+        agent.update_database(agent.assemble_sample(state, 0.0))  # the density rule's insert
+        agent.select_action(state, epsilon=0.0)  # the greedy search; recorded as executed
+    if len(agent.database) == 0:
+        raise RuntimeError("SonqlBehaviour warm-up: no learning sample was assembled")
+    agent.learn_step(4)  # the sweep
     agent.q_values(np.array([0.0, 0.0]))
     _warmed = True

@@ -3,6 +3,8 @@
 from __future__ import annotations
 
 import math
+import subprocess
+import sys
 import time
 from pathlib import Path
 from typing import Any
@@ -231,3 +233,24 @@ def test_full_range_beyond_widens_the_actions_far_from_the_goal() -> None:
         assert max(abs(a) for a in actions) <= 0.5 + 1e-9
     with pytest.raises(ValueError, match="full_range_beyond"):
         SonqlBehaviour("x", full_range_beyond=-0.1)
+
+
+_WARM_UP_CHECK = """
+from objects.controllers.sonql import kernels
+from objects.controllers.sonql_behaviour import SonqlBehaviour
+SonqlBehaviour("x", seed=1)
+used = ("db_insert_grouped", "best_action", "q_values", "sweep")
+print(",".join(name for name in used if not getattr(kernels, name).signatures))
+"""
+
+
+@pytest.mark.timeout(120)
+def test_construction_loads_every_kernel_a_step_or_request_uses() -> None:
+    """A fresh interpreter (numba has loaded nothing): constructing the object leaves no kernel
+    of the sample insert, the action choice or the sweep to load at the first sample or step,
+    which with a cold disk cache took seconds (a 7 s step at a deployed start-up)."""
+    done = subprocess.run(
+        [sys.executable, "-c", _WARM_UP_CHECK], capture_output=True, text=True, timeout=110
+    )
+    assert done.returncode == 0, done.stderr
+    assert done.stdout.strip() == "", f"not loaded at construction: {done.stdout.strip()}"
