@@ -11,7 +11,9 @@ Two modes:
   with the learners of the seed whose worse greedy test was best: convergence curves (Fig.
   7.10), policy and V(s) maps (Fig. 7.5–7.9), the target on a circle (Fig. 7.11–7.12) and
   the target pushed towards the robot until wall avoidance stops it (Fig. 7.13).
-  Wall contacts are counted over every run.
+  ``--task-every-seed``: the circle and the push with every seed's own learners as well, one
+  table row per seed (as the deployed ``--plan main`` series does). Wall contacts are counted
+  over every run.
 * ``--mode deployed``: the whole system as deployed (``o2ca2 launch deployments/uris.yaml
   --headless``: every object, three simulated hosts, Zenoh, the headless scenario of
   :mod:`objects.supervision.scenario`), at ``--time-scale`` (a copy of the deployment file with
@@ -31,7 +33,7 @@ any of its fields. ``--sonql JSON``: :class:`SonqlBehaviour` keyword overrides.
 Results: ``docs/results/target-following.md`` quotes the numbers this prints.
 
 Run: ``python benchmarks/target_following.py [--quick] [--mode fast|deployed] [--seeds N]
-[--plan main|dof_tests]``.
+[--plan main|dof_tests] [--task-every-seed]``.
 """
 
 from __future__ import annotations
@@ -42,6 +44,7 @@ import sys
 import tempfile
 import time
 from pathlib import Path
+from typing import Any
 
 # benchmarks/simulator.py would shadow the simulator package: keep this folder off the path
 _HERE = Path(__file__).resolve().parent
@@ -179,14 +182,31 @@ def fast(args: argparse.Namespace, out: Path) -> dict[str, object]:
     }
     plot_policy_maps(maps, out / "target-following-policy.png")
     task = {"latency": latency, "layer": args.layer}
-    circle = follow_circle(x0, y0, seed=100, duration_s=20.0 if quick else 150.0, **task)
-    push = push_to_wall(x0, y0, seed=101, duration_s=10.0 if quick else 45.0, **task)
+    circle_s, push_s = (20.0, 10.0) if quick else (150.0, 45.0)
+    circle = follow_circle(x0, y0, seed=100, duration_s=circle_s, **task)
+    push = push_to_wall(x0, y0, seed=101, duration_s=push_s, **task)
     for name, loop in (("circle", circle), ("push", push)):
         plot_run(_samples(loop.records, name), {}, out / f"target-following-{name}.png")
         sim_s += loop.sim.time_s
     contacts += circle.records[-1].contacts + push.records[-1].contacts
     result["circle"] = _task_numbers(circle)
     result["push"] = _push_numbers(push)
+    if args.task_every_seed:
+        # the task seed's row is the runs above (its learners have done the task already)
+        tasks = [{"seed": best, "circle": result["circle"], "push": result["push"]}]
+        for seed in (s for s in seeds if s != best):
+            y, x = runs[seed]
+            circle = follow_circle(x, y, seed=100 + seed, duration_s=circle_s, **task)
+            push = push_to_wall(x, y, seed=200 + seed, duration_s=push_s, **task)
+            sim_s += circle.sim.time_s + push.sim.time_s
+            contacts += circle.records[-1].contacts + push.records[-1].contacts
+            tasks.append(
+                {"seed": seed, "circle": _task_numbers(circle), "push": _push_numbers(push)}
+            )
+        tasks.sort(key=lambda t: t["seed"])
+        result["tasks"] = tasks
+        result.update(_task_counts(tasks))
+        print(_task_table(tasks), flush=True)
     result["wall_contacts"] = contacts
     cpu = time.perf_counter() - t0
     result["simulated_s"] = round(sim_s, 1)
@@ -231,6 +251,42 @@ def _push_numbers(loop: ClosedLoop) -> dict[str, float]:
     }
 
 
+def _task_counts(tasks: list[dict[str, Any]]) -> dict[str, str]:
+    """How many seeds did the task: target detected ≥ 95 % of the circle, the circle followed
+    within the r_x = 1 band's distances (0.85–1.03 m centre to centre, docs/controllers.md), the
+    push without touching the target."""
+    n = len(tasks)
+    detected = sum(t["circle"]["detected"] >= 0.95 for t in tasks)
+    near = sum(0.85 <= t["circle"]["distance_mean_m"] <= 1.03 for t in tasks)
+    clean = sum(t["push"]["target_contacts"] == 0 for t in tasks)
+    return {
+        "task_circle_detected_0.95": f"{detected}/{n}",
+        "task_circle_at_learnt_distance": f"{near}/{n}",
+        "task_push_without_target_contact": f"{clean}/{n}",
+    }
+
+
+def _task_table(tasks: list[dict[str, Any]]) -> str:
+    """The task with every seed's own learners, one row per seed (``--task-every-seed``)."""
+    head = (
+        "seed | circle: detected | r_x | r_yaw | distance [m] | target contacts"
+        " | push: wall avoidance max | hull from the axis max [m] | final distance [m]"
+        " | target contacts"
+    )
+    rows = [head]
+    for t in tasks:
+        c, p = t["circle"], t["push"]
+        rows.append(
+            f"{t['seed']} | {c['detected']:.2f} | {c['mean_reward_x']:+.2f}"
+            f" | {c['mean_reward_yaw']:+.2f}"
+            f" | {c['distance_mean_m']:.2f} ± {c['distance_std_m']:.2f}"
+            f" | {c['target_contacts']} | {p['max_wall_activation']:.2f}"
+            f" | {p['max_robot_radius_m']:.2f} | {p['final_robot_target_m']:.2f}"
+            f" | {p['target_contacts']}"
+        )
+    return "\n".join(rows)
+
+
 def _latency(text: str) -> dict[str, float]:
     if text == "deployed":
         return dict(DEPLOYED_LATENCY)
@@ -273,6 +329,12 @@ def main(argv: list[str] | None = None) -> int:
         default={},
         help="fast mode: 'deployed' (the deployed system's latencies) or LoopConfig fields as JSON",
     )
+    parser.add_argument(
+        "--task-every-seed",
+        action="store_true",
+        help="fast mode: the circle and the push with every seed's own learners too, one table"
+        " row per seed (the main job's task after learning, seed by seed)",
+    )
     parser.add_argument("--time-scale", type=float, default=1.0, help="deployed mode")
     parser.add_argument(
         "--plan",
@@ -300,7 +362,7 @@ def main(argv: list[str] | None = None) -> int:
     plan = f"_{args.plan}" if series else ""
     name = f"target-following_{args.mode}{plan}{'_quick' if args.quick else ''}.json"
     (out / name).write_text(json.dumps(result, indent=2) + "\n")
-    print(json.dumps({k: v for k, v in result.items() if k != "runs"}, indent=2))
+    print(json.dumps({k: v for k, v in result.items() if k not in ("runs", "tasks")}, indent=2))
     print(f"results in {out}")
     return 0
 

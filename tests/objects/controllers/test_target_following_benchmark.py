@@ -26,10 +26,43 @@ def load_benchmark():  # type: ignore[no-untyped-def]
 @pytest.mark.timeout(120)
 def test_quick_benchmark_runs(tmp_path: Path) -> None:
     bench = load_benchmark()
-    assert bench.main(["--quick", "--out", str(tmp_path)]) == 0
+    assert bench.main(["--quick", "--task-every-seed", "--out", str(tmp_path)]) == 0
     res = json.loads((tmp_path / "target-following_fast_quick.json").read_text())
     assert len(res["runs"]) == 1
     assert res["wall_contacts"] == 0
     assert 0.0 <= res["circle"]["detected"] <= 1.0
+    # one seed: its task row is the task seed's circle and push
+    assert res["tasks"] == [{"seed": 0, "circle": res["circle"], "push": res["push"]}]
     for name in ("policy", "circle", "push", "convergence-yaw", "convergence-x"):
         assert (tmp_path / f"target-following-{name}.png").stat().st_size > 10_000
+
+
+def test_task_counts_and_table_per_seed() -> None:
+    bench = load_benchmark()
+
+    def task(seed: int, detected: float, distance_m: float, touches: int) -> dict[str, object]:
+        circle = {
+            "detected": detected,
+            "mean_reward_x": 0.5,
+            "mean_reward_yaw": -0.25,
+            "distance_mean_m": distance_m,
+            "distance_std_m": 0.05,
+            "target_contacts": 0,
+        }
+        push = {
+            "max_wall_activation": 0.4,
+            "max_robot_radius_m": 1.5,
+            "final_robot_target_m": 0.45,
+            "target_contacts": touches,
+        }
+        return {"seed": seed, "circle": circle, "push": push}  # fmt: skip
+
+    tasks = [task(1, 1.0, 0.95, 0), task(2, 0.94, 1.0, 2), task(3, 0.99, 2.3, 0)]
+    assert bench._task_counts(tasks) == {
+        "task_circle_detected_0.95": "2/3",
+        "task_circle_at_learnt_distance": "2/3",
+        "task_push_without_target_contact": "2/3",
+    }
+    lines = bench._task_table(tasks).splitlines()
+    assert len(lines) == 4
+    assert lines[3] == "3 | 0.99 | +0.50 | -0.25 | 2.30 ± 0.05 | 0 | 0.40 | 1.50 | 0.45 | 0"
