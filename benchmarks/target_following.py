@@ -150,6 +150,7 @@ def fast(args: argparse.Namespace, out: Path) -> dict[str, object]:
         "sonql": args.sonql,
         "latency": latency,
         "layer": args.layer,
+        "circle_radius_m": args.circle_radius_m,
         "target_age_mean_ms": round(1000 * float(np.mean([a[0] for a in ages])), 1),
         "pose_age_mean_ms": round(1000 * float(np.mean([a[1] for a in ages])), 1),
         "runs": rows,
@@ -183,7 +184,8 @@ def fast(args: argparse.Namespace, out: Path) -> dict[str, object]:
     plot_policy_maps(maps, out / "target-following-policy.png")
     task = {"latency": latency, "layer": args.layer}
     circle_s, push_s = (20.0, 10.0) if quick else (150.0, 45.0)
-    circle = follow_circle(x0, y0, seed=100, duration_s=circle_s, **task)
+    radius = {"radius_m": args.circle_radius_m}
+    circle = follow_circle(x0, y0, seed=100, duration_s=circle_s, **radius, **task)
     push = push_to_wall(x0, y0, seed=101, duration_s=push_s, **task)
     for name, loop in (("circle", circle), ("push", push)):
         plot_run(_samples(loop.records, name), {}, out / f"target-following-{name}.png")
@@ -196,7 +198,7 @@ def fast(args: argparse.Namespace, out: Path) -> dict[str, object]:
         tasks = [{"seed": best, "circle": result["circle"], "push": result["push"]}]
         for seed in (s for s in seeds if s != best):
             y, x = runs[seed]
-            circle = follow_circle(x, y, seed=100 + seed, duration_s=circle_s, **task)
+            circle = follow_circle(x, y, seed=100 + seed, duration_s=circle_s, **radius, **task)
             push = push_to_wall(x, y, seed=200 + seed, duration_s=push_s, **task)
             sim_s += circle.sim.time_s + push.sim.time_s
             contacts += circle.records[-1].contacts + push.records[-1].contacts
@@ -328,6 +330,13 @@ def main(argv: list[str] | None = None) -> int:
         type=_latency,
         default={},
         help="fast mode: 'deployed' (the deployed system's latencies) or LoopConfig fields as JSON",
+    )
+    parser.add_argument(
+        "--circle-radius-m",
+        type=float,
+        default=1.3,
+        help="fast mode: radius of the target's circle about the tank axis (the deployed"
+        " scenario's is 1.6 m)",
     )
     parser.add_argument(
         "--task-every-seed",
