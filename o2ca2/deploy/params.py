@@ -8,12 +8,13 @@ got 'fast'``.
 from __future__ import annotations
 
 import importlib
+from typing import Any
 
-from pydantic import ValidationError
+from pydantic import BaseModel, ValidationError
 
 from o2ca2.deploy.loader import LoadedDeployment
 from o2ca2.errors import ConfigError
-from o2ca2.runtime.parameters import parameter_model
+from o2ca2.runtime.parameters import given_model, parameter_model
 
 __all__ = ["check_parameters", "import_class", "parameter_model"]
 
@@ -47,21 +48,40 @@ def check_parameters(loaded: LoadedDeployment, hosts: list[str] | None = None) -
                 k for k, v in obj.parameters.items() if isinstance(v, dict) and "$connect" in v
             }
             values = {k: v for k, v in obj.parameters.items() if k not in connected}
-            try:
-                model.model_validate(values)
-            except ValidationError as exc:
-                for error in exc.errors():
-                    if error["type"] == "missing" and error["loc"][0] in connected:
-                        continue
-                    field = ".".join(str(p) for p in error["loc"])
-                    got = "" if error["type"] == "missing" else f", got {error.get('input')!r}"
-                    message = (
-                        "unknown parameter"
-                        if error["type"] == "extra_forbidden"
-                        else (str(error["msg"])[0].lower() + str(error["msg"])[1:])
-                    )
-                    problems.append(f"{where}.parameters.{field}: {message}{got}")
+            errors = _errors(model, values)
+            if model.model_config.get("extra") == "allow":  # **kwargs: as the host validates
+                declared = [name for name in values if name in model.model_fields]
+                given = given_model(model, declared)
+                subset = {name: values[name] for name in declared}
+                errors += [e for e in _errors(given, subset) if _nested_unknown(e)]
+            for error in errors:
+                if error["type"] == "missing" and error["loc"][0] in connected:
+                    continue
+                field = ".".join(str(p) for p in error["loc"])
+                got = "" if error["type"] == "missing" else f", got {error.get('input')!r}"
+                message = (
+                    "unknown parameter"
+                    if error["type"] in _UNKNOWN
+                    else (str(error["msg"])[0].lower() + str(error["msg"])[1:])
+                )
+                problems.append(f"{where}.parameters.{field}: {message}{got}")
     return problems
+
+
+_UNKNOWN = ("extra_forbidden", "unexpected_keyword_argument")  # a pydantic model's, a dataclass's
+
+
+def _errors(model: type[BaseModel], values: dict[str, Any]) -> list[Any]:
+    try:
+        model.model_validate(values)
+    except ValidationError as exc:
+        return list(exc.errors())
+    return []
+
+
+def _nested_unknown(error: Any) -> bool:
+    """An unknown field inside a parameter (a nested dataclass or model), not a parameter name."""
+    return error["type"] in _UNKNOWN and len(error["loc"]) > 1
 
 
 def require_valid_parameters(loaded: LoadedDeployment, hosts: list[str] | None = None) -> None:

@@ -12,14 +12,14 @@ from __future__ import annotations
 
 import inspect
 import typing
-from collections.abc import Mapping
+from collections.abc import Iterable, Mapping
 from typing import Any
 
 from pydantic import BaseModel, ConfigDict, ValidationError, create_model
 
 from o2ca2.errors import ConfigError
 
-__all__ = ["parameter_model", "validated_parameters"]
+__all__ = ["given_model", "parameter_model", "validated_parameters"]
 
 
 def parameter_model(cls: type) -> type[BaseModel]:
@@ -50,6 +50,18 @@ def parameter_model(cls: type) -> type[BaseModel]:
         return create_model(f"{cls.__name__}Parameters", __config__=config, **loose)
 
 
+def given_model(model: type[BaseModel], names: Iterable[str]) -> type[BaseModel]:
+    """``model``'s fields ``names`` (the parameters given) under its config with extra fields
+    forbidden: an unknown field of a nested dataclass is refused even when the class takes
+    ``**kwargs`` (whose model allows extra names)."""
+    fields = model.model_fields
+    return create_model(
+        f"{model.__name__}Given",
+        __config__=ConfigDict(**{**model.model_config, "extra": "forbid"}),  # type: ignore[typeddict-item]
+        **{name: (fields[name].annotation, fields[name]) for name in names},
+    )
+
+
 def validated_parameters(cls: type, values: Mapping[str, Any], where: str) -> dict[str, Any]:
     """``values`` (the parameters given, no defaults added) as ``cls``'s parameter model validates
     them; a name the model does not declare passes unchanged (``**kwargs`` or a connected stub).
@@ -57,12 +69,8 @@ def validated_parameters(cls: type, values: Mapping[str, Any], where: str) -> di
     if not isinstance(cls, type):  # a factory function: nothing declares its parameters' types
         return dict(values)
     model = parameter_model(cls)
-    declared = {name: model.model_fields[name] for name in values if name in model.model_fields}
-    given = create_model(  # the model's fields that were given, under its config; an unknown
-        f"{model.__name__}Given",  # field of a nested dataclass is refused even with **kwargs
-        __config__=ConfigDict(**{**model.model_config, "extra": "forbid"}),  # type: ignore[typeddict-item]
-        **{name: (field.annotation, field) for name, field in declared.items()},
-    )
+    declared = [name for name in values if name in model.model_fields]
+    given = given_model(model, declared)
     try:
         checked = given.model_validate({name: values[name] for name in declared})
     except ValidationError as exc:
