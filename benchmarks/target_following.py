@@ -11,9 +11,10 @@ Two modes:
   with the learners of the seed whose worse greedy test was best: convergence curves (Fig.
   7.10), policy and V(s) maps (Fig. 7.5–7.9), the target on a circle (Fig. 7.11–7.12) and
   the target pushed towards the robot until wall avoidance stops it (Fig. 7.13).
-  ``--task-every-seed``: the circle and the push with every seed's own learners as well, one
-  table row per seed (as the deployed ``--plan main`` series does). Wall contacts are counted
-  over every run.
+  ``--task-every-seed``: the task with every seed's own learners, in the deployed order (from
+  the learning's start, as the deployed following begins; the circle; the push), one table row
+  per seed (as the deployed ``--plan main`` series does); the plots are then the task seed's.
+  Wall contacts are counted over every run.
 * ``--mode deployed``: the whole system as deployed (``o2ca2 launch deployments/uris.yaml
   --headless``: every object, three simulated hosts, Zenoh, the headless scenario of
   :mod:`objects.supervision.scenario`), at ``--time-scale`` (a copy of the deployment file with
@@ -56,6 +57,7 @@ from objects.supervision.closed_loop import DEPLOYED_LATENCY, ClosedLoop, StepRe
 from objects.supervision.deployed import plan_over_seeds, run_deployed  # noqa: E402
 from objects.supervision.experiments import (  # noqa: E402
     DofRun,
+    approach_from_start,
     follow_circle,
     learn_dof,
     push_to_wall,
@@ -185,30 +187,32 @@ def fast(args: argparse.Namespace, out: Path) -> dict[str, object]:
     task = {"latency": latency, "layer": args.layer}
     circle_s, push_s = (20.0, 10.0) if quick else (150.0, 45.0)
     radius = {"radius_m": args.circle_radius_m}
-    circle = follow_circle(x0, y0, seed=100, duration_s=circle_s, **radius, **task)
-    push = push_to_wall(x0, y0, seed=101, duration_s=push_s, **task)
-    for name, loop in (("circle", circle), ("push", push)):
-        plot_run(_samples(loop.records, name), {}, out / f"target-following-{name}.png")
-        sim_s += loop.sim.time_s
-    contacts += circle.records[-1].contacts + push.records[-1].contacts
-    result["circle"] = _task_numbers(circle)
-    result["push"] = _push_numbers(push)
-    if args.task_every_seed:
-        # the task seed's row is the runs above (its learners have done the task already)
-        tasks = [{"seed": best, "circle": result["circle"], "push": result["push"]}]
-        for seed in (s for s in seeds if s != best):
+    if args.task_every_seed:  # each seed's learners, in the deployed order (from the start first)
+        tasks, loops = [], {}
+        for seed in seeds:
             y, x = runs[seed]
+            start = approach_from_start(x, y, seed=300 + seed, **task)
             circle = follow_circle(x, y, seed=100 + seed, duration_s=circle_s, **radius, **task)
             push = push_to_wall(x, y, seed=200 + seed, duration_s=push_s, **task)
-            sim_s += circle.sim.time_s + push.sim.time_s
-            contacts += circle.records[-1].contacts + push.records[-1].contacts
-            tasks.append(
-                {"seed": seed, "circle": _task_numbers(circle), "push": _push_numbers(push)}
-            )
-        tasks.sort(key=lambda t: t["seed"])
+            loops[seed] = (circle, push)
+            for loop in (start, circle, push):
+                sim_s += loop.sim.time_s
+                contacts += loop.records[-1].contacts
+            numbers = {"start": _start_numbers(start), "circle": _task_numbers(circle)}
+            tasks.append({"seed": seed, **numbers, "push": _push_numbers(push)})
         result["tasks"] = tasks
         result.update(_task_counts(tasks))
         print(_task_table(tasks), flush=True)
+        circle, push = loops[best]
+    else:
+        circle = follow_circle(x0, y0, seed=100, duration_s=circle_s, **radius, **task)
+        push = push_to_wall(x0, y0, seed=101, duration_s=push_s, **task)
+        sim_s += circle.sim.time_s + push.sim.time_s
+        contacts += circle.records[-1].contacts + push.records[-1].contacts
+    for name, loop in (("circle", circle), ("push", push)):
+        plot_run(_samples(loop.records, name), {}, out / f"target-following-{name}.png")
+    result["circle"] = _task_numbers(circle)
+    result["push"] = _push_numbers(push)
     result["wall_contacts"] = contacts
     cpu = time.perf_counter() - t0
     result["simulated_s"] = round(sim_s, 1)
@@ -233,6 +237,19 @@ def _task_numbers(loop: ClosedLoop) -> dict[str, float]:
     }
 
 
+def _start_numbers(loop: ClosedLoop) -> dict[str, float]:
+    """From the learning's start: where the robot ended, and its last-10-s X reward."""
+    last = loop.records[-1]
+    return {
+        "final_distance_m": round(
+            float(np.hypot(last.target[0] - last.robot[0], last.target[1] - last.robot[1])), 3
+        ),
+        "mean_reward_x_last_10s": round(
+            float(np.mean([r.reward_x for r in loop.records[-round(10.0 / 0.3) :]])), 3
+        ),
+    }
+
+
 def _push_numbers(loop: ClosedLoop) -> dict[str, float]:
     recs = loop.records
     radius = [float(np.hypot(r.robot[0], r.robot[1])) for r in recs]
@@ -254,14 +271,17 @@ def _push_numbers(loop: ClosedLoop) -> dict[str, float]:
 
 
 def _task_counts(tasks: list[dict[str, Any]]) -> dict[str, str]:
-    """How many seeds did the task: target detected ≥ 95 % of the circle, the circle followed
-    within the r_x = 1 band's distances (0.85–1.03 m centre to centre, docs/controllers.md), the
-    push without touching the target."""
+    """How many seeds did the task: from the learning's start, within 1.2 m of the target at the
+    end (it starts 2.1 m away; the learnt distance is about 0.95 m); the target detected ≥ 95 %
+    of the circle; the circle followed within the r_x = 1 band's distances (0.85–1.03 m centre
+    to centre, docs/controllers.md); the push without touching the target."""
     n = len(tasks)
+    approached = sum(t["start"]["final_distance_m"] <= 1.2 for t in tasks)
     detected = sum(t["circle"]["detected"] >= 0.95 for t in tasks)
     near = sum(0.85 <= t["circle"]["distance_mean_m"] <= 1.03 for t in tasks)
     clean = sum(t["push"]["target_contacts"] == 0 for t in tasks)
     return {
+        "task_start_approached": f"{approached}/{n}",
         "task_circle_detected_0.95": f"{detected}/{n}",
         "task_circle_at_learnt_distance": f"{near}/{n}",
         "task_push_without_target_contact": f"{clean}/{n}",
@@ -271,15 +291,17 @@ def _task_counts(tasks: list[dict[str, Any]]) -> dict[str, str]:
 def _task_table(tasks: list[dict[str, Any]]) -> str:
     """The task with every seed's own learners, one row per seed (``--task-every-seed``)."""
     head = (
-        "seed | circle: detected | r_x | r_yaw | distance [m] | target contacts"
+        "seed | from the start: final distance [m] | r_x last 10 s | circle: detected | r_x"
+        " | r_yaw | distance [m] | target contacts"
         " | push: wall avoidance max | hull from the axis max [m] | final distance [m]"
         " | target contacts"
     )
     rows = [head]
     for t in tasks:
-        c, p = t["circle"], t["push"]
+        a, c, p = t["start"], t["circle"], t["push"]
         rows.append(
-            f"{t['seed']} | {c['detected']:.2f} | {c['mean_reward_x']:+.2f}"
+            f"{t['seed']} | {a['final_distance_m']:.2f} | {a['mean_reward_x_last_10s']:+.2f}"
+            f" | {c['detected']:.2f} | {c['mean_reward_x']:+.2f}"
             f" | {c['mean_reward_yaw']:+.2f}"
             f" | {c['distance_mean_m']:.2f} ± {c['distance_std_m']:.2f}"
             f" | {c['target_contacts']} | {p['max_wall_activation']:.2f}"
@@ -341,8 +363,8 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument(
         "--task-every-seed",
         action="store_true",
-        help="fast mode: the circle and the push with every seed's own learners too, one table"
-        " row per seed (the main job's task after learning, seed by seed)",
+        help="fast mode: the task with every seed's own learners (from the learning's start,"
+        " the circle, the push), one table row per seed",
     )
     parser.add_argument("--time-scale", type=float, default=1.0, help="deployed mode")
     parser.add_argument(

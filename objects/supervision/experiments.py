@@ -5,6 +5,8 @@
   and tested each DOF on its own, Fig. 7.4 and 7.7). Then a greedy test (ε = 0) and the
   teleoperation test: the operator drives the robot away, releases, and the behaviour must reach
   the maximum reward again.
+* :func:`approach_from_start` — both learnt DOFs from the learning's start, as the deployed
+  following begins (the far end of the X DOF).
 * :func:`follow_circle` — task achievement (Fig. 7.11–7.12): both learnt DOFs, learning goes on
   (ε = :data:`~.thesis_setup.TASK_EPSILON`), the target moves on a circle about the tank axis.
 * :func:`push_to_wall` — coordination (Fig. 7.13): the target is pushed towards the robot, which
@@ -36,6 +38,7 @@ from objects.supervision.thesis_setup import (
 
 __all__ = [
     "DofRun",
+    "approach_from_start",
     "follow_circle",
     "iterations_to_learn",
     "learn_dof",
@@ -167,6 +170,26 @@ def learn_dof(
         teleop_rewards=teleop_rewards,
         loop=loop,
     )
+
+
+def approach_from_start(
+    x_run: DofRun,
+    yaw_run: DofRun,
+    seed: int,
+    duration_s: float = 30.0,
+    latency: Mapping[str, float] | None = None,
+    layer: Mapping[str, float] | None = None,
+    epsilon: float = TASK_EPSILON,
+) -> ClosedLoop:
+    """Both learnt DOFs from the learning's start (robot at the centre facing the static target
+    next to the wall, 2.1 m away): the deployed following begins so, its target still there, and
+    a greedy X policy that backs off from a far target (the far end) keeps the robot away."""
+    start = (0.0, 0.0, 0.6, 0.0, 0.0, START_YAW_RAD["x"])
+    loop = _task_loop(x_run, yaw_run, _config(seed, start, latency, layer), epsilon)
+    x, y, z = TARGET_NEAR_WALL_M
+    loop.sim.set_scenario("static", x=x, y=y, z=z)
+    loop.run_steps(round(duration_s / 0.3))
+    return loop
 
 
 def follow_circle(

@@ -31,8 +31,10 @@ def test_quick_benchmark_runs(tmp_path: Path) -> None:
     assert len(res["runs"]) == 1
     assert res["wall_contacts"] == 0
     assert 0.0 <= res["circle"]["detected"] <= 1.0
-    # one seed: its task row is the task seed's circle and push
-    assert res["tasks"] == [{"seed": 0, "circle": res["circle"], "push": res["push"]}]
+    # one seed: its task row is the task seed's circle and push, after the start's approach
+    (row,) = res["tasks"]
+    assert (row["seed"], row["circle"], row["push"]) == (0, res["circle"], res["push"])
+    assert row["start"]["final_distance_m"] > 0.0
     for name in ("policy", "circle", "push", "convergence-yaw", "convergence-x"):
         assert (tmp_path / f"target-following-{name}.png").stat().st_size > 10_000
 
@@ -55,14 +57,18 @@ def test_task_counts_and_table_per_seed() -> None:
             "final_robot_target_m": 0.45,
             "target_contacts": touches,
         }
-        return {"seed": seed, "circle": circle, "push": push}  # fmt: skip
+        start = {"final_distance_m": distance_m, "mean_reward_x_last_10s": 0.75}
+        return {"seed": seed, "start": start, "circle": circle, "push": push}  # fmt: skip
 
     tasks = [task(1, 1.0, 0.95, 0), task(2, 0.94, 1.0, 2), task(3, 0.99, 2.3, 0)]
     assert bench._task_counts(tasks) == {
+        "task_start_approached": "2/3",
         "task_circle_detected_0.95": "2/3",
         "task_circle_at_learnt_distance": "2/3",
         "task_push_without_target_contact": "2/3",
     }
     lines = bench._task_table(tasks).splitlines()
     assert len(lines) == 4
-    assert lines[3] == "3 | 0.99 | +0.50 | -0.25 | 2.30 ± 0.05 | 0 | 0.40 | 1.50 | 0.45 | 0"
+    assert lines[3] == (
+        "3 | 2.30 | +0.75 | 0.99 | +0.50 | -0.25 | 2.30 ± 0.05 | 0 | 0.40 | 1.50 | 0.45 | 0"
+    )
