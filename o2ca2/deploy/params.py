@@ -8,9 +8,8 @@ got 'fast'``.
 from __future__ import annotations
 
 import importlib
-from typing import Any
 
-from pydantic import BaseModel, ValidationError
+from pydantic import ValidationError
 
 from o2ca2.deploy.loader import LoadedDeployment
 from o2ca2.errors import ConfigError
@@ -48,12 +47,17 @@ def check_parameters(loaded: LoadedDeployment, hosts: list[str] | None = None) -
                 k for k, v in obj.parameters.items() if isinstance(v, dict) and "$connect" in v
             }
             values = {k: v for k, v in obj.parameters.items() if k not in connected}
-            errors = _errors(model, values)
-            if model.model_config.get("extra") == "allow":  # **kwargs: as the host validates
-                declared = [name for name in values if name in model.model_fields]
-                given = given_model(model, declared)
-                subset = {name: values[name] for name in declared}
-                errors += [e for e in _errors(given, subset) if _nested_unknown(e)]
+            if model.model_config.get("extra") == "allow":
+                # **kwargs takes the names the model does not declare; the declared ones are
+                # validated as the host does, with unknown fields inside them refused
+                values = {k: v for k, v in values.items() if k in model.model_fields}
+                model = given_model(model, model.model_fields)
+            try:
+                model.model_validate(values)
+            except ValidationError as exc:
+                errors = exc.errors()
+            else:
+                errors = []
             for error in errors:
                 if error["type"] == "missing" and error["loc"][0] in connected:
                     continue
@@ -69,19 +73,6 @@ def check_parameters(loaded: LoadedDeployment, hosts: list[str] | None = None) -
 
 
 _UNKNOWN = ("extra_forbidden", "unexpected_keyword_argument")  # a pydantic model's, a dataclass's
-
-
-def _errors(model: type[BaseModel], values: dict[str, Any]) -> list[Any]:
-    try:
-        model.model_validate(values)
-    except ValidationError as exc:
-        return list(exc.errors())
-    return []
-
-
-def _nested_unknown(error: Any) -> bool:
-    """An unknown field inside a parameter (a nested dataclass or model), not a parameter name."""
-    return error["type"] in _UNKNOWN and len(error["loc"]) > 1
 
 
 def require_valid_parameters(loaded: LoadedDeployment, hosts: list[str] | None = None) -> None:
