@@ -188,13 +188,14 @@ def fast(args: argparse.Namespace, out: Path) -> dict[str, object]:
     circle_s, push_s = (20.0, 10.0) if quick else (150.0, 45.0)
     radius = {"radius_m": args.circle_radius_m}
     if args.task_every_seed:  # each seed's learners, in the deployed order (from the start first)
-        tasks, loops = [], {}
+        tasks = []
         for seed in seeds:
             y, x = runs[seed]
             start = approach_from_start(x, y, seed=300 + seed, **task)
             circle = follow_circle(x, y, seed=100 + seed, duration_s=circle_s, **radius, **task)
             push = push_to_wall(x, y, seed=200 + seed, duration_s=push_s, **task)
-            loops[seed] = (circle, push)
+            if seed == best:
+                best_runs = (circle, push)
             for loop in (start, circle, push):
                 sim_s += loop.sim.time_s
                 contacts += loop.records[-1].contacts
@@ -203,7 +204,7 @@ def fast(args: argparse.Namespace, out: Path) -> dict[str, object]:
         result["tasks"] = tasks
         result.update(_task_counts(tasks))
         print(_task_table(tasks), flush=True)
-        circle, push = loops[best]
+        circle, push = best_runs
     else:
         circle = follow_circle(x0, y0, seed=100, duration_s=circle_s, **radius, **task)
         push = push_to_wall(x0, y0, seed=101, duration_s=push_s, **task)
@@ -223,7 +224,7 @@ def fast(args: argparse.Namespace, out: Path) -> dict[str, object]:
 
 def _task_numbers(loop: ClosedLoop) -> dict[str, float]:
     recs = loop.records[len(loop.records) // 5 :]  # after the first fifth (acquisition)
-    d = [float(np.hypot(r.target[0] - r.robot[0], r.target[1] - r.robot[1])) for r in recs]
+    d = [r.target_distance for r in recs]
     return {
         "detected": round(float(np.mean([r.detected for r in recs])), 3),
         "mean_reward_x": round(float(np.mean([r.reward_x for r in recs])), 3),
@@ -239,11 +240,8 @@ def _task_numbers(loop: ClosedLoop) -> dict[str, float]:
 
 def _start_numbers(loop: ClosedLoop) -> dict[str, float]:
     """From the learning's start: where the robot ended, and its last-10-s X reward."""
-    last = loop.records[-1]
     return {
-        "final_distance_m": round(
-            float(np.hypot(last.target[0] - last.robot[0], last.target[1] - last.robot[1])), 3
-        ),
+        "final_distance_m": round(loop.records[-1].target_distance, 3),
         "mean_reward_x_last_10s": round(
             float(np.mean([r.reward_x for r in loop.records[-round(10.0 / 0.3) :]])), 3
         ),
@@ -257,14 +255,7 @@ def _push_numbers(loop: ClosedLoop) -> dict[str, float]:
         "max_robot_radius_m": round(max(radius), 3),
         "min_wall_distance_m": round(2.25 - max(radius), 3),
         "max_wall_activation": round(max(r.responses["wall_avoidance"][0] for r in recs), 3),
-        "final_robot_target_m": round(
-            float(
-                np.hypot(
-                    recs[-1].target[0] - recs[-1].robot[0], recs[-1].target[1] - recs[-1].robot[1]
-                )
-            ),
-            3,
-        ),
+        "final_robot_target_m": round(recs[-1].target_distance, 3),
         "contacts": recs[-1].contacts,
         "target_contacts": recs[-1].target_contacts,
     }

@@ -106,6 +106,11 @@ class StepRecord:
     pose_age_s: float = 0.0  # age of the pose estimate the step used
     target_contacts: int = 0  # hull-target contacts so far
 
+    @property
+    def target_distance(self) -> float:
+        """True robot–target distance in the horizontal plane [m] (as ``report.Sample``'s)."""
+        return math.hypot(self.target[0] - self.robot[0], self.target[1] - self.robot[1])
+
 
 class ClosedLoop:
     """Simulator + vision + low-level law + behaviour layer + both SONQL learners."""
