@@ -348,8 +348,8 @@ def main(argv: list[str] | None = None) -> int:
         "--circle-radius-m",
         type=float,
         default=1.3,
-        help="fast mode: radius of the target's circle about the tank axis (as the deployed"
-        " scenario's)",
+        help="fast mode: radius of the target's circle about the tank axis (the deployed"
+        " scenario's is 1.6 m)",
     )
     parser.add_argument(
         "--task-every-seed",

@@ -25,10 +25,7 @@ then, in the ``"main"`` plan (the main job; ``plan="dof_tests"`` ends here, with
    :data:`~.thesis_setup.TASK_EPSILON` to the end of the push; learning goes on); the target is
    moved (by hand, as in the thesis) from the wall to the circle's start (``circle_radius_m``,
    0), then goes round the tank axis on that circle at ``circle_speed_m_s`` (Fig. 7.11–7.12);
-   the robot follows it. The circle (1.3 m) keeps the follower, which runs on it about 1 m
-   behind the target, 0.95 m from the wall, outside wall avoidance (0.8 m), as in Fig. 7.12: on
-   a 1.6 m circle wall avoidance turned it inward and the target left the image
-   (docs/results/target-following-deployed.md §14);
+   the robot follows it;
 8. ``approaching`` and ``pushing`` — coordination (Fig. 7.13): the robot is put back to the
    wall (x = −1.2 m, facing +x, over a coded mark so that the localization finds itself again)
    with the target 0.95 m ahead of it and follows it for
@@ -145,8 +142,8 @@ class TargetFollowingScenario(TargetFollowingScenarioSkeleton):
         learning_yaw_s: float = 66.0,
         return_s: float = 18.0,
         greedy_s: float = 18.0,
-        following_s: float = 150.0,
-        circle_radius_m: float = 1.3,
+        following_s: float = 80.0,
+        circle_radius_m: float = 1.6,
         circle_speed_m_s: float = 0.05,
         approach_s: float = 10.0,
         push_s: float = 30.0,

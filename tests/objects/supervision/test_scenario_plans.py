@@ -136,7 +136,7 @@ def test_the_main_plan_adds_the_moving_target_and_the_push(tmp_path: Path) -> No
     ]
     report = calls.index(("sx", "set_parameters", (FakeParameters(epsilon=0.3),)), tests_end)
     assert report > calls.index(("sim", "move_target", (*PUSH_TARGET_END_M, 0.05)))
-    assert ("sim", "move_target", (1.3, 0.0, 0.6, 0.05)) in after  # to the circle's start
+    assert ("sim", "move_target", (1.6, 0.0, 0.6, 0.05)) in after  # to the circle's start
     push = after.index(("sim", "reset", (1, *PUSH_ROBOT_START)))
     assert ("sim", "move_target", (*PUSH_TARGET_END_M, 0.05)) in after[push:]
 
