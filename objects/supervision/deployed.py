@@ -169,15 +169,21 @@ def run_deployed(
     seed: int | None = None,
     overrides: dict[str, dict[str, Any]] | None = None,
     scenario: dict[str, Any] | None = None,
+    work_dir: Path | None = None,
 ) -> dict[str, Any]:
     """Run the headless scenario at ``time_scale``; CPU, overruns, latency and the scenario
     summary. ``seed``: the scenario's simulator seed and the learners' (:func:`seed_object`;
-    the deployment file's when None); ``overrides``:
-    per object name, ``parameters`` merged into its parameters and any other field (``period``)
-    set on its entry (e.g. :data:`BASELINE`); ``scenario``: the scenario's parameters (e.g.
-    :data:`DOF_TESTS`; ``quick`` shortens its phases after them)."""
+    the deployment file's when None); ``overrides``: per object name, ``parameters`` merged into
+    its parameters and any other field (``period``) set on its entry (e.g. :data:`BASELINE`);
+    ``scenario``: the scenario's parameters (e.g. :data:`DOF_TESTS`; ``quick`` shortens its
+    phases after them); ``work_dir``: where the deployment copy, the launch log and the report
+    go, kept (the result names the log; a new temporary directory when None)."""
     spec = yaml.safe_load(deployment.read_text())
-    work = Path(tempfile.mkdtemp(prefix="tf-deployed-"))
+    if work_dir is None:
+        work = Path(tempfile.mkdtemp(prefix="tf-deployed-"))
+    else:
+        work = work_dir
+        work.mkdir(parents=True, exist_ok=True)
     spec["system"]["time_scale"] = float(time_scale)
     security = spec.get("security", {})
     if security.get("certs_dir"):

@@ -26,6 +26,7 @@ def test_quick_learning_tests_run_as_deployed_and_report_both_dofs(tmp_path: Pat
         seed=2,
         scenario=DOF_TESTS,
         base_port=free_ports(3),
+        work_dir=tmp_path / "launch",
     )
     log = Path(result["log"]).read_text()
     assert result["exit_status"] == 0, log[-3000:]
