@@ -179,11 +179,8 @@ def run_deployed(
     phases after them); ``work_dir``: where the deployment copy, the launch log and the report
     go, kept (the result names the log; a new temporary directory when None)."""
     spec = yaml.safe_load(deployment.read_text())
-    if work_dir is None:
-        work = Path(tempfile.mkdtemp(prefix="tf-deployed-"))
-    else:
-        work = work_dir
-        work.mkdir(parents=True, exist_ok=True)
+    work = work_dir or Path(tempfile.mkdtemp(prefix="tf-deployed-"))
+    work.mkdir(parents=True, exist_ok=True)
     spec["system"]["time_scale"] = float(time_scale)
     security = spec.get("security", {})
     if security.get("certs_dir"):
