@@ -180,7 +180,11 @@ def test_parameters_are_checked_before_anything_starts(tmp_path: Path, free_port
 
 
 @pytest.mark.timeout(180)
-def test_killed_launcher_leaves_no_process_behind(tmp_path: Path, free_ports, launched) -> None:
+def test_killed_launcher_leaves_no_process_behind(
+    tmp_path: Path, free_ports, launched, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    # a SIGKILLed launcher cannot remove its run directory: make it under tmp_path, not /tmp
+    monkeypatch.setenv("TMPDIR", str(tmp_path))
     process = _launch(
         _write(tmp_path, free_ports(3)), tmp_path, "--only", "counter_a", "--no-name-server"
     )
@@ -191,6 +195,7 @@ def test_killed_launcher_leaves_no_process_behind(tmp_path: Path, free_ports, la
     process.kill()
     process.wait()
     assert _gone(pids)
+    assert list(tmp_path.glob("o2ca2-demo-*"))  # the run directory stayed, in tmp_path
 
 
 @pytest.mark.slow
