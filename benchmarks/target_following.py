@@ -11,8 +11,8 @@ Two modes:
   with the learners of the seed whose worse greedy test was best: convergence curves (Fig.
   7.10), policy and V(s) maps (Fig. 7.5–7.9), the target on a circle (Fig. 7.11–7.12) and
   the target pushed towards the robot until wall avoidance stops it (Fig. 7.13).
-  ``--task-every-seed``: the task with every seed's own learners, in the deployed order (from
-  the learning's start, as the deployed following begins; the circle; the push), one table row
+  ``--task-every-seed``: the task with every seed's own learners (from the learning's start:
+  the far end; the circle, from the learnt distance as deployed; the push), one table row
   per seed (as the deployed ``--plan main`` series does); the plots are then the task seed's.
   Wall contacts are counted over every run.
 * ``--mode deployed``: the whole system as deployed (``o2ca2 launch deployments/uris.yaml
@@ -64,7 +64,7 @@ from objects.supervision.experiments import (  # noqa: E402
 )
 from objects.supervision.plots import plot_convergence, plot_policy_maps, plot_run  # noqa: E402
 from objects.supervision.report import Sample  # noqa: E402
-from objects.supervision.thesis_setup import THESIS_ITERATIONS  # noqa: E402
+from objects.supervision.thesis_setup import CIRCLE_RADIUS_M, THESIS_ITERATIONS  # noqa: E402
 
 
 def _samples(records: list[StepRecord], phase: str) -> list[Sample]:
@@ -347,9 +347,9 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument(
         "--circle-radius-m",
         type=float,
-        default=1.3,
-        help="fast mode: radius of the target's circle about the tank axis (the deployed"
-        " scenario's is 1.6 m)",
+        default=CIRCLE_RADIUS_M,
+        help="fast mode: radius of the target's circle about the tank axis (default: the"
+        " deployed scenario's)",
     )
     parser.add_argument(
         "--task-every-seed",

@@ -5,10 +5,11 @@
   and tested each DOF on its own, Fig. 7.4 and 7.7). Then a greedy test (ε = 0) and the
   teleoperation test: the operator drives the robot away, releases, and the behaviour must reach
   the maximum reward again.
-* :func:`approach_from_start` — both learnt DOFs from the learning's start, as the deployed
-  following begins (the far end of the X DOF).
+* :func:`approach_from_start` — both learnt DOFs from the learning's start (the far end of the
+  X DOF: the target 2.1 m away).
 * :func:`follow_circle` — task achievement (Fig. 7.11–7.12): both learnt DOFs, learning goes on
-  (ε = :data:`~.thesis_setup.TASK_EPSILON`), the target moves on a circle about the tank axis.
+  (ε = :data:`~.thesis_setup.TASK_EPSILON`); from the learnt distance, the target moves on a
+  circle about the tank axis.
 * :func:`push_to_wall` — coordination (Fig. 7.13): the target is pushed towards the robot, which
   backs off until wall avoidance stops it between target and wall.
 
@@ -26,6 +27,9 @@ import numpy as np
 
 from objects.supervision.closed_loop import ClosedLoop, LoopConfig, StepRecord
 from objects.supervision.thesis_setup import (
+    CIRCLE_RADIUS_M,
+    FOLLOW_ROBOT_START,
+    FOLLOW_TARGET_START_M,
     PUSH_ROBOT_START,
     PUSH_TARGET_END_M,
     PUSH_TARGET_START_M,
@@ -182,8 +186,8 @@ def approach_from_start(
     epsilon: float = TASK_EPSILON,
 ) -> ClosedLoop:
     """Both learnt DOFs from the learning's start (robot at the centre facing the static target
-    next to the wall, 2.1 m away): the deployed following begins so, its target still there, and
-    a greedy X policy that backs off from a far target (the far end) keeps the robot away."""
+    next to the wall, 2.1 m away): a greedy X policy that backs off from a far target (the far
+    end) keeps the robot away."""
     start = (0.0, 0.0, 0.6, 0.0, 0.0, START_YAW_RAD["x"])
     loop = _task_loop(x_run, yaw_run, _config(seed, start, latency, layer), epsilon)
     x, y, z = TARGET_NEAR_WALL_M
@@ -197,16 +201,26 @@ def follow_circle(
     yaw_run: DofRun,
     seed: int,
     duration_s: float = 120.0,
-    radius_m: float = 1.3,
+    radius_m: float = CIRCLE_RADIUS_M,
     speed_m_s: float = 0.05,
     latency: Mapping[str, float] | None = None,
     layer: Mapping[str, float] | None = None,
     epsilon: float = TASK_EPSILON,
+    present_s: float = 10.0,
 ) -> ClosedLoop:
-    """Both learnt DOFs follow a target moving on a circle (learning continues at ``epsilon``)."""
-    start = (0.0, 0.0, 0.6, 0.0, 0.0, 1.0)
-    loop = _task_loop(x_run, yaw_run, _config(seed, start, latency, layer), epsilon)
-    loop.sim.set_scenario("circle", radius=radius_m, depth=0.6, speed=speed_m_s)
+    """Both learnt DOFs follow a target moving on a circle (learning continues at ``epsilon``),
+    as the deployed scenario's ``presenting`` and ``following``: the robot at the tank centre
+    with the target at the learnt distance in front of it for ``present_s``, the target moved to
+    the circle's start, then ``duration_s`` on the circle (the records hold all three)."""
+    x, y, z, yaw = FOLLOW_ROBOT_START
+    config = _config(seed, (x, y, z, 0.0, 0.0, yaw), latency, layer)
+    loop = _task_loop(x_run, yaw_run, config, epsilon)
+    x, y, z = FOLLOW_TARGET_START_M
+    loop.sim.set_scenario("static", x=x, y=y, z=z)
+    loop.run_steps(round(present_s / 0.3))
+    loop.sim.set_scenario("moved", x=radius_m, y=0.0, z=z, speed=speed_m_s)
+    loop.run_steps(round(abs(radius_m - x) / speed_m_s / 0.3))
+    loop.sim.set_scenario("circle", radius=radius_m, depth=z, speed=speed_m_s)
     loop.run_steps(round(duration_s / 0.3))
     return loop
 

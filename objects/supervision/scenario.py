@@ -21,11 +21,13 @@ learning experiments of Fig. 7.4 and 7.7, each DOF on its own, as the fast mode'
 
 then, in the ``"main"`` plan (the main job; ``plan="dof_tests"`` ends here, with the report):
 
-7. ``following`` — both DOFs act, both learners exploit what they learnt (ε =
-   :data:`~.thesis_setup.TASK_EPSILON` to the end of the push; learning goes on); the target is
-   moved (by hand, as in the thesis) from the wall to the circle's start (``circle_radius_m``,
-   0), then goes round the tank axis on that circle at ``circle_speed_m_s`` (Fig. 7.11–7.12);
-   the robot follows it;
+7. ``presenting`` and ``following`` — both DOFs act, both learners exploit what they learnt (ε =
+   :data:`~.thesis_setup.TASK_EPSILON` to the end of the push; learning goes on); the robot is
+   put back at the tank centre facing +x with the target at the learnt distance in front of it
+   (:data:`~.thesis_setup.FOLLOW_TARGET_START_M`); after ``approach_s`` the target is moved (by
+   hand, as in the thesis) to the circle's start (``circle_radius_m``, 0); ``following`` then
+   begins: the target goes round the tank axis on that circle at ``circle_speed_m_s`` for
+   ``following_s`` (Fig. 7.11–7.12); the robot follows it;
 8. ``approaching`` and ``pushing`` — coordination (Fig. 7.13): the robot is put back to the
    wall (x = −1.2 m, facing +x, over a coded mark so that the localization finds itself again)
    with the target 0.95 m ahead of it and follows it for
@@ -80,6 +82,9 @@ from objects.supervision.report import (
     write_report,
 )
 from objects.supervision.thesis_setup import (
+    CIRCLE_RADIUS_M,
+    FOLLOW_ROBOT_START,
+    FOLLOW_TARGET_START_M,
     PUSH_ROBOT_START,
     PUSH_TARGET_END_M,
     PUSH_TARGET_START_M,
@@ -91,7 +96,6 @@ from objects.supervision.thesis_setup import (
 
 __all__ = ["TargetFollowingScenario"]
 
-TARGET_X_M = TARGET_NEAR_WALL_M[0]  # [m] the learning target, next to the wall (thesis §7.1.2)
 URIS_OBJECTS = (
     "simulator",
     "camera_forward",
@@ -117,7 +121,8 @@ LEARNING_TESTS = (
     "greedy_yaw",
     "teleop_yaw",
 )
-_TASK_PHASES = ("following", "approaching", "pushing")  # both learners at ε = TASK_EPSILON
+# both learners at ε = TASK_EPSILON
+_TASK_PHASES = ("presenting", "following", "approaching", "pushing")
 PLANS: dict[str, tuple[str, ...]] = {
     "main": (*LEARNING_TESTS, *_TASK_PHASES, "report"),
     "dof_tests": (*LEARNING_TESTS, "report"),
@@ -143,7 +148,7 @@ class TargetFollowingScenario(TargetFollowingScenarioSkeleton):
         return_s: float = 18.0,
         greedy_s: float = 18.0,
         following_s: float = 80.0,
-        circle_radius_m: float = 1.6,
+        circle_radius_m: float = CIRCLE_RADIUS_M,
         circle_speed_m_s: float = 0.05,
         approach_s: float = 10.0,
         push_s: float = 30.0,
@@ -179,9 +184,12 @@ class TargetFollowingScenario(TargetFollowingScenarioSkeleton):
             "following": following_s,
             "approaching": approach_s,
             "pushing": push_s,
+            "presenting": approach_s
+            + abs(circle_radius_m - FOLLOW_TARGET_START_M[0]) / circle_speed_m_s,
         } | {phase: command[2] + return_s for phase, command in self._teleop.items()}
         self._epsilon: dict[str, float] = {}  # a learner's ε while its greedy test runs
         self._circle = (circle_radius_m, circle_speed_m_s)
+        self._present_s = approach_s  # at the learnt distance, before the target is moved
         self._push_speed_m_s = push_speed_m_s
         self._seed = seed
         self._report_dir = Path(report_dir)
@@ -197,7 +205,7 @@ class TargetFollowingScenario(TargetFollowingScenarioSkeleton):
         self._report_done = False
         self._wall_time = time.monotonic()
         self._errors: list[str] = []
-        self._circle_started = False
+        self._target_moved = False  # to the circle's start, during "presenting"
         self._objects = list(URIS_OBJECTS if objects is None else objects)
 
     # ------------------------------------------------------------------ periodic thread
@@ -213,8 +221,8 @@ class TargetFollowingScenario(TargetFollowingScenarioSkeleton):
         elapsed = now - self._phase_t0
         if self._phase in self._teleop:
             self._teleoperate(elapsed)
-        if self._phase == "following" and not self._circle_started:
-            self._start_circle(elapsed)
+        if self._phase == "presenting" and not self._target_moved and elapsed >= self._present_s:
+            self._move_to_circle()
         if self._phase in self._durations and elapsed >= self._durations[self._phase]:
             self._next_phase(now)
         if now - self._last_print >= self._print_every_s:
@@ -292,12 +300,15 @@ class TargetFollowingScenario(TargetFollowingScenarioSkeleton):
             self._reset_to_start(START_YAW_RAD["yaw"])
             self._sonql["yaw"].call("reset")
             self._hlc.call("set_following_dofs", False, True)
-        elif phase == "following":
+        elif phase == "presenting":
             self._hlc.call("set_following_dofs", True, True)
             for dof in self._sonql:
                 self._set_epsilon(dof, TASK_EPSILON)
+            self._sim.call("reset", self._seed, *FOLLOW_ROBOT_START)
+            self._sim.call("set_scenario", "static", *FOLLOW_TARGET_START_M, 0.0)
+        elif phase == "following":
             radius, speed = self._circle
-            self._sim.call("move_target", radius, 0.0, 0.6, speed)
+            self._sim.call("set_scenario", "circle", radius, 0.0, 0.6, speed)
         elif phase == "approaching":  # as the fast mode's experiments.push_to_wall
             self._sim.call("reset", self._seed, *PUSH_ROBOT_START)
             self._sim.call("set_scenario", "static", *PUSH_TARGET_START_M, 0.0)
@@ -323,15 +334,13 @@ class TargetFollowingScenario(TargetFollowingScenarioSkeleton):
             epsilon = self._epsilon.pop(dof, float(parameters.epsilon))
         link.call("set_parameters", parameters.model_copy(update={"epsilon": epsilon}))
 
-    def _start_circle(self, elapsed_s: float) -> None:
+    def _move_to_circle(self) -> None:
         radius, speed = self._circle
-        if elapsed_s < abs(TARGET_X_M - radius) / speed:
-            return
         try:
-            self._sim.call("set_scenario", "circle", radius, 0.0, 0.6, speed)
-            self._circle_started = True
+            self._sim.call("move_target", radius, 0.0, 0.6, speed)
+            self._target_moved = True
         except LinkDown as exc:
-            self._errors.append(f"circle: {exc}")
+            self._errors.append(f"presenting: {exc}")
 
     def _teleoperate(self, elapsed_s: float) -> None:
         surge, yaw, held_s = self._teleop[self._phase]

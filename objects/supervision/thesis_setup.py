@@ -6,6 +6,8 @@ Shared by the in-process experiments (:mod:`.experiments`) and the deployed scen
 * the start: robot at the tank centre, the target static next to the wall (x = 2.1 m); for the
   X DOF the robot faces it, for the yaw DOF the target starts 20° to starboard (r = −1);
 * the teleoperation test after learning: a command held for a while, then released;
+* the following (Fig. 7.11–7.12): the robot at the tank centre with the target at the learnt
+  distance in front of it, then moved by hand to a circle about the tank axis and round it;
 * the coordination test (Fig. 7.13): the robot with its back to the wall follows the target,
   which is then pushed towards it;
 * the task (following, Fig. 7.11–7.12, and the coordination test): both learners exploit what
@@ -22,6 +24,9 @@ from collections.abc import Sequence
 from objects.supervision.plots import running_mean_20
 
 __all__ = [
+    "CIRCLE_RADIUS_M",
+    "FOLLOW_ROBOT_START",
+    "FOLLOW_TARGET_START_M",
     "LEARNER_SEED_BASE",
     "PUSH_ROBOT_START",
     "PUSH_TARGET_END_M",
@@ -37,6 +42,17 @@ __all__ = [
 TARGET_NEAR_WALL_M = (2.1, 0.0, 0.6)  # [m] the thesis's start: target next to the wall
 START_YAW_RAD = {"x": 0.0, "yaw": -0.35}  # robot heading per DOF: yaw starts with r = -1
 TELEOP = {"x": (-1.0, 0.0, 4.0), "yaw": (0.0, 1.0, 1.5)}  # surge, yaw, duration [s] per DOF
+# the following's start: the robot at the tank centre (over the coded mark at (0, 0)), facing +x,
+# the target at the learnt distance in front of it (0.95 m, as the push's). From the learning's
+# start instead (the target 2.1 m away, f_x ≈ 0.73) the greedy X policy backs off in about half
+# the deployed seeds (the far end, docs/results/target-following-deployed.md §13), and the circle
+# then measured the far end again rather than the following
+FOLLOW_ROBOT_START = (0.0, 0.0, 0.6, 0.0)  # x, y, z [m], yaw [rad]
+FOLLOW_TARGET_START_M = (0.95, 0.0, 0.6)
+# the target's circle about the tank axis: a follower 0.95 m behind it runs on an inner circle
+# of about 1.0 m, out of wall avoidance (tank 2.25 m, t_max 0.8 m); on a 1.6 m circle it came
+# within wall avoidance and lost the target (docs/results/target-following-deployed.md §14)
+CIRCLE_RADIUS_M = 1.4
 # the push's robot start: back to the wall, facing +x, its downward camera over the floor's
 # coded mark at (-1.2, 0): after the simulator's reset (a jump) the localization finds its global
 # position again only from a mark, and the low-level controller drives no thruster until it does

@@ -15,6 +15,8 @@ from objects.sensors.localization.service import DEFAULT_CAMERA_FILE, CameraMode
 from objects.supervision.report import Sample, dof_test_results, summarize
 from objects.supervision.scenario import PLANS, TargetFollowingScenario
 from objects.supervision.thesis_setup import (
+    FOLLOW_ROBOT_START,
+    FOLLOW_TARGET_START_M,
     PUSH_ROBOT_START,
     PUSH_TARGET_END_M,
     START_YAW_RAD,
@@ -106,7 +108,7 @@ def _run(plan: str, tmp_path: Path) -> tuple[SteppedScenario, list[tuple[str, st
         objects=[],
     )
     scenario._finish = lambda: None  # type: ignore[method-assign]  # no plots in this test
-    for _ in range(200):
+    for _ in range(400):
         scenario.step(None)  # type: ignore[arg-type]
         if scenario._phase == "report":
             break
@@ -136,7 +138,13 @@ def test_the_main_plan_adds_the_moving_target_and_the_push(tmp_path: Path) -> No
     ]
     report = calls.index(("sx", "set_parameters", (FakeParameters(epsilon=0.3),)), tests_end)
     assert report > calls.index(("sim", "move_target", (*PUSH_TARGET_END_M, 0.05)))
-    assert ("sim", "move_target", (1.6, 0.0, 0.6, 0.05)) in after  # to the circle's start
+    # the following starts at the learnt distance; the target is then moved to the circle's
+    # start and goes round it
+    present = after.index(("sim", "reset", (1, *FOLLOW_ROBOT_START)))
+    placed = after.index(("sim", "set_scenario", ("static", *FOLLOW_TARGET_START_M, 0.0)))
+    moved = after.index(("sim", "move_target", (1.4, 0.0, 0.6, 0.05)))
+    circle = after.index(("sim", "set_scenario", ("circle", 1.4, 0.0, 0.6, 0.05)))
+    assert present < placed < moved < circle
     push = after.index(("sim", "reset", (1, *PUSH_ROBOT_START)))
     assert ("sim", "move_target", (*PUSH_TARGET_END_M, 0.05)) in after[push:]
 
