@@ -24,7 +24,7 @@ then, in the ``"main"`` plan (the main job; ``plan="dof_tests"`` ends here, with
 7. ``presenting`` and ``following`` — both DOFs act, both learners exploit what they learnt (ε =
    :data:`~.thesis_setup.TASK_EPSILON` to the end of the push; learning goes on); the robot is
    put back at the tank centre facing +x with the target at the learnt distance in front of it
-   (:data:`~.thesis_setup.FOLLOW_TARGET_START_M`); after ``approach_s`` the target is moved (by
+   (:data:`~.thesis_setup.FOLLOW_TARGET_START_M`); after ``present_s`` the target is moved (by
    hand, as in the thesis) to the circle's start (``circle_radius_m``, 0); ``following`` then
    begins: the target goes round the tank axis on that circle at ``circle_speed_m_s`` for
    ``following_s`` (Fig. 7.11–7.12); the robot follows it;
@@ -150,6 +150,7 @@ class TargetFollowingScenario(TargetFollowingScenarioSkeleton):
         following_s: float = 80.0,
         circle_radius_m: float = CIRCLE_RADIUS_M,
         circle_speed_m_s: float = 0.05,
+        present_s: float = 10.0,
         approach_s: float = 10.0,
         push_s: float = 30.0,
         push_speed_m_s: float = 0.05,
@@ -184,12 +185,12 @@ class TargetFollowingScenario(TargetFollowingScenarioSkeleton):
             "following": following_s,
             "approaching": approach_s,
             "pushing": push_s,
-            "presenting": approach_s
+            "presenting": present_s
             + abs(circle_radius_m - FOLLOW_TARGET_START_M[0]) / circle_speed_m_s,
         } | {phase: command[2] + return_s for phase, command in self._teleop.items()}
         self._epsilon: dict[str, float] = {}  # a learner's ε while its greedy test runs
         self._circle = (circle_radius_m, circle_speed_m_s)
-        self._present_s = approach_s  # at the learnt distance, before the target is moved
+        self._present_s = present_s  # at the learnt distance, before the target is moved
         self._push_speed_m_s = push_speed_m_s
         self._seed = seed
         self._report_dir = Path(report_dir)
