@@ -38,6 +38,7 @@ from objects.supervision.thesis_setup import (
     TASK_EPSILON,
     TELEOP,
     iterations_to_learn,
+    move_out_s,
 )
 
 __all__ = [
@@ -219,7 +220,7 @@ def follow_circle(
     loop.sim.set_scenario("static", x=x, y=y, z=z)
     loop.run_steps(round(present_s / 0.3))
     loop.sim.set_scenario("moved", x=radius_m, y=0.0, z=z, speed=speed_m_s)
-    loop.run_steps(round(abs(radius_m - x) / speed_m_s / 0.3))
+    loop.run_steps(round(move_out_s(radius_m, speed_m_s) / 0.3))
     loop.sim.set_scenario("circle", radius=radius_m, depth=z, speed=speed_m_s)
     loop.run_steps(round(duration_s / 0.3))
     return loop

@@ -92,6 +92,7 @@ from objects.supervision.thesis_setup import (
     TARGET_NEAR_WALL_M,
     TASK_EPSILON,
     TELEOP,
+    move_out_s,
 )
 
 __all__ = ["TargetFollowingScenario"]
@@ -185,8 +186,7 @@ class TargetFollowingScenario(TargetFollowingScenarioSkeleton):
             "following": following_s,
             "approaching": approach_s,
             "pushing": push_s,
-            "presenting": present_s
-            + abs(circle_radius_m - FOLLOW_TARGET_START_M[0]) / circle_speed_m_s,
+            "presenting": present_s + move_out_s(circle_radius_m, circle_speed_m_s),
         } | {phase: command[2] + return_s for phase, command in self._teleop.items()}
         self._epsilon: dict[str, float] = {}  # a learner's ε while its greedy test runs
         self._circle = (circle_radius_m, circle_speed_m_s)
@@ -305,14 +305,12 @@ class TargetFollowingScenario(TargetFollowingScenarioSkeleton):
             self._hlc.call("set_following_dofs", True, True)
             for dof in self._sonql:
                 self._set_epsilon(dof, TASK_EPSILON)
-            self._sim.call("reset", self._seed, *FOLLOW_ROBOT_START)
-            self._sim.call("set_scenario", "static", *FOLLOW_TARGET_START_M, 0.0)
+            self._place(FOLLOW_ROBOT_START, FOLLOW_TARGET_START_M)
         elif phase == "following":
             radius, speed = self._circle
             self._sim.call("set_scenario", "circle", radius, 0.0, 0.6, speed)
         elif phase == "approaching":  # as the fast mode's experiments.push_to_wall
-            self._sim.call("reset", self._seed, *PUSH_ROBOT_START)
-            self._sim.call("set_scenario", "static", *PUSH_TARGET_START_M, 0.0)
+            self._place(PUSH_ROBOT_START, PUSH_TARGET_START_M)
         elif phase == "pushing":
             self._sim.call("move_target", *PUSH_TARGET_END_M, self._push_speed_m_s)
 
@@ -321,8 +319,15 @@ class TargetFollowingScenario(TargetFollowingScenarioSkeleton):
         the thrusters off while the robot waits (with the low-level velocity loop on, the reset's
         jump turned it 1–6° before learning began)."""
         self._llc.call("disable_control")
-        self._sim.call("reset", self._seed, 0.0, 0.0, 0.6, yaw_rad)
-        self._sim.call("set_scenario", "static", *TARGET_NEAR_WALL_M, 0.0)
+        self._place((0.0, 0.0, 0.6, yaw_rad), TARGET_NEAR_WALL_M)
+
+    def _place(
+        self, robot: tuple[float, float, float, float], target_m: tuple[float, float, float]
+    ) -> None:
+        """Simulator reset with the robot at ``robot`` (x, y, z [m], yaw [rad]), the target
+        static at ``target_m``: a jump, as the operator's placing both by hand."""
+        self._sim.call("reset", self._seed, *robot)
+        self._sim.call("set_scenario", "static", *target_m, 0.0)
 
     def _set_epsilon(self, dof: str, epsilon: float | None) -> None:
         """ε = ``epsilon`` on ``dof``'s learner (its learning ε kept), or, with None, its learning

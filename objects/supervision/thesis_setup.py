@@ -37,6 +37,7 @@ __all__ = [
     "TELEOP",
     "THESIS_ITERATIONS",
     "iterations_to_learn",
+    "move_out_s",
 ]
 
 TARGET_NEAR_WALL_M = (2.1, 0.0, 0.6)  # [m] the thesis's start: target next to the wall
@@ -53,6 +54,14 @@ FOLLOW_TARGET_START_M = (0.95, 0.0, 0.6)
 # of about 1.0 m, out of wall avoidance (tank 2.25 m, t_max 0.8 m); on a 1.6 m circle it came
 # within wall avoidance and lost the target (docs/results/target-following-deployed.md §14)
 CIRCLE_RADIUS_M = 1.4
+
+
+def move_out_s(radius_m: float, speed_m_s: float) -> float:
+    """How long the target takes, moved at ``speed_m_s``, from the following's start
+    (:data:`FOLLOW_TARGET_START_M`) out to the start of its circle of ``radius_m`` [s]."""
+    return abs(radius_m - FOLLOW_TARGET_START_M[0]) / speed_m_s
+
+
 # the push's robot start: back to the wall, facing +x, its downward camera over the floor's
 # coded mark at (-1.2, 0): after the simulator's reset (a jump) the localization finds its global
 # position again only from a mark, and the low-level controller drives no thruster until it does
