@@ -159,6 +159,14 @@ class _SonqlBehaviour_reset_Reply(IdlStruct):
     """Reply of ``controllers::SonqlBehaviour::reset``."""
 
 
+class _SonqlBehaviour_forget_episode_Args(IdlStruct):
+    """Arguments of ``controllers::SonqlBehaviour::forget_episode``."""
+
+
+class _SonqlBehaviour_forget_episode_Reply(IdlStruct):
+    """Reply of ``controllers::SonqlBehaviour::forget_episode``."""
+
+
 class _SonqlBehaviour_save_Args(IdlStruct):
     """Arguments of ``controllers::SonqlBehaviour::save``."""
 
@@ -213,6 +221,7 @@ _SONQL_BEHAVIOUR_IDL = (
     "  controllers::SonqlParameters get_parameters();\n"
     "  void set_parameters(in controllers::SonqlParameters parameters) raises (controllers::InvalidParameters);\n"
     "  void reset();\n"
+    "  void forget_episode();\n"
     "  void save(in string path) raises (controllers::PersistenceError);\n"
     "  void load(in string path) raises (controllers::PersistenceError);\n"
     "  void policy_map(in double position_min, in double position_max, in uint32 n_position, in double velocity_min, in double velocity_max, in uint32 n_velocity, out sequence<double> actions, out sequence<double> values);\n"
@@ -255,7 +264,7 @@ _SONQL_BEHAVIOUR_IDL = (
 SONQL_BEHAVIOUR_INTERFACE = InterfaceSpec(
     name="controllers::SonqlBehaviour",
     idl_text=_SONQL_BEHAVIOUR_IDL,
-    version_hash="2b4dc07f8033b3c2",
+    version_hash="4ae5a19e863aa411",
     operations={
         "new_sample": OperationSpec(
             name="new_sample",
@@ -302,6 +311,16 @@ SONQL_BEHAVIOUR_INTERFACE = InterfaceSpec(
             reply_model=_SonqlBehaviour_reset_Reply,
             has_result=False,
             doc="Reset the network weights, the database and the statistics.",
+        ),
+        "forget_episode": OperationSpec(
+            name="forget_episode",
+            method="forget_episode",
+            kind="operation",
+            parameters=(),
+            args_model=_SonqlBehaviour_forget_episode_Args,
+            reply_model=_SonqlBehaviour_forget_episode_Reply,
+            has_result=False,
+            doc="Start a new episode at the next sample: no learning sample links the state before to the\nnext one (after the robot or the target is moved by hand, a jump).",
         ),
         "save": OperationSpec(
             name="save",
@@ -405,6 +424,12 @@ class SonqlBehaviourSkeleton(Skeleton):
         """Reset the network weights, the database and the statistics."""
 
     @abstractmethod
+    def forget_episode(self) -> None:
+        """Start a new episode at the next sample: no learning sample links the state before to the
+        next one (after the robot or the target is moved by hand, a jump).
+        """
+
+    @abstractmethod
     def save(self, path: str) -> None:
         """Save / load the network and database (a path on the object's computer).
 
@@ -475,6 +500,12 @@ class SonqlBehaviourStub(Stub):
     def reset(self, *, timeout: float | None = None) -> None:
         """Reset the network weights, the database and the statistics."""
         self._call["reset"]({}, timeout)
+
+    def forget_episode(self, *, timeout: float | None = None) -> None:
+        """Start a new episode at the next sample: no learning sample links the state before to the
+        next one (after the robot or the target is moved by hand, a jump).
+        """
+        self._call["forget_episode"]({}, timeout)
 
     def save(self, path: str, *, timeout: float | None = None) -> None:
         """Save / load the network and database (a path on the object's computer).

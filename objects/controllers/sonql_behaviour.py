@@ -330,7 +330,7 @@ class SonqlBehaviour(SonqlBehaviourSkeleton):
 
     def forget_episode(self) -> None:
         """Start a new episode at the next sample: no learning sample links to the last state
-        (used when a learner is moved to another run)."""
+        (after the robot or the target is moved by hand, or the learner to another run)."""
         self._agent.reset_episode()
         self._last_state = None
         self._lost = False

@@ -24,14 +24,16 @@ then, in the ``"main"`` plan (the main job; ``plan="dof_tests"`` ends here, with
 7. ``presenting`` and ``following`` — both DOFs act, both learners exploit what they learnt (ε =
    :data:`~.thesis_setup.TASK_EPSILON` to the end of the push; learning goes on); the robot is
    put back at the tank centre facing +x with the target at the learnt distance in front of it
-   (:data:`~.thesis_setup.FOLLOW_TARGET_START_M`); after ``present_s`` the target is moved (by
+   (:data:`~.thesis_setup.FOLLOW_TARGET_START_M`) and held still for ``settle_s`` (target
+   following and the thrusters off, then each learner starts a new episode: the placement is a
+   jump the learners must not see); after ``present_s`` more the target is moved (by
    hand, as in the thesis) to the circle's start (``circle_radius_m``, 0); ``following`` then
    begins: the target goes round the tank axis on that circle at ``circle_speed_m_s`` for
    ``following_s`` (Fig. 7.11–7.12); the robot follows it;
 8. ``approaching`` and ``pushing`` — coordination (Fig. 7.13): the robot is put back to the
    wall (x = −1.2 m, facing +x, over a coded mark so that the localization finds itself again)
-   with the target 0.95 m ahead of it and follows it for
-   ``approach_s``; then the target is pushed towards the robot (to x = −1.0 m at
+   with the target 0.95 m ahead of it, held still for ``settle_s`` as above, and follows it
+   for ``approach_s``; then the target is pushed towards the robot (to x = −1.0 m at
    ``push_speed_m_s``) for ``push_s``: wall avoidance must stop the robot between target and
    wall;
 9. ``report``.
@@ -65,7 +67,7 @@ from typing import Any
 import numpy as np
 
 import o2ca2
-from idl.controllers.high_level_controller import HighLevelControllerStub
+from idl.controllers.high_level_controller import Behaviour, HighLevelControllerStub
 from idl.controllers.low_level_controller import LowLevelControllerStub
 from idl.controllers.sonql_behaviour import SonqlBehaviourStub
 from idl.devices.ground_truth import GroundTruthStub
@@ -123,6 +125,8 @@ LEARNING_TESTS = (
     "teleop_yaw",
 )
 # both learners at ε = TASK_EPSILON
+_HELD_PHASES = ("presenting", "approaching")
+"""Task phases that begin with a placement by hand: the robot is held still for ``settle_s``."""
 _TASK_PHASES = ("presenting", "following", "approaching", "pushing")
 PLANS: dict[str, tuple[str, ...]] = {
     "main": (*LEARNING_TESTS, *_TASK_PHASES, "report"),
@@ -184,12 +188,13 @@ class TargetFollowingScenario(TargetFollowingScenarioSkeleton):
             "greedy_x": greedy_s,
             "greedy_yaw": greedy_s,
             "following": following_s,
-            "approaching": approach_s,
+            "approaching": settle_s + approach_s,
             "pushing": push_s,
-            "presenting": present_s + move_out_s(circle_radius_m, circle_speed_m_s),
+            "presenting": settle_s + present_s + move_out_s(circle_radius_m, circle_speed_m_s),
         } | {phase: command[2] + return_s for phase, command in self._teleop.items()}
         self._epsilon: dict[str, float] = {}  # a learner's ε while its greedy test runs
         self._circle = (circle_radius_m, circle_speed_m_s)
+        self._settle_s = settle_s
         self._present_s = present_s  # at the learnt distance, before the target is moved
         self._push_speed_m_s = push_speed_m_s
         self._seed = seed
@@ -207,6 +212,7 @@ class TargetFollowingScenario(TargetFollowingScenarioSkeleton):
         self._wall_time = time.monotonic()
         self._errors: list[str] = []
         self._target_moved = False  # to the circle's start, during "presenting"
+        self._held = False  # target following off and thrusters off after a placement
         self._objects = list(URIS_OBJECTS if objects is None else objects)
 
     # ------------------------------------------------------------------ periodic thread
@@ -222,7 +228,10 @@ class TargetFollowingScenario(TargetFollowingScenarioSkeleton):
         elapsed = now - self._phase_t0
         if self._phase in self._teleop:
             self._teleoperate(elapsed)
-        if self._phase == "presenting" and not self._target_moved and elapsed >= self._present_s:
+        if self._held and elapsed >= self._settle_s:
+            self._release()
+        moved_at_s = self._settle_s + self._present_s
+        if self._phase == "presenting" and not self._target_moved and elapsed >= moved_at_s:
             self._move_to_circle()
         if self._phase in self._durations and elapsed >= self._durations[self._phase]:
             self._next_phase(now)
@@ -305,11 +314,13 @@ class TargetFollowingScenario(TargetFollowingScenarioSkeleton):
             self._hlc.call("set_following_dofs", True, True)
             for dof in self._sonql:
                 self._set_epsilon(dof, TASK_EPSILON)
+            self._hold()
             self._place(FOLLOW_ROBOT_START, FOLLOW_TARGET_START_M)
         elif phase == "following":
             radius, speed = self._circle
             self._sim.call("set_scenario", "circle", radius, 0.0, 0.6, speed)
         elif phase == "approaching":  # as the fast mode's experiments.push_to_wall
+            self._hold()
             self._place(PUSH_ROBOT_START, PUSH_TARGET_START_M)
         elif phase == "pushing":
             self._sim.call("move_target", *PUSH_TARGET_END_M, self._push_speed_m_s)
@@ -328,6 +339,28 @@ class TargetFollowingScenario(TargetFollowingScenarioSkeleton):
         static at ``target_m``: a jump, as the operator's placing both by hand."""
         self._sim.call("reset", self._seed, *robot)
         self._sim.call("set_scenario", "static", *target_m, 0.0)
+
+    def _hold(self) -> None:
+        """Before a placement by hand during the task: target following off (the learners get no
+        samples, the coordinated action is 0) and the thrusters off, for ``settle_s``. The jump
+        would otherwise reach the learners: the tracker's velocity filter reads it as the target
+        rushing at the robot, and a good X policy backs off (deployed §15), while the low-level
+        velocity loop reacts to the localization's jump."""
+        self._hlc.call("disable_behaviour", Behaviour.BEHAVIOUR_TARGET_FOLLOWING)
+        self._llc.call("disable_control")
+        self._held = True
+
+    def _release(self) -> None:
+        """End of the hold: each learner starts a new episode (no sample bridges the jump), the
+        thrusters on (PIDs reset), target following on."""
+        self._held = False  # once: a failure is reported, not retried every step
+        try:
+            for link in self._sonql.values():
+                link.call("forget_episode")
+            self._llc.call("enable_control")
+            self._hlc.call("enable_behaviour", Behaviour.BEHAVIOUR_TARGET_FOLLOWING)
+        except (LinkDown, o2ca2.IdlException) as exc:
+            self._errors.append(f"{self._phase}: {exc}")
 
     def _set_epsilon(self, dof: str, epsilon: float | None) -> None:
         """ε = ``epsilon`` on ``dof``'s learner (its learning ε kept), or, with None, its learning

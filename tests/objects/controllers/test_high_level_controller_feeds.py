@@ -229,6 +229,9 @@ class HangingSonql(SonqlBehaviourSkeleton):
     def reset(self) -> None:
         pass
 
+    def forget_episode(self) -> None:
+        pass
+
     def save(self, path: str) -> None:
         pass
 

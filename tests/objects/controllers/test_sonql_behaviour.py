@@ -67,6 +67,29 @@ def test_lost_target_closes_the_episode(stub: SonqlBehaviourStub) -> None:
     assert stats.last_reward == -1.0 and stats.last_action == 0.0
 
 
+def test_forget_episode_links_no_sample_across_a_jump(stub: SonqlBehaviourStub) -> None:
+    """After ``forget_episode`` (the robot or target moved by hand) the next state starts a new
+    episode: no sample leads from the state before the jump to the one after it."""
+    learner = SonqlBehaviour("x", seed=1)
+
+    def jumps() -> list[tuple[float, float]]:
+        db = _db(learner)
+        pairs = [db.sample(i) for i in range(len(db))]
+        return [
+            (s.state[0], s.next_state[0]) for s in pairs if abs(s.next_state[0] - s.state[0]) > 0.5
+        ]
+
+    for k in range(4):
+        learner.new_sample(0.5 - 0.1 * k, -0.2, True, 0.3)
+    learner.forget_episode()
+    learner.new_sample(-0.9, 0.6, True, 0.3)
+    learner.new_sample(-0.8, 0.6, True, 0.3)
+    assert jumps() == [] and len(_db(learner)) > 0
+    learner.new_sample(0.5, -0.2, True, 0.3)  # without forgetting, a jump is learnt
+    assert jumps() == [(pytest.approx(-0.8), pytest.approx(0.5))]
+    stub.forget_episode()  # the same, as a service
+
+
 def test_parameters_validation_and_reset(stub: SonqlBehaviourStub) -> None:
     p = stub.get_parameters()
     with pytest.raises(InvalidParameters, match="epsilon"):

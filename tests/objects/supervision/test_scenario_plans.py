@@ -10,6 +10,7 @@ import numpy as np
 import pytest
 from pydantic import BaseModel
 
+from idl.controllers.high_level_controller import Behaviour
 from objects.sensors.localization.localizer import Localizer
 from objects.sensors.localization.service import DEFAULT_CAMERA_FILE, CameraModel
 from objects.supervision.report import Sample, dof_test_results, summarize
@@ -266,3 +267,37 @@ def test_the_localization_finds_itself_at_every_pose_the_scenario_resets_to(
     )
     assert estimate.valid, f"{name}: {estimate.reason}"
     assert estimate.pose[:2] == pytest.approx([x, y], abs=0.02)
+
+
+@pytest.mark.timeout(20)
+def test_each_placement_of_the_task_is_held_still_and_unseen_by_the_learners(
+    tmp_path: Path,
+) -> None:
+    """The task's placements by hand (the following's and the push's start) are jumps: target
+    following and the thrusters are off while the robot settles, then each learner starts a
+    new episode before target following is on again (deployed §15: the jump read as the target
+    rushing at the robot made good X policies back off)."""
+    _, calls = _run("main", tmp_path)
+    following = ("hlc", "disable_behaviour", (Behaviour.BEHAVIOUR_TARGET_FOLLOWING,))
+    holds = [i for i, c in enumerate(calls) if c == following]
+    assert len(holds) == 2
+    placements = [
+        ("sim", "reset", (1, *FOLLOW_ROBOT_START)),
+        ("sim", "reset", (1, *PUSH_ROBOT_START)),
+    ]
+    for hold, placement in zip(holds, placements, strict=True):
+        after = calls[hold:]
+        release = after.index(("hlc", "enable_behaviour", (Behaviour.BEHAVIOUR_TARGET_FOLLOWING,)))
+        held = [(name, op) for name, op, _ in after[:release]]
+        assert ("llc", "disable_control") in held
+        assert after.index(placement) < release
+        assert held[-3:] == [
+            ("sx", "forget_episode"),
+            ("syaw", "forget_episode"),
+            ("llc", "enable_control"),
+        ]
+    # the target moves out to the circle only after the robot was released at the learnt distance
+    first_release = calls.index(
+        ("hlc", "enable_behaviour", (Behaviour.BEHAVIOUR_TARGET_FOLLOWING,))
+    )
+    assert first_release < calls.index(("sim", "move_target", (1.4, 0.0, 0.6, 0.05)))
