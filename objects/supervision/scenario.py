@@ -125,8 +125,6 @@ LEARNING_TESTS = (
     "teleop_yaw",
 )
 # both learners at ε = TASK_EPSILON
-_HELD_PHASES = ("presenting", "approaching")
-"""Task phases that begin with a placement by hand: the robot is held still for ``settle_s``."""
 _TASK_PHASES = ("presenting", "following", "approaching", "pushing")
 PLANS: dict[str, tuple[str, ...]] = {
     "main": (*LEARNING_TESTS, *_TASK_PHASES, "report"),
