@@ -4,7 +4,9 @@ It imports each object's class (``module:Class``), constructs it with its parame
 the class's parameter model, :mod:`o2ca2.runtime.parameters`, so each arrives as its annotation
 says), serves it on one system, and returns when every object has stopped (e.g. through the
 ``shutdown`` meta-service), or on SIGTERM / SIGINT, after stopping every object and closing the
-Zenoh session.
+Zenoh session. A host still stopping after ``STOP_REPORT_AFTER_S`` prints the Python stack of
+every thread (``faulthandler``), so that a stop that hangs says where, before the launcher's
+SIGKILL (its default grace is 5 s).
 A parameter written ``{"$connect": "name", "stub": "module:Stub"}`` is replaced by a connected stub.
 Once everything is served the host prints one line ``o2ca2-host ready: name1 name2`` on stdout.
 
@@ -19,6 +21,7 @@ Config (JSON)::
 from __future__ import annotations
 
 import argparse
+import faulthandler
 import importlib
 import json
 import logging
@@ -36,9 +39,11 @@ from o2ca2.errors import ConfigError
 from o2ca2.runtime.parameters import validated_parameters
 from o2ca2.runtime.system import System
 
-__all__ = ["HostConfig", "ObjectSpec", "load_class", "main", "run_objects"]
+__all__ = ["STOP_REPORT_AFTER_S", "HostConfig", "ObjectSpec", "load_class", "main", "run_objects"]
 
 _log = logging.getLogger("o2ca2.host")
+
+STOP_REPORT_AFTER_S = 3.0  # [s, wall] a stop that takes longer prints every thread's stack
 
 
 class ObjectSpec(BaseModel):
@@ -122,7 +127,11 @@ def run_objects(
         while not stop.wait(0.1):
             if handles and all(h.stopped for h in handles):
                 break
-        ok = system.close()
+        faulthandler.dump_traceback_later(STOP_REPORT_AFTER_S)
+        try:
+            ok = system.close()
+        finally:
+            faulthandler.cancel_dump_traceback_later()
     _log.info("host stopped (%s)", "clean" if ok else "some threads did not join")
     return 0 if ok else 1
 

@@ -222,7 +222,10 @@ def test_uris_deployment_launches_doctor_agrees_and_stops_cleanly(
     assert "vision/localization: up" in doctor.stdout
     process.send_signal(signal.SIGINT)  # Ctrl-C
     rest = reader.finish()
-    assert process.returncode == 0, rest[-3000:]
+    # a process killed after the grace printed its threads' stacks (o2ca2.runtime.host): show them
+    killed = set(re.findall(r"^(\S+) \| --- stopped .* s grace$", rest, re.MULTILINE))
+    theirs = "".join(line for line in rest.splitlines(True) if line.split(" | ")[0] in killed)
+    assert process.returncode == 0, theirs[-8000:] + rest[-3000:]
     assert "stopped cleanly" in rest
     assert _gone(_pids(text))
     # no secret in the terminal output, the log files or the doctor's report

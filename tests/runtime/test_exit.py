@@ -2,12 +2,16 @@
 
 from __future__ import annotations
 
+import json
+import signal
 import subprocess
 import sys
 import textwrap
+import time
 
 import pytest
 
+from o2ca2.runtime.host import STOP_REPORT_AFTER_S
 from o2ca2.testing import free_port, zenoh_system
 from o2ca2.testing.demo import CounterStub
 
@@ -56,8 +60,6 @@ def test_host_connects_stub_parameters():
 
 
 def test_sigterm_stops_a_plain_script_cleanly():
-    import signal
-
     script = textwrap.dedent(
         """
         import o2ca2
@@ -84,3 +86,44 @@ def test_sigterm_stops_a_plain_script_cleanly():
             proc.kill()
             proc.wait()
         proc.stdout.close()
+
+
+def _stop_a_host(obj: dict, running_s: float) -> tuple[str, int, float]:
+    """Run one object in a host process (memory transport), SIGTERM it after ``running_s``:
+    its output, exit status and how long it took to stop [s]."""
+    config = {"system": {"transport": "memory", "priorities": "off"}, "objects": [obj]}
+    proc = subprocess.Popen(
+        [sys.executable, "-m", "o2ca2.runtime.host", "--config", json.dumps(config)],
+        stdout=subprocess.PIPE,
+        stderr=subprocess.STDOUT,
+        text=True,
+    )
+    try:
+        assert proc.stdout.readline().startswith(f"o2ca2-host ready: {obj['name']}")
+        time.sleep(running_s)
+        started = time.monotonic()
+        proc.send_signal(signal.SIGTERM)
+        output = proc.communicate(timeout=30)[0]
+        return output, proc.returncode, time.monotonic() - started
+    finally:
+        if proc.poll() is None:
+            proc.kill()
+            proc.wait()
+        proc.stdout.close()
+
+
+def test_a_host_whose_stop_hangs_prints_where_each_thread_is():
+    # the periodic step busy-works 6 s: stopping waits for it, and past STOP_REPORT_AFTER_S the
+    # host prints every thread's stack, the step's frame among them
+    slow = {"name": "slow", "class": "o2ca2.testing.demo:Counter", "period_s": 0.01}
+    output, _, stop_s = _stop_a_host({**slow, "params": {"step_work_s": 6.0}}, running_s=0.5)
+    assert stop_s >= STOP_REPORT_AFTER_S
+    assert "Timeout (0:00:03)!" in output
+    assert "o2ca2/testing/demo.py" in output and " in step" in output
+
+
+def test_a_host_that_stops_promptly_prints_no_stack():
+    quick = {"name": "quick", "class": "o2ca2.testing.demo:Counter", "period_s": 0.01}
+    output, status, _ = _stop_a_host(quick, running_s=0.2)
+    assert status == 0
+    assert "Timeout" not in output and "Thread 0x" not in output
