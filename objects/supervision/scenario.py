@@ -21,7 +21,8 @@ learning experiments of Fig. 7.4 and 7.7, each DOF on its own, as the fast mode'
 
 then, in the ``"main"`` plan (the main job; ``plan="dof_tests"`` ends here, with the report):
 
-7. ``presenting`` and ``following`` — both DOFs act, both learners exploit what they learnt (ε =
+7. ``presenting`` and ``following`` — what each learner learnt is saved to ``report_dir``
+   (``learnt_x.npz``, ``learnt_yaw.npz``); both DOFs act, both learners exploit it (ε =
    :data:`~.thesis_setup.TASK_EPSILON` to the end of the push; learning goes on); the robot is
    put back at the tank centre facing +x with the target at the learnt distance in front of it
    (:data:`~.thesis_setup.FOLLOW_TARGET_START_M`) and held still for ``settle_s`` (target
@@ -309,6 +310,7 @@ class TargetFollowingScenario(TargetFollowingScenarioSkeleton):
             self._sonql["yaw"].call("reset")
             self._hlc.call("set_following_dofs", False, True)
         elif phase == "presenting":
+            self._save_learnt()
             self._hlc.call("set_following_dofs", True, True)
             for dof in self._sonql:
                 self._set_epsilon(dof, TASK_EPSILON)
@@ -322,6 +324,14 @@ class TargetFollowingScenario(TargetFollowingScenarioSkeleton):
             self._place(PUSH_ROBOT_START, PUSH_TARGET_START_M)
         elif phase == "pushing":
             self._sim.call("move_target", *PUSH_TARGET_END_M, self._push_speed_m_s)
+
+    def _save_learnt(self) -> None:
+        """Each learner's network and database as learnt, before the task, into ``report_dir``
+        (``learnt_x.npz``, ``learnt_yaw.npz``; the learner's ``load`` service reads them back).
+        The learner's own process writes the file: on separate computers, on its own disk."""
+        self._report_dir.mkdir(parents=True, exist_ok=True)
+        for dof, link in self._sonql.items():
+            link.call("save", str(self._report_dir.resolve() / f"learnt_{dof}.npz"))
 
     def _reset_to_start(self, yaw_rad: float) -> None:
         """The robot at the tank centre heading ``yaw_rad``, the target static next to the wall;

@@ -301,3 +301,22 @@ def test_each_placement_of_the_task_is_held_still_and_unseen_by_the_learners(
         ("hlc", "enable_behaviour", (Behaviour.BEHAVIOUR_TARGET_FOLLOWING,))
     )
     assert first_release < calls.index(("sim", "move_target", (1.4, 0.0, 0.6, 0.05)))
+
+
+def test_what_each_learner_learnt_is_saved_before_the_task(tmp_path: Path) -> None:
+    _, calls = _run("main", tmp_path)
+    saves = [(name, args) for name, op, args in calls if op == "save"]
+    assert saves == [
+        ("sx", (str(tmp_path.resolve() / "learnt_x.npz"),)),
+        ("syaw", (str(tmp_path.resolve() / "learnt_yaw.npz"),)),
+    ]
+    # after both DOFs' tests (the yaw test's teleoperation), before the task begins
+    saved = calls.index(("sx", "save", saves[0][1]))
+    surge, yaw, _ = TELEOP["yaw"]
+    assert max(i for i, c in enumerate(calls) if c == ("hlc", "teleoperate", (surge, yaw))) < saved
+    assert saved < calls.index(("hlc", "set_following_dofs", (True, True)))
+
+
+def test_the_dof_tests_plan_saves_nothing(tmp_path: Path) -> None:
+    _, calls = _run("dof_tests", tmp_path)
+    assert not [c for c in calls if c[1] == "save"]
