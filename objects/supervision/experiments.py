@@ -70,10 +70,11 @@ def _config(
     start: tuple[float, ...],
     latency: Mapping[str, float] | None,
     layer: Mapping[str, float] | None,
+    vision: bool = False,
 ) -> LoopConfig:
     return LoopConfig(
         seed=seed,
-        vision=False,
+        vision=vision,
         start=start,  # type: ignore[arg-type]
         layer=dict(layer or {}),
         **dict(latency or {}),  # type: ignore[arg-type]
@@ -208,13 +209,15 @@ def follow_circle(
     layer: Mapping[str, float] | None = None,
     epsilon: float = TASK_EPSILON,
     present_s: float = 10.0,
+    vision: bool = False,
 ) -> ClosedLoop:
     """Both learnt DOFs follow a target moving on a circle (learning continues at ``epsilon``),
     as the deployed scenario's ``presenting`` and ``following``: the robot at the tank centre
     with the target at the learnt distance in front of it for ``present_s``, the target moved to
-    the circle's start, then ``duration_s`` on the circle (the records hold all three)."""
+    the circle's start, then ``duration_s`` on the circle (the records hold all three).
+    ``vision``: render the forward camera's frames for the real tracker, as deployed."""
     x, y, z, yaw = FOLLOW_ROBOT_START
-    config = _config(seed, (x, y, z, 0.0, 0.0, yaw), latency, layer)
+    config = _config(seed, (x, y, z, 0.0, 0.0, yaw), latency, layer, vision)
     loop = _task_loop(x_run, yaw_run, config, epsilon)
     x, y, z = FOLLOW_TARGET_START_M
     loop.sim.set_scenario("static", x=x, y=y, z=z)

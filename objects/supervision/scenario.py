@@ -15,7 +15,9 @@ learning experiments of Fig. 7.4 and 7.7, each DOF on its own, as the fast mode'
 4. ``teleop_x`` — still greedy, the operator drives the robot full astern for 4 s and releases
    it; the behaviour must bring it back to the maximum reward within ``return_s``;
 5. ``resetting`` — controllers off, the X learner's ε back, the robot back at the centre with the
-   target 20° to starboard, the yaw learner reset, only the yaw DOF on, for ``settle_s``;
+   target 20° to starboard, the yaw learner reset, only the yaw DOF on, held still for
+   ``settle_s`` as the task's placements are (7., below): the X learner, which goes on learning
+   through the yaw test, never sees the placement's jump;
 6. ``learning_yaw``, ``greedy_yaw``, ``teleop_yaw`` — the same for the yaw DOF (X action 0;
    the teleoperation command is a full turn for 1.5 s);
 
@@ -303,10 +305,11 @@ class TargetFollowingScenario(TargetFollowingScenarioSkeleton):
             self._hlc.call("enable_controller")
         elif phase.startswith("greedy_"):
             self._set_epsilon(phase.removeprefix("greedy_"), 0.0)
-        elif phase == "resetting":
+        elif phase == "resetting":  # held like the task's placements: the X learner goes on
             self._hlc.call("disable_controller")
             self._hlc.call("release_teleoperation")
-            self._reset_to_start(START_YAW_RAD["yaw"])
+            self._hold()
+            self._place((0.0, 0.0, 0.6, START_YAW_RAD["yaw"]), TARGET_NEAR_WALL_M)
             self._sonql["yaw"].call("reset")
             self._hlc.call("set_following_dofs", False, True)
         elif phase == "presenting":

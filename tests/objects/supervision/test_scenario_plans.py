@@ -270,18 +270,21 @@ def test_the_localization_finds_itself_at_every_pose_the_scenario_resets_to(
 
 
 @pytest.mark.timeout(20)
-def test_each_placement_of_the_task_is_held_still_and_unseen_by_the_learners(
+def test_each_placement_after_learning_began_is_held_still_and_unseen_by_the_learners(
     tmp_path: Path,
 ) -> None:
-    """The task's placements by hand (the following's and the push's start) are jumps: target
-    following and the thrusters are off while the robot settles, then each learner starts a
-    new episode before target following is on again (deployed §15: the jump read as the target
-    rushing at the robot made good X policies back off)."""
+    """The placements by hand once a learner has learnt (the yaw test's start, the following's
+    and the push's) are jumps: target following and the thrusters are off while the robot
+    settles, then each learner starts a new episode before target following is on again
+    (deployed §15: the jump read as the target rushing at the robot made good X policies back
+    off; §17: the X learner, fed through the yaw test, kept a sample across the yaw test's
+    placement)."""
     _, calls = _run("main", tmp_path)
     following = ("hlc", "disable_behaviour", (Behaviour.BEHAVIOUR_TARGET_FOLLOWING,))
     holds = [i for i, c in enumerate(calls) if c == following]
-    assert len(holds) == 2
+    assert len(holds) == 3
     placements = [
+        ("sim", "reset", (1, 0.0, 0.0, 0.6, START_YAW_RAD["yaw"])),
         ("sim", "reset", (1, *FOLLOW_ROBOT_START)),
         ("sim", "reset", (1, *PUSH_ROBOT_START)),
     ]
