@@ -251,7 +251,7 @@ HIGH_LEVEL_CONTROLLER_INTERFACE = InterfaceSpec(
             args_model=_HighLevelController_enable_controller_Args,
             reply_model=_HighLevelController_enable_controller_Reply,
             has_result=False,
-            doc="Start sending set-points again.",
+            doc="Start sending set-points again; both SONQL learners first forget their episode.",
         ),
         "disable_controller": OperationSpec(
             name="disable_controller",
@@ -261,7 +261,7 @@ HIGH_LEVEL_CONTROLLER_INTERFACE = InterfaceSpec(
             args_model=_HighLevelController_disable_controller_Args,
             reply_model=_HighLevelController_disable_controller_Reply,
             has_result=False,
-            doc="Stop: zero set-points are sent once, then nothing (the low-level watchdog holds zero).",
+            doc="Stop: zero set-points are sent once, then nothing (the low-level watchdog holds zero);\nno SONQL learner is asked meanwhile (none learns from an action not executed).",
         ),
         "enable_behaviour": OperationSpec(
             name="enable_behaviour",
@@ -348,11 +348,13 @@ class HighLevelControllerSkeleton(Skeleton):
 
     @abstractmethod
     def enable_controller(self) -> None:
-        """Start sending set-points again."""
+        """Start sending set-points again; both SONQL learners first forget their episode."""
 
     @abstractmethod
     def disable_controller(self) -> None:
-        """Stop: zero set-points are sent once, then nothing (the low-level watchdog holds zero)."""
+        """Stop: zero set-points are sent once, then nothing (the low-level watchdog holds zero);
+        no SONQL learner is asked meanwhile (none learns from an action not executed).
+        """
 
     @abstractmethod
     def enable_behaviour(self, behaviour: Behaviour) -> None:
@@ -391,11 +393,13 @@ class HighLevelControllerStub(Stub):
     interface = HIGH_LEVEL_CONTROLLER_INTERFACE
 
     def enable_controller(self, *, timeout: float | None = None) -> None:
-        """Start sending set-points again."""
+        """Start sending set-points again; both SONQL learners first forget their episode."""
         self._call["enable_controller"]({}, timeout)
 
     def disable_controller(self, *, timeout: float | None = None) -> None:
-        """Stop: zero set-points are sent once, then nothing (the low-level watchdog holds zero)."""
+        """Stop: zero set-points are sent once, then nothing (the low-level watchdog holds zero);
+        no SONQL learner is asked meanwhile (none learns from an action not executed).
+        """
         self._call["disable_controller"]({}, timeout)
 
     def enable_behaviour(self, behaviour: Behaviour, *, timeout: float | None = None) -> None:

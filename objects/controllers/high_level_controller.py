@@ -24,7 +24,10 @@ timing, docs/results/target-following-deployed.md).
 
 Missing or invalid data makes the affected behaviours inactive and is listed in
 ``state.detail``; the controller itself never stops stepping. When disabled it sends zero
-set-points once and then nothing (the low-level controller's watchdog keeps them at zero).
+set-points once and then nothing (the low-level controller's watchdog keeps them at zero), and
+asks no SONQL object (none would learn from an action that is not executed; target following is
+inactive meanwhile); when enabled again, both learners forget their episode first (the robot
+may have been moved meanwhile: no learning sample links across).
 """
 
 from __future__ import annotations
@@ -112,6 +115,7 @@ class HighLevelController(HighLevelControllerSkeleton):
         self._deadlines = (math.inf, math.inf)  # this step's, on the o2ca2 clock [s]
         self._enabled = True
         self._zero_pending = False
+        self._forget_pending = False  # the learners forget their episode at the next step
         self._steps = 0
         self._state = HighLevelState(controller_enabled=True)
         self._timing = LatencyLog(report_every)
@@ -203,6 +207,8 @@ class HighLevelController(HighLevelControllerSkeleton):
     # ------------------------------------------------------------------ requests thread
 
     def enable_controller(self) -> None:
+        if not self._enabled:
+            self._forget_pending = True
         self._enabled = True
 
     def disable_controller(self) -> None:
@@ -239,8 +245,10 @@ class HighLevelController(HighLevelControllerSkeleton):
         """Ask both SONQL objects; None when the target is unknown or a learner fails."""
         if target is None:
             return None
-        if not self._layer.enabled["target_following"]:
+        if not self._layer.enabled["target_following"] or not self._enabled:
             return None
+        if self._forget_pending:
+            self._forget_episodes(details)
         detected = target.usable
         executed_x, _, executed_yaw = self._layer.last_action
         samples = {
@@ -269,6 +277,22 @@ class HighLevelController(HighLevelControllerSkeleton):
         if not detected or len(actions) != 2:
             return None
         return actions["x"], actions["yaw"]
+
+    def _forget_episodes(self, details: list[str]) -> None:
+        """Both learners start a new episode (after the controller was disabled); retried at
+        the next step for a learner that did not answer."""
+        forgotten = 0
+        for dof, link in self._sonql.items():
+            timeout = self._time_left(self._deadlines[0], link)
+            if timeout is None:
+                details.append(f"sonql {dof}: no time left in this step to forget the episode")
+                continue
+            try:
+                link.call("forget_episode", timeout_s=timeout)
+                forgotten += 1
+            except (LinkDown, o2ca2.IdlException) as exc:
+                details.append(f"sonql {dof}: forget_episode: {exc}")
+        self._forget_pending = forgotten < len(self._sonql)
 
     def _time_left(self, deadline_s: float, link: Link[Any]) -> float | None:
         """The timeout [s] for a call on ``link`` that must end by ``deadline_s`` (None: no time

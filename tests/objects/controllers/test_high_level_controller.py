@@ -59,11 +59,16 @@ class FakeSonql:
     action: float
     calls: list[tuple[float, float, bool, float]] = field(default_factory=list)
 
+    forgotten_at: list[int] = field(default_factory=list)  # len(calls) at each forget_episode
+
     def new_sample(
         self, position: float, velocity: float, detected: bool, executed: float
     ) -> float:
         self.calls.append((position, velocity, detected, executed))
         return self.action
+
+    def forget_episode(self) -> None:
+        self.forgotten_at.append(len(self.calls))
 
 
 @dataclass
@@ -189,6 +194,28 @@ def test_disabled_controller_sends_zero_once(rig: Rig) -> None:
     rig.wait(lambda s: s.controller_enabled)
     rig.next_state()
     assert rig.low.setpoints[-1][0] == pytest.approx(0.15)
+
+
+def test_a_disabled_controller_asks_no_learner_and_both_forget_their_episode_on_enable(
+    rig: Rig,
+) -> None:
+    rig.next_state()
+    rig.stub.disable_controller()
+    rig.wait(lambda s: not s.controller_enabled)
+    rig.next_state()
+    asked = len(rig.sonql_x.calls), len(rig.sonql_yaw.calls)
+    state = rig.next_state()
+    assert (len(rig.sonql_x.calls), len(rig.sonql_yaw.calls)) == asked
+    assert state.target_following.activation == 0.0
+    assert rig.sonql_x.forgotten_at == rig.sonql_yaw.forgotten_at == []
+    rig.stub.enable_controller()
+    rig.wait(lambda s: s.controller_enabled and s.target_following.activation == 1.0)
+    # each forgot its episode once, before it was asked again
+    assert rig.sonql_x.forgotten_at == [asked[0]] and rig.sonql_yaw.forgotten_at == [asked[1]]
+    assert len(rig.sonql_x.calls) > asked[0]
+    rig.stub.enable_controller()  # already enabled: no new episode
+    rig.next_state()
+    assert len(rig.sonql_x.forgotten_at) == 1
 
 
 def test_missing_sensors_make_behaviours_inactive_without_crashing(rig: Rig) -> None:
