@@ -331,10 +331,14 @@ class TargetFollowingScenario(TargetFollowingScenarioSkeleton):
     def _save_learnt(self) -> None:
         """Each learner's network and database as learnt, before the task, into ``report_dir``
         (``learnt_x.npz``, ``learnt_yaw.npz``; the learner's ``load`` service reads them back).
-        The learner's own process writes the file: on separate computers, on its own disk."""
-        self._report_dir.mkdir(parents=True, exist_ok=True)
+        The learner's own process writes the file: on separate computers, on its own disk. A
+        failure is reported; the task goes on."""
         for dof, link in self._sonql.items():
-            link.call("save", str(self._report_dir.resolve() / f"learnt_{dof}.npz"))
+            try:
+                self._report_dir.mkdir(parents=True, exist_ok=True)
+                link.call("save", str(self._report_dir.resolve() / f"learnt_{dof}.npz"))
+            except (OSError, LinkDown, o2ca2.IdlException) as exc:
+                self._errors.append(f"saving the {dof} learner: {exc}")
 
     def _reset_to_start(self, yaw_rad: float) -> None:
         """The robot at the tank centre heading ``yaw_rad``, the target static next to the wall;

@@ -11,6 +11,7 @@ import pytest
 from pydantic import BaseModel
 
 from idl.controllers.high_level_controller import Behaviour
+from idl.controllers.sonql_behaviour import PersistenceError
 from objects.sensors.localization.localizer import Localizer
 from objects.sensors.localization.service import DEFAULT_CAMERA_FILE, CameraModel
 from objects.supervision.report import Sample, dof_test_results, summarize
@@ -39,10 +40,13 @@ class FakePeer:
         self.calls = calls
         self.parameters = FakeParameters()
         self.reward = -1.0
+        self.failing: set[str] = set()  # operations that raise PersistenceError
 
     def __getattr__(self, operation: str) -> Any:
         def call(*args: Any) -> Any:
             self.calls.append((self.object_name, operation, args))
+            if operation in self.failing:
+                raise PersistenceError(reason=f"{operation}: disk full")
             if operation == "set_parameters":
                 self.parameters = args[0]
             if operation == "get_parameters":
@@ -86,9 +90,13 @@ class SteppedScenario(TargetFollowingScenario):
         return SimpleNamespace(now=lambda: self.now_s)
 
 
-def _run(plan: str, tmp_path: Path) -> tuple[SteppedScenario, list[tuple[str, str, tuple]]]:
+def _run(
+    plan: str, tmp_path: Path, failing: dict[str, set[str]] | None = None
+) -> tuple[SteppedScenario, list[tuple[str, str, tuple]]]:
     calls: list[tuple[str, str, tuple[Any, ...]]] = []
     peers = {n: FakePeer(n, calls) for n in ("sim", "truth", "hlc", "llc", "sx", "syaw")}
+    for name, operations in (failing or {}).items():
+        peers[name].failing = operations
     scenario = SteppedScenario(
         simulator=peers["sim"],  # type: ignore[arg-type]
         ground_truth=peers["truth"],  # type: ignore[arg-type]
@@ -318,6 +326,15 @@ def test_what_each_learner_learnt_is_saved_before_the_task(tmp_path: Path) -> No
     surge, yaw, _ = TELEOP["yaw"]
     assert max(i for i, c in enumerate(calls) if c == ("hlc", "teleoperate", (surge, yaw))) < saved
     assert saved < calls.index(("hlc", "set_following_dofs", (True, True)))
+
+
+def test_a_learner_that_cannot_save_is_reported_and_the_task_goes_on(tmp_path: Path) -> None:
+    scenario, calls = _run("main", tmp_path, failing={"sx": {"save"}})
+    assert _phases_seen(scenario) == list(PLANS["main"])
+    (error,) = [e for e in scenario._errors if "saving" in e]
+    assert error.startswith("saving the x learner: ") and "save: disk full" in error
+    assert ("syaw", "save", (str(tmp_path.resolve() / "learnt_yaw.npz"),)) in calls
+    assert ("hlc", "set_following_dofs", (True, True)) in calls
 
 
 def test_the_dof_tests_plan_saves_nothing(tmp_path: Path) -> None:
