@@ -259,21 +259,10 @@ class HighLevelController(HighLevelControllerSkeleton):
         for dof, (position, velocity, executed) in samples.items():
             if not detected:
                 position, velocity = 0.0, 0.0
-            timeout = self._time_left(self._deadlines[0], self._sonql[dof])
-            if timeout is None:
-                details.append(f"sonql {dof}: no time left in this step")
-                continue
-            try:
-                value = float(
-                    self._sonql[dof].call(
-                        "new_sample", position, velocity, detected, executed, timeout_s=timeout
-                    )
-                )
-            except (LinkDown, o2ca2.IdlException) as exc:
-                details.append(f"sonql {dof}: {exc}")
-                continue
-            if math.isfinite(value):
-                actions[dof] = max(-1.0, min(1.0, value))
+            answered, value = self._ask(dof, details, "new_sample", position, velocity,
+                                        detected, executed)  # fmt: skip
+            if answered and math.isfinite(float(value)):
+                actions[dof] = max(-1.0, min(1.0, float(value)))
         if not detected or len(actions) != 2:
             return None
         return actions["x"], actions["yaw"]
@@ -281,18 +270,22 @@ class HighLevelController(HighLevelControllerSkeleton):
     def _forget_episodes(self, details: list[str]) -> None:
         """Both learners start a new episode (after the controller was disabled); retried at
         the next step for a learner that did not answer."""
-        forgotten = 0
-        for dof, link in self._sonql.items():
-            timeout = self._time_left(self._deadlines[0], link)
-            if timeout is None:
-                details.append(f"sonql {dof}: no time left in this step to forget the episode")
-                continue
-            try:
-                link.call("forget_episode", timeout_s=timeout)
-                forgotten += 1
-            except (LinkDown, o2ca2.IdlException) as exc:
-                details.append(f"sonql {dof}: forget_episode: {exc}")
-        self._forget_pending = forgotten < len(self._sonql)
+        answers = [self._ask(dof, details, "forget_episode")[0] for dof in self._sonql]
+        self._forget_pending = not all(answers)
+
+    def _ask(self, dof: str, details: list[str], operation: str, *args: Any) -> tuple[bool, Any]:
+        """Call ``operation`` on ``dof``'s learner within this step's SONQL budget: (answered,
+        result); a failure or no time left is noted in ``details``."""
+        link = self._sonql[dof]
+        timeout = self._time_left(self._deadlines[0], link)
+        if timeout is None:
+            details.append(f"sonql {dof}: no time left in this step for {operation}")
+            return False, None
+        try:
+            return True, link.call(operation, *args, timeout_s=timeout)
+        except (LinkDown, o2ca2.IdlException) as exc:
+            details.append(f"sonql {dof}: {exc}")
+            return False, None
 
     def _time_left(self, deadline_s: float, link: Link[Any]) -> float | None:
         """The timeout [s] for a call on ``link`` that must end by ``deadline_s`` (None: no time

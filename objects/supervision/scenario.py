@@ -309,7 +309,7 @@ class TargetFollowingScenario(TargetFollowingScenarioSkeleton):
             self._hlc.call("disable_controller")
             self._hlc.call("release_teleoperation")
             self._hold()
-            self._place((0.0, 0.0, 0.6, START_YAW_RAD["yaw"]), TARGET_NEAR_WALL_M)
+            self._place(_at_centre(START_YAW_RAD["yaw"]), TARGET_NEAR_WALL_M)
             self._sonql["yaw"].call("reset")
             self._hlc.call("set_following_dofs", False, True)
         elif phase == "presenting":
@@ -333,11 +333,15 @@ class TargetFollowingScenario(TargetFollowingScenarioSkeleton):
         (``learnt_x.npz``, ``learnt_yaw.npz``; the learner's ``load`` service reads them back).
         The learner's own process writes the file: on separate computers, on its own disk. A
         failure is reported; the task goes on."""
+        try:
+            self._report_dir.mkdir(parents=True, exist_ok=True)
+        except OSError as exc:
+            self._errors.append(f"saving the learners: {exc}")
+            return
         for dof, link in self._sonql.items():
             try:
-                self._report_dir.mkdir(parents=True, exist_ok=True)
                 link.call("save", str(self._report_dir.resolve() / f"learnt_{dof}.npz"))
-            except (OSError, LinkDown, o2ca2.IdlException) as exc:
+            except (LinkDown, o2ca2.IdlException) as exc:
                 self._errors.append(f"saving the {dof} learner: {exc}")
 
     def _reset_to_start(self, yaw_rad: float) -> None:
@@ -345,7 +349,7 @@ class TargetFollowingScenario(TargetFollowingScenarioSkeleton):
         the thrusters off while the robot waits (with the low-level velocity loop on, the reset's
         jump turned it 1–6° before learning began)."""
         self._llc.call("disable_control")
-        self._place((0.0, 0.0, 0.6, yaw_rad), TARGET_NEAR_WALL_M)
+        self._place(_at_centre(yaw_rad), TARGET_NEAR_WALL_M)
 
     def _place(
         self, robot: tuple[float, float, float, float], target_m: tuple[float, float, float]
@@ -500,6 +504,12 @@ class TargetFollowingScenario(TargetFollowingScenarioSkeleton):
 
     def _say(self, text: str) -> None:
         print(f"[scenario] {text}", file=sys.stdout, flush=True)
+
+
+def _at_centre(yaw_rad: float) -> tuple[float, float, float, float]:
+    """The learning experiments' robot start: the tank centre at 0.6 m depth, heading
+    ``yaw_rad`` (x, y, z [m], yaw [rad])."""
+    return (0.0, 0.0, 0.6, yaw_rad)
 
 
 def _lowest_cpu_priority() -> None:
