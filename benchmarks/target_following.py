@@ -26,6 +26,12 @@ Two modes:
   another, with a table per seed; ``--plan main --seeds N`` runs the main job's scenario so,
   with a second table for the task after learning (circle and push).
 
+Fast mode ``--learnt DIR`` (repeatable): no learning; the task (the circle from the learnt
+distance, the push) with the learners saved in each folder (``learnt_x.npz``, ``learnt_yaw.npz``:
+a deployed run's ``report/``, :mod:`objects.supervision.scenario`), on ``--seeds`` circle seeds
+(default 4), one table row per folder and seed: is it what the learners learnt, or how the
+deployed system executed it (docs/results/target-following-deployed.md §17)?
+
 Fast mode ``--latency deployed``: the fast loop with the deployed system's measurement ages and
 set-point wait (:data:`~objects.supervision.closed_loop.DEPLOYED_LATENCY`); ``--latency JSON``:
 any of its fields. ``--sonql JSON``: :class:`SonqlBehaviour` keyword overrides.
@@ -41,6 +47,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import math
 import sys
 import tempfile
 import time
@@ -60,11 +67,16 @@ from objects.supervision.experiments import (  # noqa: E402
     approach_from_start,
     follow_circle,
     learn_dof,
+    loaded_run,
     push_to_wall,
 )
 from objects.supervision.plots import plot_convergence, plot_policy_maps, plot_run  # noqa: E402
 from objects.supervision.report import Sample  # noqa: E402
-from objects.supervision.thesis_setup import CIRCLE_RADIUS_M, THESIS_ITERATIONS  # noqa: E402
+from objects.supervision.thesis_setup import (  # noqa: E402
+    CIRCLE_RADIUS_M,
+    CIRCLE_SPEED_MPS,
+    THESIS_ITERATIONS,
+)
 
 
 def _samples(records: list[StepRecord], phase: str) -> list[Sample]:
@@ -153,6 +165,7 @@ def fast(args: argparse.Namespace, out: Path) -> dict[str, object]:
         "latency": latency,
         "layer": args.layer,
         "circle_radius_m": args.circle_radius_m,
+        "circle_speed_mps": args.circle_speed_mps,
         "target_age_mean_ms": round(1000 * float(np.mean([a[0] for a in ages])), 1),
         "pose_age_mean_ms": round(1000 * float(np.mean([a[1] for a in ages])), 1),
         "runs": rows,
@@ -186,7 +199,7 @@ def fast(args: argparse.Namespace, out: Path) -> dict[str, object]:
     plot_policy_maps(maps, out / "target-following-policy.png")
     task = {"latency": latency, "layer": args.layer}
     circle_s, push_s = (20.0, 10.0) if quick else (150.0, 45.0)
-    radius = {"radius_m": args.circle_radius_m}
+    radius = {"radius_m": args.circle_radius_m, "speed_m_s": args.circle_speed_mps}
     if args.task_every_seed:  # each seed's learners, in the deployed order (from the start first)
         tasks = []
         for seed in seeds:
@@ -222,6 +235,77 @@ def fast(args: argparse.Namespace, out: Path) -> dict[str, object]:
     return result
 
 
+def learnt(args: argparse.Namespace) -> dict[str, object]:
+    """The task with the learners saved in each ``--learnt`` folder, on ``--seeds`` circle seeds:
+    the circle from the learnt distance (learning goes on), then the push from the saved
+    learners again. Counts: followed (detected ≥ 0.95 of the circle and mean r_x ≥ +0.5), the
+    push without touching the target, wall contacts."""
+    n = 1 if args.quick else (4 if args.seeds is None else args.seeds)
+    circle_s, push_s = (20.0, 10.0) if args.quick else (150.0, 45.0)
+    task = {"latency": args.latency, "layer": args.layer}
+    circle_kw = {
+        "radius_m": args.circle_radius_m,
+        "speed_m_s": args.circle_speed_mps,
+        "vision": args.vision,
+    }
+
+    def runs(folder: Path, seed: int) -> tuple[DofRun, DofRun]:
+        return (
+            loaded_run("x", folder / "learnt_x.npz", seed),
+            loaded_run("yaw", folder / "learnt_yaw.npz", seed),
+        )
+
+    rows: list[dict[str, Any]] = []
+    print(LEARNT_HEAD, flush=True)
+    for folder in args.learnt:
+        for k in range(n):
+            circle = follow_circle(*runs(folder, 100 + k), 100 + k, circle_s, **circle_kw, **task)
+            push = push_to_wall(*runs(folder, 200 + k), 200 + k, push_s, **task)
+            rows.append(
+                {
+                    "learnt": str(folder),
+                    "seed": 100 + k,
+                    "circle": _task_numbers(circle),
+                    "push": _push_numbers(push),
+                    "wall_contacts": circle.records[-1].contacts + push.records[-1].contacts,
+                }
+            )
+            print(_learnt_row(rows[-1]), flush=True)
+    followed = sum(
+        r["circle"]["detected"] >= 0.95 and r["circle"]["mean_reward_x"] >= 0.5 for r in rows
+    )
+    clean = sum(r["push"]["target_contacts"] == 0 for r in rows)
+    return {
+        "mode": "fast",
+        "learnt": [str(f) for f in args.learnt],
+        "latency": args.latency,
+        "layer": args.layer,
+        "circle_radius_m": args.circle_radius_m,
+        "circle_speed_mps": args.circle_speed_mps,
+        "vision": args.vision,
+        "circle_followed": f"{followed}/{len(rows)}",
+        "push_without_target_contact": f"{clean}/{len(rows)}",
+        "wall_contacts": sum(r["wall_contacts"] for r in rows),
+        "tasks": rows,
+    }
+
+
+LEARNT_HEAD = (
+    "learnt | circle seed | detected | r_x | r_yaw | distance [m] | robot from the axis max [m]"
+    " | push: wall avoidance max | hull from the axis max [m] | target contacts | wall contacts"
+)
+
+
+def _learnt_row(row: dict[str, Any]) -> str:
+    c, p = row["circle"], row["push"]
+    return (
+        f"{row['learnt']} | {row['seed']} | {c['detected']:.2f} | {c['mean_reward_x']:+.2f}"
+        f" | {c['mean_reward_yaw']:+.2f} | {c['distance_mean_m']:.2f} ± {c['distance_std_m']:.2f}"
+        f" | {c['robot_from_axis_max_m']:.2f} | {p['max_wall_activation']:.2f}"
+        f" | {p['max_robot_radius_m']:.2f} | {p['target_contacts']} | {row['wall_contacts']}"
+    )
+
+
 def _task_numbers(loop: ClosedLoop) -> dict[str, float]:
     recs = loop.records[len(loop.records) // 5 :]  # after the first fifth (acquisition)
     d = [r.target_distance for r in recs]
@@ -235,6 +319,7 @@ def _task_numbers(loop: ClosedLoop) -> dict[str, float]:
             float(np.mean([r.responses["target_recovery"][0] > 0 for r in recs])), 3
         ),
         "target_contacts": loop.records[-1].target_contacts,
+        "robot_from_axis_max_m": round(max(math.hypot(*r.robot[:2]) for r in recs), 3),
     }
 
 
@@ -315,6 +400,14 @@ def _latency(text: str) -> dict[str, float]:
     return {k: float(v) for k, v in value.items()}
 
 
+def _learnt_folder(text: str) -> Path:
+    folder = Path(text)
+    missing = [n for n in ("learnt_x.npz", "learnt_yaw.npz") if not (folder / n).is_file()]
+    if missing:
+        raise argparse.ArgumentTypeError(f"--learnt {text}: no {' or '.join(missing)} in it")
+    return folder
+
+
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--mode", choices=("fast", "deployed"), default="fast")
@@ -352,6 +445,25 @@ def main(argv: list[str] | None = None) -> int:
         " deployed scenario's)",
     )
     parser.add_argument(
+        "--circle-speed-mps",
+        type=float,
+        default=CIRCLE_SPEED_MPS,
+        help="fast mode: the target's speed on its circle (default: the deployed scenario's)",
+    )
+    parser.add_argument(
+        "--vision",
+        action="store_true",
+        help="fast mode, --learnt: render the forward camera for the real tracker in the circle",
+    )
+    parser.add_argument(
+        "--learnt",
+        type=_learnt_folder,
+        action="append",
+        default=[],
+        help="fast mode: no learning; the task with the learners saved in this folder"
+        " (learnt_x.npz, learnt_yaw.npz: a deployed run's report); repeatable",
+    )
+    parser.add_argument(
         "--task-every-seed",
         action="store_true",
         help="fast mode: the task with every seed's own learners (from the learning's start,"
@@ -370,7 +482,13 @@ def main(argv: list[str] | None = None) -> int:
     args = parser.parse_args(argv)
     out = args.out or (Path(tempfile.mkdtemp(prefix="tf-")) if args.quick else Path("docs/results"))
     out.mkdir(parents=True, exist_ok=True)
-    if args.mode == "fast":
+    if args.learnt and args.mode != "fast":
+        parser.error("--learnt: fast mode only")
+    if args.vision and not args.learnt:
+        parser.error("--vision: with --learnt only")
+    if args.learnt:
+        result = learnt(args)
+    elif args.mode == "fast":
         result = fast(args, out)
     elif args.plan == "main" and args.seeds is None:
         result = run_deployed(args.deployment, args.time_scale, out, quick=args.quick)
@@ -382,7 +500,8 @@ def main(argv: list[str] | None = None) -> int:
         )
     series = args.mode == "deployed" and "runs" in result
     plan = f"_{args.plan}" if series else ""
-    name = f"target-following_{args.mode}{plan}{'_quick' if args.quick else ''}.json"
+    kind = f"{args.mode}{plan}{'_learnt' if args.learnt else ''}"
+    name = f"target-following_{kind}{'_quick' if args.quick else ''}.json"
     (out / name).write_text(json.dumps(result, indent=2) + "\n")
     print(json.dumps({k: v for k, v in result.items() if k not in ("runs", "tasks")}, indent=2))
     print(f"results in {out}")

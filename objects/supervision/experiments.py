@@ -12,6 +12,8 @@
   circle about the tank axis.
 * :func:`push_to_wall` — coordination (Fig. 7.13): the target is pushed towards the robot, which
   backs off until wall avoidance stops it between target and wall.
+* :func:`loaded_run` — a learner loaded from a file instead of learnt (e.g. a deployed run's
+  ``report/learnt_x.npz``), for the task functions above.
 
 Start, tests and convergence criterion (:func:`~.thesis_setup.iterations_to_learn`: the first
 iteration at which the mean of the last 20 rewards reaches 0.9 — "near 1" — during learning, with
@@ -22,12 +24,14 @@ from __future__ import annotations
 
 from collections.abc import Mapping
 from dataclasses import dataclass
+from pathlib import Path
 
 import numpy as np
 
 from objects.supervision.closed_loop import ClosedLoop, LoopConfig, StepRecord
 from objects.supervision.thesis_setup import (
     CIRCLE_RADIUS_M,
+    CIRCLE_SPEED_MPS,
     FOLLOW_ROBOT_START,
     FOLLOW_TARGET_START_M,
     PUSH_ROBOT_START,
@@ -47,6 +51,7 @@ __all__ = [
     "follow_circle",
     "iterations_to_learn",
     "learn_dof",
+    "loaded_run",
     "push_to_wall",
 ]
 
@@ -178,6 +183,26 @@ def learn_dof(
     )
 
 
+def loaded_run(dof: str, path: str | Path, seed: int) -> DofRun:
+    """A :class:`DofRun` whose ``dof`` learner is loaded from ``path`` (written by
+    :meth:`SonqlBehaviour.save`, as the deployed scenario's ``report/learnt_{dof}.npz``) instead
+    of learnt: it has no learning records, only the learner the task functions take."""
+    if dof not in START_YAW_RAD:
+        raise ValueError(f"loaded_run: dof must be one of {sorted(START_YAW_RAD)}, got {dof!r}")
+    loop = ClosedLoop(LoopConfig(seed=seed, vision=False, dofs=(dof,)))
+    loop.learners[dof].load(str(path))
+    return DofRun(
+        dof=dof,
+        seed=seed,
+        rewards=[],
+        iterations=None,
+        greedy_mean=float("nan"),
+        teleop_return_steps=None,
+        teleop_rewards=[],
+        loop=loop,
+    )
+
+
 def approach_from_start(
     x_run: DofRun,
     yaw_run: DofRun,
@@ -204,7 +229,7 @@ def follow_circle(
     seed: int,
     duration_s: float = 120.0,
     radius_m: float = CIRCLE_RADIUS_M,
-    speed_m_s: float = 0.05,
+    speed_m_s: float = CIRCLE_SPEED_MPS,
     latency: Mapping[str, float] | None = None,
     layer: Mapping[str, float] | None = None,
     epsilon: float = TASK_EPSILON,

@@ -88,6 +88,7 @@ from objects.supervision.report import (
 )
 from objects.supervision.thesis_setup import (
     CIRCLE_RADIUS_M,
+    CIRCLE_SPEED_MPS,
     FOLLOW_ROBOT_START,
     FOLLOW_TARGET_START_M,
     PUSH_ROBOT_START,
@@ -155,7 +156,7 @@ class TargetFollowingScenario(TargetFollowingScenarioSkeleton):
         greedy_s: float = 18.0,
         following_s: float = 80.0,
         circle_radius_m: float = CIRCLE_RADIUS_M,
-        circle_speed_m_s: float = 0.05,
+        circle_speed_m_s: float = CIRCLE_SPEED_MPS,
         present_s: float = 10.0,
         approach_s: float = 10.0,
         push_s: float = 30.0,

@@ -25,6 +25,7 @@ from objects.supervision.plots import running_mean_20
 
 __all__ = [
     "CIRCLE_RADIUS_M",
+    "CIRCLE_SPEED_MPS",
     "FOLLOW_ROBOT_START",
     "FOLLOW_TARGET_START_M",
     "LEARNER_SEED_BASE",
@@ -54,6 +55,7 @@ FOLLOW_TARGET_START_M = (0.95, 0.0, 0.6)
 # of about 1.0 m, out of wall avoidance (tank 2.25 m, t_max 0.8 m); on a 1.6 m circle it came
 # within wall avoidance and lost the target (docs/results/target-following-deployed.md §14)
 CIRCLE_RADIUS_M = 1.4
+CIRCLE_SPEED_MPS = 0.05  # [m/s] the target's speed on its circle
 
 
 def move_out_s(radius_m: float, speed_m_s: float) -> float:

@@ -72,3 +72,59 @@ def test_task_counts_and_table_per_seed() -> None:
     assert lines[3] == (
         "3 | 2.30 | +0.75 | 0.99 | +0.50 | -0.25 | 2.30 ± 0.05 | 0 | 0.40 | 1.50 | 0.45 | 0"
     )
+
+
+def _save_untrained_learners(folder: Path) -> None:
+    from objects.controllers.sonql_behaviour import SonqlBehaviour
+
+    folder.mkdir()
+    for dof in ("x", "yaw"):
+        SonqlBehaviour(dof, seed=1).save(str(folder / f"learnt_{dof}.npz"))
+
+
+@pytest.mark.slow
+@pytest.mark.timeout(120)
+def test_learnt_mode_runs_the_task_with_the_saved_learners(tmp_path: Path) -> None:
+    bench = load_benchmark()
+    folder = tmp_path / "report"
+    _save_untrained_learners(folder)
+    out = tmp_path / "out"
+    assert bench.main(["--quick", "--learnt", str(folder), "--out", str(out)]) == 0
+    res = json.loads((out / "target-following_fast_learnt_quick.json").read_text())
+    (row,) = res["tasks"]
+    assert (row["learnt"], row["seed"]) == (str(folder), 100)
+    assert 0.0 <= row["circle"]["detected"] <= 1.0
+    assert row["circle"]["robot_from_axis_max_m"] >= 0.0
+    assert res["circle_followed"] in ("0/1", "1/1")
+    assert res["wall_contacts"] == row["wall_contacts"]
+
+
+def test_learnt_folder_without_the_learners_is_refused_by_name(
+    tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    bench = load_benchmark()
+    with pytest.raises(SystemExit):
+        bench.main(["--learnt", str(tmp_path)])
+    assert f"--learnt {tmp_path}: no learnt_x.npz or learnt_yaw.npz" in capsys.readouterr().err
+    with pytest.raises(SystemExit):
+        bench.main(["--mode", "deployed", "--learnt", str(tmp_path / "none")])
+
+
+def test_learnt_row_names_the_folder_and_the_circle_seed() -> None:
+    bench = load_benchmark()
+    circle = {
+        "detected": 0.97,
+        "mean_reward_x": 0.62,
+        "mean_reward_yaw": 0.4,
+        "distance_mean_m": 0.96,
+        "distance_std_m": 0.04,
+        "robot_from_axis_max_m": 1.61,
+    }
+    push = {"max_wall_activation": 0.45, "max_robot_radius_m": 1.58, "target_contacts": 2}
+    row = {"learnt": "run/report", "seed": 101, "circle": circle, "push": push}
+    assert bench._learnt_row({**row, "wall_contacts": 0}) == (
+        "run/report | 101 | 0.97 | +0.62 | +0.40 | 0.96 ± 0.04 | 1.61 | 0.45 | 1.58 | 2 | 0"
+    )
+    assert len(bench.LEARNT_HEAD.split(" | ")) == len(
+        bench._learnt_row({**row, "wall_contacts": 0}).split(" | ")
+    )
