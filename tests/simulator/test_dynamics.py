@@ -201,3 +201,25 @@ def test_umbilical_pull_perturbs_sway_deterministically() -> None:
     assert np.array_equal(a, b)
     assert math.hypot(a[0], a[1]) > 0.05  # drifted
     assert not np.array_equal(a, run(2))
+
+
+def test_a_turn_while_moving_slides_the_hull_outward() -> None:
+    """Sway is unactuated: turning while moving, the hull's momentum does not turn with it (the
+    Coriolis terms), so it slides to the outside of the turn: about 18° off its heading here,
+    23° with the low-level controller in the circle task's turn (docs/controllers.md,
+    thirteenth round)."""
+    sim = Simulator()
+    sim.set_pose((0.0, -1.0, 0.6, 0.0, 0.0, 0.0))  # the turn's circle is about the tank axis
+    sim.set_scenario("static", x=0.0, y=1.8, z=0.6)  # out of the way
+    sim.set_thruster("x1", 173)  # surge ≈ 0.036 m/s, yaw rate ≈ 0.036 rad/s (circle ≈ 1 m)
+    sim.set_thruster("x2", 92)
+    sim.run_for(20.0)
+    nu = []
+    for _ in range(1000):
+        sim.step()
+        nu.append(sim.ground_truth().nu)
+    u, v, r = np.mean(nu, axis=0)[[0, 1, 5]]
+    assert u > 0.02 and abs(r) > 0.02
+    assert v * r < 0  # to the outside of the turn
+    assert math.degrees(math.atan2(abs(v), u)) > 10.0
+    assert sim.contacts.total == 0
