@@ -55,7 +55,11 @@ FOLLOW_TARGET_START_M = (0.95, 0.0, 0.6)
 # of about 1.0 m, out of wall avoidance (tank 2.25 m, t_max 0.8 m); on a 1.6 m circle it came
 # within wall avoidance and lost the target (docs/results/target-following-deployed.md §14)
 CIRCLE_RADIUS_M = 1.4
-CIRCLE_SPEED_MPS = 0.05  # [m/s] the target's speed on its circle
+# the target's speed on its circle [m/s]. Turning while it moves, the follower slides outward
+# (sway is unactuated) and in 16 of 40 fast runs it reached wall avoidance; at 0.03 m/s it slid
+# less (7 of 40) but followed about as often (34 against 32 of 40): kept (docs/controllers.md,
+# thirteenth round)
+CIRCLE_SPEED_MPS = 0.05
 
 
 def move_out_s(radius_m: float, speed_m_s: float) -> float:
