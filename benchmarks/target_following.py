@@ -102,6 +102,11 @@ def _samples(records: list[StepRecord], phase: str) -> list[Sample]:
     ]
 
 
+def _task_lengths_s(quick: bool) -> tuple[float, float]:
+    """How long the target goes round its circle and how long the push lasts [s]."""
+    return (20.0, 10.0) if quick else (150.0, 45.0)
+
+
 def _fmt(v: float | int | None) -> str:
     return "—" if v is None else (f"{v:.2f}" if isinstance(v, float) else str(v))
 
@@ -198,7 +203,7 @@ def fast(args: argparse.Namespace, out: Path) -> dict[str, object]:
     }
     plot_policy_maps(maps, out / "target-following-policy.png")
     task = {"latency": latency, "layer": args.layer}
-    circle_s, push_s = (20.0, 10.0) if quick else (150.0, 45.0)
+    circle_s, push_s = _task_lengths_s(quick)
     radius = {"radius_m": args.circle_radius_m, "speed_m_s": args.circle_speed_mps}
     if args.task_every_seed:  # each seed's learners, in the deployed order (from the start first)
         tasks = []
@@ -241,7 +246,7 @@ def learnt(args: argparse.Namespace) -> dict[str, object]:
     learners again. Counts: followed (detected ≥ 0.95 of the circle and mean r_x ≥ +0.5), the
     push without touching the target, wall contacts."""
     n = 1 if args.quick else (4 if args.seeds is None else args.seeds)
-    circle_s, push_s = (20.0, 10.0) if args.quick else (150.0, 45.0)
+    circle_s, push_s = _task_lengths_s(args.quick)
     task = {"latency": args.latency, "layer": args.layer}
     circle_kw = {
         "radius_m": args.circle_radius_m,
