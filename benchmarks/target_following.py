@@ -30,7 +30,10 @@ Fast mode ``--learnt DIR`` (repeatable): no learning; the task (the circle from 
 distance, the push) with the learners saved in each folder (``learnt_x.npz``, ``learnt_yaw.npz``:
 a deployed run's ``report/``, :mod:`objects.supervision.scenario`), on ``--seeds`` circle seeds
 (default 4), one table row per folder and seed: is it what the learners learnt, or how the
-deployed system executed it (docs/results/target-following-deployed.md §17)?
+deployed system executed it (docs/results/target-following-deployed.md §17)? Each circle row
+has the hull's outward slip and the radius about the tank axis a follower settles at for it
+(:mod:`objects.supervision.pursuit`) beside the radius reached in the circle's last fifth;
+``--circle-s`` sets the circle's length (default 150 s).
 
 Fast mode ``--latency deployed``: the fast loop with the deployed system's measurement ages and
 set-point wait (:data:`~objects.supervision.closed_loop.DEPLOYED_LATENCY`); ``--latency JSON``:
@@ -71,6 +74,7 @@ from objects.supervision.experiments import (  # noqa: E402
     push_to_wall,
 )
 from objects.supervision.plots import plot_convergence, plot_policy_maps, plot_run  # noqa: E402
+from objects.supervision.pursuit import outward_slip_deg, settled_radius_m  # noqa: E402
 from objects.supervision.report import Sample  # noqa: E402
 from objects.supervision.thesis_setup import (  # noqa: E402
     CIRCLE_RADIUS_M,
@@ -102,9 +106,12 @@ def _samples(records: list[StepRecord], phase: str) -> list[Sample]:
     ]
 
 
-def _task_lengths_s(quick: bool) -> tuple[float, float]:
-    """How long the target goes round its circle and how long the push lasts [s]."""
-    return (20.0, 10.0) if quick else (150.0, 45.0)
+def _task_lengths_s(args: argparse.Namespace) -> tuple[float, float]:
+    """How long the target goes round its circle (``--circle-s``) and how long the push lasts
+    [s]."""
+    if args.quick:
+        return 20.0, 10.0
+    return (150.0 if args.circle_s is None else args.circle_s), 45.0
 
 
 def _fmt(v: float | int | None) -> str:
@@ -203,7 +210,7 @@ def fast(args: argparse.Namespace, out: Path) -> dict[str, object]:
     }
     plot_policy_maps(maps, out / "target-following-policy.png")
     task = {"latency": latency, "layer": args.layer}
-    circle_s, push_s = _task_lengths_s(quick)
+    circle_s, push_s = _task_lengths_s(args)
     radius = {"radius_m": args.circle_radius_m, "speed_m_s": args.circle_speed_mps}
     if args.task_every_seed:  # each seed's learners, in the deployed order (from the start first)
         tasks = []
@@ -217,7 +224,10 @@ def fast(args: argparse.Namespace, out: Path) -> dict[str, object]:
             for loop in (start, circle, push):
                 sim_s += loop.sim.time_s
                 contacts += loop.records[-1].contacts
-            numbers = {"start": _start_numbers(start), "circle": _task_numbers(circle)}
+            numbers = {
+                "start": _start_numbers(start),
+                "circle": _task_numbers(circle, args.circle_radius_m),
+            }
             tasks.append({"seed": seed, **numbers, "push": _push_numbers(push)})
         result["tasks"] = tasks
         result.update(_task_counts(tasks))
@@ -230,7 +240,7 @@ def fast(args: argparse.Namespace, out: Path) -> dict[str, object]:
         contacts += circle.records[-1].contacts + push.records[-1].contacts
     for name, loop in (("circle", circle), ("push", push)):
         plot_run(_samples(loop.records, name), {}, out / f"target-following-{name}.png")
-    result["circle"] = _task_numbers(circle)
+    result["circle"] = _task_numbers(circle, args.circle_radius_m)
     result["push"] = _push_numbers(push)
     result["wall_contacts"] = contacts
     cpu = time.perf_counter() - t0
@@ -246,7 +256,7 @@ def learnt(args: argparse.Namespace) -> dict[str, object]:
     learners again. Counts: followed (detected ≥ 0.95 of the circle and mean r_x ≥ +0.5), the
     push without touching the target, wall contacts."""
     n = 1 if args.quick else (4 if args.seeds is None else args.seeds)
-    circle_s, push_s = _task_lengths_s(args.quick)
+    circle_s, push_s = _task_lengths_s(args)
     task = {"latency": args.latency, "layer": args.layer}
     circle_kw = {
         "radius_m": args.circle_radius_m,
@@ -270,7 +280,7 @@ def learnt(args: argparse.Namespace) -> dict[str, object]:
                 {
                     "learnt": str(folder),
                     "seed": 100 + k,
-                    "circle": _task_numbers(circle),
+                    "circle": _task_numbers(circle, args.circle_radius_m),
                     "push": _push_numbers(push),
                     "wall_contacts": circle.records[-1].contacts + push.records[-1].contacts,
                 }
@@ -297,7 +307,8 @@ def learnt(args: argparse.Namespace) -> dict[str, object]:
 
 LEARNT_HEAD = (
     "learnt | circle seed | detected | r_x | r_yaw | distance [m] | robot from the axis max [m]"
-    " | push: wall avoidance max | hull from the axis max [m] | target contacts | wall contacts"
+    " | slip [°] | settled radius: predicted / last fifth [m] | push: wall avoidance max"
+    " | hull from the axis max [m] | target contacts | wall contacts"
 )
 
 
@@ -306,14 +317,25 @@ def _learnt_row(row: dict[str, Any]) -> str:
     return (
         f"{row['learnt']} | {row['seed']} | {c['detected']:.2f} | {c['mean_reward_x']:+.2f}"
         f" | {c['mean_reward_yaw']:+.2f} | {c['distance_mean_m']:.2f} ± {c['distance_std_m']:.2f}"
-        f" | {c['robot_from_axis_max_m']:.2f} | {p['max_wall_activation']:.2f}"
+        f" | {c['robot_from_axis_max_m']:.2f} | {_fmt(c['outward_slip_deg'])}"
+        f" | {_fmt(c['settled_radius_m'])} / {c['robot_from_axis_end_m']:.2f}"
+        f" | {p['max_wall_activation']:.2f}"
         f" | {p['max_robot_radius_m']:.2f} | {p['target_contacts']} | {row['wall_contacts']}"
     )
 
 
-def _task_numbers(loop: ClosedLoop) -> dict[str, float]:
-    recs = loop.records[len(loop.records) // 5 :]  # after the first fifth (acquisition)
+def _task_numbers(loop: ClosedLoop, circle_radius_m: float) -> dict[str, float | None]:
+    """The circle's numbers after its first fifth (acquisition); the slip, the radius about the
+    tank axis the follower settles at for that slip and its mean distance (``pursuit``), and
+    the robot's mean radius over the last fifth, where it has got to."""
+    recs = loop.records[len(loop.records) // 5 :]
     d = [r.target_distance for r in recs]
+    slip = outward_slip_deg([r.robot[:2] for r in recs], [r.robot[2] for r in recs])
+    try:
+        settled: float | None = round(settled_radius_m(slip, float(np.mean(d)), circle_radius_m), 3)
+    except ValueError:  # NaN slip (no motion) or no settled circle (too far from the target)
+        settled = None
+    end = loop.records[-max(1, len(loop.records) // 5) :]
     return {
         "detected": round(float(np.mean([r.detected for r in recs])), 3),
         "mean_reward_x": round(float(np.mean([r.reward_x for r in recs])), 3),
@@ -325,6 +347,9 @@ def _task_numbers(loop: ClosedLoop) -> dict[str, float]:
         ),
         "target_contacts": loop.records[-1].target_contacts,
         "robot_from_axis_max_m": round(max(math.hypot(*r.robot[:2]) for r in recs), 3),
+        "outward_slip_deg": None if math.isnan(slip) else round(slip, 1),
+        "settled_radius_m": settled,
+        "robot_from_axis_end_m": round(float(np.mean([math.hypot(*r.robot[:2]) for r in end])), 3),
     }
 
 
@@ -454,6 +479,12 @@ def main(argv: list[str] | None = None) -> int:
         type=float,
         default=CIRCLE_SPEED_MPS,
         help="fast mode: the target's speed on its circle (default: the deployed scenario's)",
+    )
+    parser.add_argument(
+        "--circle-s",
+        type=float,
+        default=None,
+        help="fast mode: how long the target goes round its circle [s] (default 150)",
     )
     parser.add_argument(
         "--vision",
