@@ -40,12 +40,13 @@ def settled_radius_m(slip_deg: float, distance_m: float, circle_radius_m: float)
         raise ValueError(f"settled_radius_m: slip_deg must be in (-90, 90), got {slip_deg}")
     beta = math.radians(slip_deg)
     across = circle_radius_m**2 - (distance_m * math.cos(beta)) ** 2
-    if across < 0.0:
+    radius_m = distance_m * math.sin(beta) + math.sqrt(across) if across >= 0.0 else -1.0
+    if radius_m < 0.0:
         raise ValueError(
             f"settled_radius_m: no settled circle for distance {distance_m} m at slip"
             f" {slip_deg}° on a circle of {circle_radius_m} m"
         )
-    return distance_m * math.sin(beta) + math.sqrt(across)
+    return radius_m
 
 
 def outward_slip_deg(

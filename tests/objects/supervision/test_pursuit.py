@@ -31,6 +31,8 @@ def test_the_slip_that_puts_the_follower_on_the_targets_circle():
 def test_a_follower_too_far_from_the_target_has_no_settled_circle():
     with pytest.raises(ValueError, match=r"no settled circle for distance 1\.5 m"):
         settled_radius_m(0.0, 1.5, 1.4)
+    with pytest.raises(ValueError, match="no settled circle"):  # it would be behind the axis
+        settled_radius_m(-60.0, 1.5, 1.4)
     with pytest.raises(ValueError, match="slip_deg must be in"):
         settled_radius_m(95.0, 1.0, 1.4)
     with pytest.raises(ValueError, match="distance_m and circle_radius_m must be > 0"):
