@@ -32,7 +32,7 @@ a deployed run's ``report/``, :mod:`objects.supervision.scenario`), on ``--seeds
 (default 4), one table row per folder and seed: is it what the learners learnt, or how the
 deployed system executed it (docs/results/target-following-deployed.md §17)? Each circle row
 has the hull's outward slip and the radius about the tank axis a follower settles at for it
-(:mod:`objects.supervision.pursuit`) beside the radius reached in the circle's last fifth;
+(:mod:`objects.supervision.pursuit`) beside the radius it reached at the end (the last fifth);
 ``--circle-s`` sets the circle's length (default 150 s).
 
 Fast mode ``--latency deployed``: the fast loop with the deployed system's measurement ages and
@@ -74,7 +74,7 @@ from objects.supervision.experiments import (  # noqa: E402
     push_to_wall,
 )
 from objects.supervision.plots import plot_convergence, plot_policy_maps, plot_run  # noqa: E402
-from objects.supervision.pursuit import outward_slip_deg, settled_radius_m  # noqa: E402
+from objects.supervision.pursuit import circle_settling  # noqa: E402
 from objects.supervision.report import Sample  # noqa: E402
 from objects.supervision.thesis_setup import (  # noqa: E402
     CIRCLE_RADIUS_M,
@@ -307,7 +307,7 @@ def learnt(args: argparse.Namespace) -> dict[str, object]:
 
 LEARNT_HEAD = (
     "learnt | circle seed | detected | r_x | r_yaw | distance [m] | robot from the axis max [m]"
-    " | slip [°] | settled radius: predicted / last fifth [m] | push: wall avoidance max"
+    " | slip [°] | settled radius: predicted / reached [m] | push: wall avoidance max"
     " | hull from the axis max [m] | target contacts | wall contacts"
 )
 
@@ -318,24 +318,17 @@ def _learnt_row(row: dict[str, Any]) -> str:
         f"{row['learnt']} | {row['seed']} | {c['detected']:.2f} | {c['mean_reward_x']:+.2f}"
         f" | {c['mean_reward_yaw']:+.2f} | {c['distance_mean_m']:.2f} ± {c['distance_std_m']:.2f}"
         f" | {c['robot_from_axis_max_m']:.2f} | {_fmt(c['outward_slip_deg'])}"
-        f" | {_fmt(c['settled_radius_m'])} / {c['robot_from_axis_end_m']:.2f}"
+        f" | {_fmt(c['settled_radius_m'])} / {c['reached_radius_m']:.2f}"
         f" | {p['max_wall_activation']:.2f}"
         f" | {p['max_robot_radius_m']:.2f} | {p['target_contacts']} | {row['wall_contacts']}"
     )
 
 
 def _task_numbers(loop: ClosedLoop, circle_radius_m: float) -> dict[str, float | None]:
-    """The circle's numbers after its first fifth (acquisition); the slip, the radius about the
-    tank axis the follower settles at for that slip and its mean distance (``pursuit``), and
-    the robot's mean radius over the last fifth, where it has got to."""
+    """The circle's numbers after its first fifth (acquisition), with where the follower went
+    (:func:`~objects.supervision.pursuit.circle_settling`: slip, settled and reached radius)."""
     recs = loop.records[len(loop.records) // 5 :]
     d = [r.target_distance for r in recs]
-    slip = outward_slip_deg([r.robot[:2] for r in recs], [r.robot[2] for r in recs])
-    try:
-        settled: float | None = round(settled_radius_m(slip, float(np.mean(d)), circle_radius_m), 3)
-    except ValueError:  # NaN slip (no motion) or no settled circle (too far from the target)
-        settled = None
-    end = loop.records[-max(1, len(loop.records) // 5) :]
     return {
         "detected": round(float(np.mean([r.detected for r in recs])), 3),
         "mean_reward_x": round(float(np.mean([r.reward_x for r in recs])), 3),
@@ -347,9 +340,9 @@ def _task_numbers(loop: ClosedLoop, circle_radius_m: float) -> dict[str, float |
         ),
         "target_contacts": loop.records[-1].target_contacts,
         "robot_from_axis_max_m": round(max(math.hypot(*r.robot[:2]) for r in recs), 3),
-        "outward_slip_deg": None if math.isnan(slip) else round(slip, 1),
-        "settled_radius_m": settled,
-        "robot_from_axis_end_m": round(float(np.mean([math.hypot(*r.robot[:2]) for r in end])), 3),
+        **circle_settling(
+            [r.robot[:2] for r in recs], [r.robot[2] for r in recs], d, circle_radius_m
+        ),
     }
 
 

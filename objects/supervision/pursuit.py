@@ -20,7 +20,7 @@ from collections.abc import Sequence
 
 import numpy as np
 
-__all__ = ["outward_slip_deg", "settled_radius_m"]
+__all__ = ["circle_settling", "outward_slip_deg", "settled_radius_m"]
 
 MOVING_MPS = 0.01
 """Steps slower than this are left out of the slip (their direction is noise)."""
@@ -77,3 +77,28 @@ def outward_slip_deg(
     angle = (angle + math.pi) % (2 * math.pi) - math.pi
     turn = 1.0 if heading[-1] >= heading[0] else -1.0  # to port (counter-clockwise) or not
     return float(np.degrees(-turn * np.median(angle[moving])))
+
+
+def circle_settling(
+    positions_m: Sequence[tuple[float, float]],
+    headings_rad: Sequence[float],
+    distances_m: Sequence[float],
+    circle_radius_m: float,
+) -> dict[str, float | None]:
+    """Where a recorded follower of a target on a circle went: its outward slip [°], the radius
+    about the tank axis it settles at for that slip and its mean distance to the target
+    (None when the robot hardly moved or no circle exists), and the mean radius it reached
+    over the record's last fifth [m]."""
+    slip = outward_slip_deg(positions_m, headings_rad)
+    settled: float | None = None
+    if not math.isnan(slip):
+        try:
+            settled = round(settled_radius_m(slip, float(np.mean(distances_m)), circle_radius_m), 3)
+        except ValueError:  # the follower keeps too far from the target for any circle
+            settled = None
+    end = np.asarray(positions_m, dtype=np.float64)[-max(1, len(positions_m) // 5) :]
+    return {
+        "outward_slip_deg": None if math.isnan(slip) else round(slip, 1),
+        "settled_radius_m": settled,
+        "reached_radius_m": round(float(np.mean(np.hypot(end[:, 0], end[:, 1]))), 3),
+    }

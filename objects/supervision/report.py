@@ -16,6 +16,7 @@ from typing import Any
 
 import numpy as np
 
+from objects.supervision.pursuit import circle_settling
 from objects.supervision.thesis_setup import THESIS_ITERATIONS, iterations_to_learn
 
 __all__ = [
@@ -134,6 +135,36 @@ def summarize(samples: list[Sample], phase_starts: dict[str, float]) -> dict[str
         "target_contacts": contacts_over_resets([s.target_contacts for s in samples]),
         "phases": phases,
     }
+
+
+def phase_settling(
+    samples: list[Sample], circle_radius_m: float, phase: str = "following"
+) -> dict[str, float | None] | None:
+    """Where the follower of ``phase`` (the target on its circle) went
+    (:func:`objects.supervision.pursuit.circle_settling`); None without that phase."""
+    rows = [s for s in samples if s.phase == phase]
+    if not rows:
+        return None
+    return {
+        **circle_settling(
+            [(s.robot_x, s.robot_y) for s in rows],
+            [s.robot_yaw for s in rows],
+            [s.target_distance for s in rows],
+            circle_radius_m,
+        ),
+        "circle_radius_m": circle_radius_m,
+    }
+
+
+def _circle_line(circle: dict[str, float | None]) -> str:
+    slip, settled = circle["outward_slip_deg"], circle["settled_radius_m"]
+    settles = "none exists" if settled is None else f"{settled:.2f} m from the tank axis"
+    return (
+        f"\nThe circle ({circle['circle_radius_m']} m, following): outward slip of the hull"
+        f" {'—' if slip is None else f'{slip:+.1f}°'}; the settled circle for it {settles}"
+        f" (objects/supervision/pursuit.py); reached {circle['reached_radius_m']:.2f} m over"
+        " the phase's last fifth.\n"
+    )
 
 
 def dof_test_results(
@@ -256,23 +287,30 @@ def write_report(
     errors: list[str] | None = None,
     extra: dict[str, Any] | None = None,
     objects: dict[str, dict[str, Any]] | None = None,
+    circle_radius_m: float | None = None,
 ) -> str:
     """Write summary.md / summary.json / run.png / policy.png; return the Markdown summary.
 
     ``objects``: the runtime status of each object (its ``status`` meta-service), summarized
-    as the periodic threads' timing table."""
+    as the periodic threads' timing table; ``circle_radius_m``: the target's circle in the
+    ``following`` phase, for :func:`phase_settling`."""
     directory.mkdir(parents=True, exist_ok=True)
     summary = summarize(samples, phase_starts)
     summary["wall_clock_s"] = round(wall_s, 1)
     summary["errors"] = (errors or [])[:20]
     summary["timing"] = timing(objects or {})
     summary.update(extra or {})
+    circle = None if circle_radius_m is None else phase_settling(samples, circle_radius_m)
+    if circle is not None:
+        summary["circle"] = circle
     text = (
         f"# Target-following run\n\n{summary['iterations']} high-level steps over"
         f" {summary['duration_s']} s (o2ca2 clock; {summary['wall_clock_s']} s wall clock);"
         f" wall contacts: {summary['wall_contacts']}; robot–target contacts:"
         f" {summary['target_contacts']}.\n\n{_table(summary)}"
     )
+    if circle is not None:
+        text += _circle_line(circle)
     if summary.get("dof_tests"):
         text += "\nLearning tests (thesis §7.1.2, each DOF on its own):\n\n"
         text += _dof_tests_table(summary["dof_tests"])

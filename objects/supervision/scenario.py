@@ -430,6 +430,7 @@ class TargetFollowingScenario(TargetFollowingScenarioSkeleton):
             errors=self._errors,
             objects=self._statuses(),
             extra={"dof_tests": tests} if tests else None,
+            circle_radius_m=self._circle[0],
         )
         self._report_done = True
         self._say("report written to " + str(self._report_dir.resolve()))

@@ -95,7 +95,7 @@ def test_learnt_mode_runs_the_task_with_the_saved_learners(tmp_path: Path) -> No
     assert (row["learnt"], row["seed"]) == (str(folder), 100)
     assert 0.0 <= row["circle"]["detected"] <= 1.0
     assert row["circle"]["robot_from_axis_max_m"] >= 0.0
-    assert row["circle"]["robot_from_axis_end_m"] <= row["circle"]["robot_from_axis_max_m"]
+    assert row["circle"]["reached_radius_m"] <= row["circle"]["robot_from_axis_max_m"]
     assert res["circle_followed"] in ("0/1", "1/1")
     assert res["wall_contacts"] == row["wall_contacts"]
 
@@ -122,7 +122,7 @@ def test_learnt_row_names_the_folder_and_the_circle_seed() -> None:
         "robot_from_axis_max_m": 1.61,
         "outward_slip_deg": 23.4,
         "settled_radius_m": 1.46,
-        "robot_from_axis_end_m": 1.52,
+        "reached_radius_m": 1.52,
     }
     push = {"max_wall_activation": 0.45, "max_robot_radius_m": 1.58, "target_contacts": 2}
     row = {"learnt": "run/report", "seed": 101, "circle": circle, "push": push}

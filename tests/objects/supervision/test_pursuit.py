@@ -5,7 +5,7 @@ import math
 import numpy as np
 import pytest
 
-from objects.supervision.pursuit import outward_slip_deg, settled_radius_m
+from objects.supervision.pursuit import circle_settling, outward_slip_deg, settled_radius_m
 
 
 def test_without_slip_the_follower_trails_inside_the_circle():
@@ -63,3 +63,21 @@ def test_a_robot_that_does_not_move_has_no_slip():
     assert math.isnan(outward_slip_deg([(0.5, 0.5)] * 10, [0.3] * 10))
     with pytest.raises(ValueError, match="N \\(x, y\\) positions and N headings"):
         outward_slip_deg([(0.0, 0.0)] * 3, [0.0] * 4)
+
+
+def test_circle_settling_predicts_and_measures_a_settled_follower():
+    xy, heading = _circle_run(1.0, 23.0, steps=100)
+    # the target 1.0 m straight ahead of each heading: on a circle of the settled formula's R
+    target = xy + np.column_stack([np.cos(heading), np.sin(heading)])
+    circle_radius_m = float(np.mean(np.hypot(target[:, 0], target[:, 1])))
+    numbers = circle_settling(xy, heading, [1.0] * len(xy), circle_radius_m)
+    assert numbers["outward_slip_deg"] == pytest.approx(23.0, abs=0.5)
+    assert numbers["settled_radius_m"] == pytest.approx(1.2, abs=0.01)
+    assert numbers["reached_radius_m"] == pytest.approx(1.2)
+
+
+def test_circle_settling_of_a_robot_too_far_or_still_has_no_settled_circle():
+    xy, heading = _circle_run(1.0, 10.0)
+    assert circle_settling(xy, heading, [3.0] * len(xy), 1.4)["settled_radius_m"] is None
+    still = circle_settling([(1.0, 0.0)] * 5, [0.0] * 5, [1.0] * 5, 1.4)
+    assert still == {"outward_slip_deg": None, "settled_radius_m": None, "reached_radius_m": 1.0}

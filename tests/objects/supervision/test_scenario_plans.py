@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import json
+import math
 from pathlib import Path
 from types import SimpleNamespace
 from typing import Any
@@ -14,7 +16,14 @@ from idl.controllers.high_level_controller import Behaviour
 from idl.controllers.sonql_behaviour import PersistenceError
 from objects.sensors.localization.localizer import Localizer
 from objects.sensors.localization.service import DEFAULT_CAMERA_FILE, CameraModel
-from objects.supervision.report import Sample, dof_test_results, summarize
+from objects.supervision.report import (
+    BEHAVIOURS,
+    Sample,
+    dof_test_results,
+    phase_settling,
+    summarize,
+    write_report,
+)
 from objects.supervision.scenario import PLANS, TargetFollowingScenario
 from objects.supervision.thesis_setup import (
     FOLLOW_ROBOT_START,
@@ -224,6 +233,30 @@ def test_contacts_are_summed_over_the_simulator_resets_of_a_run() -> None:
     ]
     summary = summarize(samples, {"following": 0.0})
     assert summary["wall_contacts"] == 3 and summary["target_contacts"] == 4
+
+
+def test_the_report_says_where_the_follower_of_the_circle_settled(tmp_path: Path) -> None:
+    """A follower going round a 1.0 m circle, its heading 20° inside its velocity, 1.0 m behind
+    a target it points at: the report gives the slip and the settled circle for it."""
+    samples = []
+    for i in range(100):
+        angle = 0.01 * i  # counter-clockwise
+        heading = angle + math.pi / 2 + math.radians(20.0)
+        x, y = math.cos(angle), math.sin(angle)
+        tx, ty = x + math.cos(heading), y + math.sin(heading)
+        base = _sample(0.3 * i, "following", 1.0).__dict__
+        truth = {"robot_x": x, "robot_y": y, "robot_yaw": heading, "target_x": tx, "target_y": ty}
+        responses = {name: (0.0, 0.0, 0.0) for name in BEHAVIOURS}  # what the plots draw
+        samples.append(Sample(**{**base, **truth, "responses": responses}))
+    circle_radius_m = math.hypot(tx, ty)
+    text = write_report(tmp_path, samples, {"following": 0.0}, {}, circle_radius_m=circle_radius_m)
+    circle = json.loads((tmp_path / "summary.json").read_text())["circle"]
+    assert circle["outward_slip_deg"] == pytest.approx(20.0, abs=0.5)
+    assert circle["settled_radius_m"] == pytest.approx(1.0, abs=0.01)
+    assert circle["reached_radius_m"] == pytest.approx(1.0)
+    assert f"outward slip of the hull {circle['outward_slip_deg']:+.1f}°" in text
+    assert f"the settled circle for it {circle['settled_radius_m']:.2f} m from the tank" in text
+    assert phase_settling(samples, circle_radius_m, phase="pushing") is None
 
 
 def test_dof_test_results_say_when_the_criterion_or_the_return_is_not_reached() -> None:
