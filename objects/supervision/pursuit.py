@@ -40,13 +40,14 @@ def settled_radius_m(slip_deg: float, distance_m: float, circle_radius_m: float)
         raise ValueError(f"settled_radius_m: slip_deg must be in (-90, 90), got {slip_deg}")
     beta = math.radians(slip_deg)
     across = circle_radius_m**2 - (distance_m * math.cos(beta)) ** 2
-    radius_m = distance_m * math.sin(beta) + math.sqrt(across) if across >= 0.0 else -1.0
-    if radius_m < 0.0:
-        raise ValueError(
-            f"settled_radius_m: no settled circle for distance {distance_m} m at slip"
-            f" {slip_deg}° on a circle of {circle_radius_m} m"
-        )
-    return radius_m
+    if across >= 0.0:
+        radius_m = distance_m * math.sin(beta) + math.sqrt(across)
+        if radius_m >= 0.0:
+            return radius_m
+    raise ValueError(
+        f"settled_radius_m: no settled circle for distance {distance_m} m at slip"
+        f" {slip_deg}° on a circle of {circle_radius_m} m"
+    )
 
 
 def outward_slip_deg(
@@ -86,15 +87,15 @@ def circle_settling(
     circle_radius_m: float,
 ) -> dict[str, float | None]:
     """Where a recorded follower of a target on a circle went: its outward slip [°], the radius
-    about the tank axis it settles at for that slip and its mean distance to the target
-    (None when the robot hardly moved or no circle exists), and the mean radius it reached
-    over the record's last fifth [m]."""
+    about the tank axis it settles at for that slip and its mean distance to the target (None
+    when the robot hardly moved, moved backwards, |slip| ≥ 90°, or no circle exists), and the
+    mean radius it reached over the record's last fifth [m]."""
     slip = outward_slip_deg(positions_m, headings_rad)
     settled: float | None = None
     if not math.isnan(slip):
         try:
             settled = round(settled_radius_m(slip, float(np.mean(distances_m)), circle_radius_m), 3)
-        except ValueError:  # the follower keeps too far from the target for any circle
+        except ValueError:  # no settled circle: too far from the target, or moving backwards
             settled = None
     end = np.asarray(positions_m, dtype=np.float64)[-max(1, len(positions_m) // 5) :]
     return {
