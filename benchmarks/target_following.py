@@ -79,6 +79,7 @@ from objects.supervision.report import Sample  # noqa: E402
 from objects.supervision.thesis_setup import (  # noqa: E402
     CIRCLE_RADIUS_M,
     CIRCLE_SPEED_MPS,
+    TASK_WALL_BAND_M,
     THESIS_ITERATIONS,
 )
 
@@ -176,6 +177,7 @@ def fast(args: argparse.Namespace, out: Path) -> dict[str, object]:
         "sonql": args.sonql,
         "latency": latency,
         "layer": args.layer,
+        "task_wall_band_m": list(args.task_wall_band_m),
         "circle_radius_m": args.circle_radius_m,
         "circle_speed_mps": args.circle_speed_mps,
         "target_age_mean_ms": round(1000 * float(np.mean([a[0] for a in ages])), 1),
@@ -212,13 +214,16 @@ def fast(args: argparse.Namespace, out: Path) -> dict[str, object]:
     task = {"latency": latency, "layer": args.layer}
     circle_s, push_s = _task_lengths_s(args)
     radius = {"radius_m": args.circle_radius_m, "speed_m_s": args.circle_speed_mps}
+    band = {"wall_band_m": tuple(args.task_wall_band_m)}  # the circle's and the push's
     if args.task_every_seed:  # each seed's learners, in the deployed order (from the start first)
         tasks = []
         for seed in seeds:
             y, x = runs[seed]
             start = approach_from_start(x, y, seed=300 + seed, **task)
-            circle = follow_circle(x, y, seed=100 + seed, duration_s=circle_s, **radius, **task)
-            push = push_to_wall(x, y, seed=200 + seed, duration_s=push_s, **task)
+            circle = follow_circle(
+                x, y, seed=100 + seed, duration_s=circle_s, **radius, **task, **band
+            )
+            push = push_to_wall(x, y, seed=200 + seed, duration_s=push_s, **task, **band)
             if seed == best:
                 best_runs = (circle, push)
             for loop in (start, circle, push):
@@ -234,8 +239,8 @@ def fast(args: argparse.Namespace, out: Path) -> dict[str, object]:
         print(_task_table(tasks), flush=True)
         circle, push = best_runs
     else:
-        circle = follow_circle(x0, y0, seed=100, duration_s=circle_s, **radius, **task)
-        push = push_to_wall(x0, y0, seed=101, duration_s=push_s, **task)
+        circle = follow_circle(x0, y0, seed=100, duration_s=circle_s, **radius, **task, **band)
+        push = push_to_wall(x0, y0, seed=101, duration_s=push_s, **task, **band)
         sim_s += circle.sim.time_s + push.sim.time_s
         contacts += circle.records[-1].contacts + push.records[-1].contacts
     for name, loop in (("circle", circle), ("push", push)):
@@ -257,7 +262,11 @@ def learnt(args: argparse.Namespace) -> dict[str, object]:
     push without touching the target, wall contacts."""
     n = 1 if args.quick else (4 if args.seeds is None else args.seeds)
     circle_s, push_s = _task_lengths_s(args)
-    task = {"latency": args.latency, "layer": args.layer}
+    task = {
+        "latency": args.latency,
+        "layer": args.layer,
+        "wall_band_m": tuple(args.task_wall_band_m),
+    }
     circle_kw = {
         "radius_m": args.circle_radius_m,
         "speed_m_s": args.circle_speed_mps,
@@ -295,6 +304,7 @@ def learnt(args: argparse.Namespace) -> dict[str, object]:
         "learnt": [str(f) for f in args.learnt],
         "latency": args.latency,
         "layer": args.layer,
+        "task_wall_band_m": list(args.task_wall_band_m),
         "circle_radius_m": args.circle_radius_m,
         "circle_speed_mps": args.circle_speed_mps,
         "vision": args.vision,
@@ -472,6 +482,16 @@ def main(argv: list[str] | None = None) -> int:
         type=float,
         default=CIRCLE_SPEED_MPS,
         help="fast mode: the target's speed on its circle (default: the deployed scenario's)",
+    )
+    parser.add_argument(
+        "--task-wall-band-m",
+        type=float,
+        nargs=2,
+        metavar=("T_MIN", "T_MAX"),
+        default=TASK_WALL_BAND_M,
+        help="fast mode: wall avoidance's band [m from the wall] in the circle and the push"
+        " (default: the deployed scenario's; --layer's wall_t_min_m / wall_t_max_m are the"
+        " learning's)",
     )
     parser.add_argument(
         "--circle-s",

@@ -26,6 +26,8 @@ __all__ = [
     "HighLevelState",
     "InvalidCommand",
     "InvalidCommandFields",
+    "InvalidWallBand",
+    "InvalidWallBandFields",
     "ResponseReport",
 ]
 
@@ -54,6 +56,24 @@ class InvalidCommand(IdlException):
     fields_model = InvalidCommandFields
     field: str
     value: float
+
+
+class InvalidWallBandFields(IdlStruct):
+    """Members of the IDL exception ``controllers::InvalidWallBand``."""
+
+    t_min_m: float = 0.0
+    t_max_m: float = 0.0
+    reason: str = ""
+
+
+class InvalidWallBand(IdlException):
+    """A wall-avoidance band outside 0 <= t_min_m < t_max_m <= the tank's radius, or not numbers."""
+
+    idl_name = "controllers::InvalidWallBand"
+    fields_model = InvalidWallBandFields
+    t_min_m: float
+    t_max_m: float
+    reason: str
 
 
 class ResponseReport(IdlStruct):
@@ -97,6 +117,10 @@ class HighLevelState(IdlStruct):
     pose: Pose = Field(default_factory=Pose)
     wall_distance: float = 0.0
     """robot centre to tank wall (0 without a pose) [m]"""
+    wall_t_min: float = 0.0
+    """wall avoidance fully active at this distance [m]"""
+    wall_t_max: float = 0.0
+    """and inactive from this one (set_wall_band) [m]"""
     detail: str = ""
     """peers that failed this step; empty if none"""
 
@@ -167,6 +191,17 @@ class _HighLevelController_set_following_dofs_Reply(IdlStruct):
     """Reply of ``controllers::HighLevelController::set_following_dofs``."""
 
 
+class _HighLevelController_set_wall_band_Args(IdlStruct):
+    """Arguments of ``controllers::HighLevelController::set_wall_band``."""
+
+    t_min_m: float
+    t_max_m: float
+
+
+class _HighLevelController_set_wall_band_Reply(IdlStruct):
+    """Reply of ``controllers::HighLevelController::set_wall_band``."""
+
+
 class _HighLevelController_get_state_Args(IdlStruct):
     """Arguments of ``controllers::HighLevelController::_get_state``."""
 
@@ -186,6 +221,7 @@ _HIGH_LEVEL_CONTROLLER_IDL = (
     "  @timeout(value=0.2) void teleoperate(in double surge, in double yaw) raises (controllers::InvalidCommand);\n"
     "  void release_teleoperation();\n"
     "  void set_following_dofs(in boolean surge, in boolean yaw);\n"
+    "  void set_wall_band(in double t_min_m, in double t_max_m) raises (controllers::InvalidWallBand);\n"
     "  @published readonly attribute controllers::HighLevelState state;\n"
     "};\n"
     "struct common::Pose {\n"
@@ -223,11 +259,18 @@ _HIGH_LEVEL_CONTROLLER_IDL = (
     "  boolean pose_valid;\n"
     "  common::Pose pose;\n"
     '  @unit(value="m") double wall_distance;\n'
+    '  @unit(value="m") double wall_t_min;\n'
+    '  @unit(value="m") double wall_t_max;\n'
     "  string detail;\n"
     "};\n"
     "exception controllers::InvalidCommand {\n"
     "  string field;\n"
     "  double value;\n"
+    "};\n"
+    "exception controllers::InvalidWallBand {\n"
+    "  double t_min_m;\n"
+    "  double t_max_m;\n"
+    "  string reason;\n"
     "};\n"
     "struct controllers::ResponseReport {\n"
     "  double activation;\n"
@@ -241,7 +284,7 @@ _HIGH_LEVEL_CONTROLLER_IDL = (
 HIGH_LEVEL_CONTROLLER_INTERFACE = InterfaceSpec(
     name="controllers::HighLevelController",
     idl_text=_HIGH_LEVEL_CONTROLLER_IDL,
-    version_hash="4ee8989a5b8d0700",
+    version_hash="bf0746767cfc0e8c",
     operations={
         "enable_controller": OperationSpec(
             name="enable_controller",
@@ -314,6 +357,20 @@ HIGH_LEVEL_CONTROLLER_INTERFACE = InterfaceSpec(
             has_result=False,
             doc="Which DOFs of target following execute their learnt action (the other's is 0): the thesis\nlearnt and tested each DOF on its own (§7.1.2). Both learners keep receiving samples.",
         ),
+        "set_wall_band": OperationSpec(
+            name="set_wall_band",
+            method="set_wall_band",
+            kind="operation",
+            parameters=(
+                ParameterSpec("t_min_m", "in", float),
+                ParameterSpec("t_max_m", "in", float),
+            ),
+            args_model=_HighLevelController_set_wall_band_Args,
+            reply_model=_HighLevelController_set_wall_band_Reply,
+            has_result=False,
+            raises=(InvalidWallBand,),
+            doc='Wall avoidance\'s thresholds (thesis §7.1, Fig. 7.2: "obtained experimentally"): activation\n1 at t_min_m from the wall or closer, 0 from t_max_m [m]; defaults 0.5 and 0.8 m.',
+        ),
         "_get_state": OperationSpec(
             name="_get_state",
             method="state",
@@ -330,6 +387,7 @@ HIGH_LEVEL_CONTROLLER_INTERFACE = InterfaceSpec(
     published=("state",),
     exceptions={
         "controllers::InvalidCommand": InvalidCommand,
+        "controllers::InvalidWallBand": InvalidWallBand,
     },
 )
 
@@ -383,6 +441,14 @@ class HighLevelControllerSkeleton(Skeleton):
         """
 
     @abstractmethod
+    def set_wall_band(self, t_min_m: float, t_max_m: float) -> None:
+        """Wall avoidance's thresholds (thesis §7.1, Fig. 7.2: "obtained experimentally"): activation
+        1 at t_min_m from the wall or closer, 0 from t_max_m [m]; defaults 0.5 and 0.8 m.
+
+        Raises: InvalidWallBand.
+        """
+
+    @abstractmethod
     def state(self) -> HighLevelState:
         """IDL ``@published readonly attribute controllers::HighLevelState state;``."""
 
@@ -427,6 +493,20 @@ class HighLevelControllerStub(Stub):
         learnt and tested each DOF on its own (§7.1.2). Both learners keep receiving samples.
         """
         self._call["set_following_dofs"]({"surge": surge, "yaw": yaw}, timeout)
+
+    def set_wall_band(
+        self,
+        t_min_m: float,
+        t_max_m: float,
+        *,
+        timeout: float | None = None,
+    ) -> None:
+        """Wall avoidance's thresholds (thesis §7.1, Fig. 7.2: "obtained experimentally"): activation
+        1 at t_min_m from the wall or closer, 0 from t_max_m [m]; defaults 0.5 and 0.8 m.
+
+        Raises: InvalidWallBand.
+        """
+        self._call["set_wall_band"]({"t_min_m": t_min_m, "t_max_m": t_max_m}, timeout)
 
     def state(self, *, timeout: float | None = None) -> HighLevelState:
         """IDL ``@published readonly attribute controllers::HighLevelState state;``."""

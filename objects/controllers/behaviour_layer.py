@@ -101,6 +101,11 @@ class BehaviourLayer:
             raise ValueError(f"unknown behaviour {behaviour!r}, expected one of {TASK_PRIORITIES}")
         self.enabled[behaviour] = enabled
 
+    def set_wall_band(self, t_min_m: float, t_max_m: float) -> None:
+        """Wall avoidance's thresholds [m] from now on (ValueError if not 0 ≤ t_min_m < t_max_m
+        ≤ the tank's radius)."""
+        self.wall = WallAvoidance(self.config.tank_radius_m, t_min_m, t_max_m)
+
     def step(
         self,
         now_s: float,

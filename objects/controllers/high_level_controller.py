@@ -44,6 +44,7 @@ from idl.controllers.high_level_controller import (
     HighLevelControllerSkeleton,
     HighLevelState,
     InvalidCommand,
+    InvalidWallBand,
     ResponseReport,
 )
 from idl.controllers.low_level_controller import InvalidSetpoint, LowLevelControllerStub
@@ -117,7 +118,11 @@ class HighLevelController(HighLevelControllerSkeleton):
         self._zero_pending = False
         self._forget_pending = False  # the learners forget their episode at the next step
         self._steps = 0
-        self._state = HighLevelState(controller_enabled=True)
+        self._state = HighLevelState(
+            controller_enabled=True,
+            wall_t_min=self._layer.wall.t_min_m,
+            wall_t_max=self._layer.wall.t_max_m,
+        )
         self._timing = LatencyLog(report_every)
         self._sent_at = math.nan  # when this step's set-point left [s, o2ca2 clock]
 
@@ -184,6 +189,8 @@ class HighLevelController(HighLevelControllerSkeleton):
                 else Pose()
             ),
             wall_distance=result.wall_distance_m or 0.0,
+            wall_t_min=self._layer.wall.t_min_m,
+            wall_t_max=self._layer.wall.t_max_m,
             detail="; ".join(details),
         )
         self._deadlines = (math.inf, math.inf)  # calls outside a step are not bounded
@@ -233,6 +240,14 @@ class HighLevelController(HighLevelControllerSkeleton):
 
     def set_following_dofs(self, surge: bool, yaw: bool) -> None:
         self._layer.following_dofs = (bool(surge), bool(yaw))
+
+    def set_wall_band(self, t_min_m: float, t_max_m: float) -> None:
+        if not (math.isfinite(t_min_m) and math.isfinite(t_max_m)):
+            raise InvalidWallBand(t_min_m=t_min_m, t_max_m=t_max_m, reason="not a number")
+        try:
+            self._layer.set_wall_band(t_min_m, t_max_m)
+        except ValueError as exc:
+            raise InvalidWallBand(t_min_m=t_min_m, t_max_m=t_max_m, reason=str(exc)) from None
 
     def state(self) -> HighLevelState:
         return self._state

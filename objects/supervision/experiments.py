@@ -40,6 +40,7 @@ from objects.supervision.thesis_setup import (
     START_YAW_RAD,
     TARGET_NEAR_WALL_M,
     TASK_EPSILON,
+    TASK_WALL_BAND_M,
     TELEOP,
     iterations_to_learn,
     move_out_s,
@@ -84,6 +85,15 @@ def _config(
         layer=dict(layer or {}),
         **dict(latency or {}),  # type: ignore[arg-type]
     )
+
+
+def _task_layer(
+    layer: Mapping[str, float] | None, wall_band_m: tuple[float, float] | None
+) -> dict[str, float]:
+    """``layer``'s overrides with the task's wall band (t_min, t_max [m]; None: the layer's)."""
+    if wall_band_m is None:
+        return dict(layer or {})
+    return {**(layer or {}), "wall_t_min_m": wall_band_m[0], "wall_t_max_m": wall_band_m[1]}
 
 
 def _reward(record: StepRecord, dof: str) -> float:
@@ -235,14 +245,18 @@ def follow_circle(
     epsilon: float = TASK_EPSILON,
     present_s: float = 10.0,
     vision: bool = False,
+    wall_band_m: tuple[float, float] | None = TASK_WALL_BAND_M,
 ) -> ClosedLoop:
     """Both learnt DOFs follow a target moving on a circle (learning continues at ``epsilon``),
     as the deployed scenario's ``presenting`` and ``following``: the robot at the tank centre
     with the target at the learnt distance in front of it for ``present_s``, the target moved to
     the circle's start, then ``duration_s`` on the circle (the records hold all three).
-    ``vision``: render the forward camera's frames for the real tracker, as deployed."""
+    ``vision``: render the forward camera's frames for the real tracker, as deployed;
+    ``wall_band_m``: wall avoidance's (t_min, t_max) [m] in the task (None: ``layer``'s)."""
     x, y, z, yaw = FOLLOW_ROBOT_START
-    config = _config(seed, (x, y, z, 0.0, 0.0, yaw), latency, layer, vision)
+    config = _config(
+        seed, (x, y, z, 0.0, 0.0, yaw), latency, _task_layer(layer, wall_band_m), vision
+    )
     loop = _task_loop(x_run, yaw_run, config, epsilon)
     x, y, z = FOLLOW_TARGET_START_M
     loop.sim.set_scenario("static", x=x, y=y, z=z)
@@ -263,11 +277,13 @@ def push_to_wall(
     latency: Mapping[str, float] | None = None,
     layer: Mapping[str, float] | None = None,
     epsilon: float = TASK_EPSILON,
+    wall_band_m: tuple[float, float] | None = TASK_WALL_BAND_M,
 ) -> ClosedLoop:
     """The target, followed at the learnt distance, is pushed towards the robot, whose back is to
-    the wall (robot at x = -1.2 m facing +x): wall avoidance must stop it before the wall."""
+    the wall (robot at x = -1.2 m facing +x): wall avoidance must stop it before the wall.
+    ``wall_band_m``: as :func:`follow_circle`'s."""
     x, y, z, yaw = PUSH_ROBOT_START
-    config = _config(seed, (x, y, z, 0.0, 0.0, yaw), latency, layer)
+    config = _config(seed, (x, y, z, 0.0, 0.0, yaw), latency, _task_layer(layer, wall_band_m))
     loop = _task_loop(x_run, yaw_run, config, epsilon)
     x, y, z = PUSH_TARGET_START_M
     loop.sim.set_scenario("static", x=x, y=y, z=z)

@@ -54,6 +54,7 @@ class Sample:
     fv_x: float = 0.0  # target velocity as the controller saw it [1/s]
     fv_y: float = 0.0
     target_contacts: int = 0  # hull-target contacts so far (evaluation only)
+    wall_band_m: tuple[float, float] | None = None  # wall avoidance's (t_min, t_max), if known
 
     @property
     def target_distance(self) -> float:
@@ -86,6 +87,7 @@ class Sample:
             fv_x=float(state.fv_x),
             fv_y=float(state.fv_y),
             target_contacts=int(world.contacts.target),
+            wall_band_m=(float(state.wall_t_min), float(state.wall_t_max)),
         )
 
 
@@ -106,9 +108,10 @@ def contacts_over_resets(counts: list[int]) -> int:
 
 def summarize(samples: list[Sample], phase_starts: dict[str, float]) -> dict[str, Any]:
     """Per-phase numbers: iterations, mean rewards, detection, distance to the target, the
-    highest wall-avoidance activation and the robot's largest distance from the tank axis;
-    wall and robot–target contacts (counted again from each simulator reset)."""
-    phases: dict[str, dict[str, float]] = {}
+    highest wall-avoidance activation, the robot's largest distance from the tank axis and the
+    wall-avoidance band at the phase's end (None if not recorded); wall and robot–target
+    contacts (counted again from each simulator reset)."""
+    phases: dict[str, dict[str, Any]] = {}
     for phase in phase_starts:
         rows = [s for s in samples if s.phase == phase]
         if not rows:
@@ -127,6 +130,7 @@ def summarize(samples: list[Sample], phase_starts: dict[str, float]) -> dict[str
                 max(s.responses.get("wall_avoidance", (0.0,))[0] for s in rows), 3
             ),
             "max_radius_m": round(max(math.hypot(s.robot_x, s.robot_y) for s in rows), 3),
+            "wall_band_m": rows[-1].wall_band_m,
         }
     return {
         "iterations": len(samples),
@@ -225,17 +229,22 @@ def _fmt(value: int | None) -> str:
 def _table(summary: dict[str, Any]) -> str:
     head = (
         "| phase | start [s] | iterations | mean r_x | mean r_yaw | last-20 r_x | last-20 r_yaw"
-        " | detected | robot–target [m] | wall avoidance max a | robot from the axis max [m] |\n"
-        "|---|---|---|---|---|---|---|---|---|---|---|\n"
+        " | detected | robot–target [m] | wall avoidance max a | robot from the axis max [m]"
+        " | wall band [m] |\n"
+        "|---|---|---|---|---|---|---|---|---|---|---|---|\n"
     )
     rows = "".join(
         f"| {name} | {p['start_s']} | {p['iterations']} | {p['mean_reward_x']:+.2f} |"
         f" {p['mean_reward_yaw']:+.2f} | {p['last20_reward_x']:+.2f} |"
         f" {p['last20_reward_yaw']:+.2f} | {p['detected']:.2f} | {p['mean_distance_m']:.2f} |"
-        f" {p['max_wall_activation']:.2f} | {p['max_radius_m']:.2f} |\n"
+        f" {p['max_wall_activation']:.2f} | {p['max_radius_m']:.2f} | {_band(p['wall_band_m'])} |\n"
         for name, p in summary["phases"].items()
     )
     return head + rows
+
+
+def _band(band_m: tuple[float, float] | None) -> str:
+    return "—" if band_m is None else f"{band_m[0]:.2f}–{band_m[1]:.2f}"
 
 
 def timing(statuses: dict[str, dict[str, Any]]) -> dict[str, dict[str, float]]:

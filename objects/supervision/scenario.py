@@ -29,7 +29,9 @@ then, in the ``"main"`` plan (the main job; ``plan="dof_tests"`` ends here, with
    put back at the tank centre facing +x with the target at the learnt distance in front of it
    (:data:`~.thesis_setup.FOLLOW_TARGET_START_M`) and held still for ``settle_s`` (target
    following and the thrusters off, then each learner starts a new episode: the placement is a
-   jump the learners must not see); after ``present_s`` more the target is moved (by
+   jump the learners must not see); wall avoidance takes the task's band
+   (``task_wall_band_m``, :data:`~.thesis_setup.TASK_WALL_BAND_M`, until the report is written,
+   when the controller's own is set back; None keeps the controller's); after ``present_s`` more the target is moved (by
    hand, as in the thesis) to the circle's start (``circle_radius_m``, 0); ``following`` then
    begins: the target goes round the tank axis on that circle at ``circle_speed_m_s`` for
    ``following_s`` (Fig. 7.11–7.12); the robot follows it;
@@ -97,6 +99,7 @@ from objects.supervision.thesis_setup import (
     START_YAW_RAD,
     TARGET_NEAR_WALL_M,
     TASK_EPSILON,
+    TASK_WALL_BAND_M,
     TELEOP,
     move_out_s,
 )
@@ -161,6 +164,7 @@ class TargetFollowingScenario(TargetFollowingScenarioSkeleton):
         approach_s: float = 10.0,
         push_s: float = 30.0,
         push_speed_m_s: float = 0.05,
+        task_wall_band_m: tuple[float, float] | list[float] | None = TASK_WALL_BAND_M,
         seed: int = 1,
         report_dir: str = "runs/target-following",
         print_every_s: float = 10.0,
@@ -180,6 +184,8 @@ class TargetFollowingScenario(TargetFollowingScenarioSkeleton):
             "yaw": Link(sonql_yaw, SonqlBehaviourStub, owner=self),
         }
         self._plan = PLANS[plan]
+        self._task_band = _wall_band(task_wall_band_m)
+        self._band_before: tuple[float, float] | None = None  # the controller's, during the task
         self._teleop = {f"teleop_{dof}": command for dof, command in TELEOP.items()}
         # phase: (surge, yaw, how long [s]) held, then released
         self._durations = {
@@ -315,6 +321,7 @@ class TargetFollowingScenario(TargetFollowingScenarioSkeleton):
             self._hlc.call("set_following_dofs", False, True)
         elif phase == "presenting":
             self._save_learnt()
+            self._set_task_wall_band()
             self._hlc.call("set_following_dofs", True, True)
             for dof in self._sonql:
                 self._set_epsilon(dof, TASK_EPSILON)
@@ -344,6 +351,22 @@ class TargetFollowingScenario(TargetFollowingScenarioSkeleton):
                 link.call("save", str(self._report_dir.resolve() / f"learnt_{dof}.npz"))
             except (LinkDown, o2ca2.IdlException) as exc:
                 self._errors.append(f"saving the {dof} learner: {exc}")
+
+    def _set_task_wall_band(self) -> None:
+        """Wall avoidance's task band on the controller (its own band kept, back at the end)."""
+        if self._task_band is None:
+            return
+        state = self._hlc.call("state")
+        self._band_before = (float(state.wall_t_min), float(state.wall_t_max))
+        self._hlc.call("set_wall_band", *self._task_band)
+
+    def _restore_wall_band(self) -> None:
+        if self._band_before is None:
+            return
+        try:
+            self._hlc.call("set_wall_band", *self._band_before)
+        except (LinkDown, o2ca2.IdlException) as exc:
+            self._errors.append(f"report: restoring the wall band: {exc}")
 
     def _reset_to_start(self, yaw_rad: float) -> None:
         """The robot at the tank centre heading ``yaw_rad``, the target static next to the wall;
@@ -413,6 +436,7 @@ class TargetFollowingScenario(TargetFollowingScenarioSkeleton):
 
     def _finish(self) -> None:
         _lowest_cpu_priority()  # the plots take ~2 s of CPU; the system is still running
+        self._restore_wall_band()
         try:
             self._hlc.call("release_teleoperation")
             maps = {dof: self._policy_map(dof) for dof in ("x", "yaw")}
@@ -506,6 +530,22 @@ class TargetFollowingScenario(TargetFollowingScenarioSkeleton):
 
     def _say(self, text: str) -> None:
         print(f"[scenario] {text}", file=sys.stdout, flush=True)
+
+
+def _wall_band(band_m: tuple[float, float] | list[float] | None) -> tuple[float, float] | None:
+    """``task_wall_band_m`` checked: None, or (t_min, t_max) [m] with 0 ≤ t_min < t_max."""
+    if band_m is None:
+        return None
+    try:
+        t_min, t_max = (float(v) for v in band_m)
+    except (TypeError, ValueError):
+        t_min = t_max = math.nan
+    if not (math.isfinite(t_min) and math.isfinite(t_max) and 0.0 <= t_min < t_max):
+        raise ValueError(
+            "TargetFollowingScenario: task_wall_band_m must be [t_min, t_max] in metres with"
+            f" 0 <= t_min < t_max, got {band_m!r}"
+        )
+    return t_min, t_max
 
 
 def _at_centre(yaw_rad: float) -> tuple[float, float, float, float]:

@@ -35,6 +35,7 @@ __all__ = [
     "START_YAW_RAD",
     "TARGET_NEAR_WALL_M",
     "TASK_EPSILON",
+    "TASK_WALL_BAND_M",
     "TELEOP",
     "THESIS_ITERATIONS",
     "iterations_to_learn",
@@ -86,6 +87,15 @@ THESIS_ITERATIONS = {"x": 370, "yaw": 200}  # iterations to learn, thesis §7.1.
 # ε (0.3) every third action is random, and in the fast mode the robot lost a target moving at
 # 0.05 m/s or lagged it (docs/controllers.md, "Seventh round")
 TASK_EPSILON = 0.0
+# wall avoidance's band (t_min, t_max [m] from the wall; thesis §7.1: "obtained experimentally")
+# during the task. Learning keeps the controller's 0.5 / 0.8 m: its target sits against the wall,
+# and with the narrower band X learnt from there reached the criterion in 14 of 20 fast runs
+# instead of 19. In the task the target is away from the wall, and the follower's settled circle
+# (1.45 m from the axis at 0.05 m/s, objects.supervision.pursuit) lies where 0.8 m begins; with
+# this band the same learners followed the 300 s circle as often (14 of 20 over its last 60 s)
+# and went through the push without touching the target in 19 of 20 (11 of 20), no wall contact
+# (docs/controllers.md, fourteenth and fifteenth rounds)
+TASK_WALL_BAND_M = (0.35, 0.6)
 
 
 def iterations_to_learn(rewards: Sequence[float], threshold: float = 0.9) -> int | None:

@@ -50,6 +50,9 @@ class FakeHighLevel(HighLevelControllerSkeleton):
     def set_following_dofs(self, surge: bool, yaw: bool) -> None:
         pass
 
+    def set_wall_band(self, t_min_m: float, t_max_m: float) -> None:
+        pass
+
     def enable_controller(self) -> None:
         self.control = True
 

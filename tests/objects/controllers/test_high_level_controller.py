@@ -17,6 +17,7 @@ from idl.controllers.high_level_controller import (
     HighLevelControllerStub,
     HighLevelState,
     InvalidCommand,
+    InvalidWallBand,
 )
 from idl.sensors.target_tracking import TargetState, TargetVector
 from o2ca2.testing import check_object, memory_system
@@ -156,6 +157,35 @@ def test_wall_avoidance_dominates_near_the_wall(rig: Rig) -> None:
     assert state.wall_distance == pytest.approx(0.35)
     assert state.coordinated.surge == pytest.approx(-1.0)  # competitive: back off
     assert state.target_following.activation == 1.0
+
+
+def test_the_wall_band_is_set_through_the_service(rig: Rig) -> None:
+    rig.loc.pose = Pose(x=1.6, y=0.0, z=0.6, yaw=0.0)  # 0.65 m from the wall
+    state = rig.wait(lambda s: s.wall_avoidance.activation > 0.0)
+    assert (state.wall_t_min, state.wall_t_max) == (0.5, 0.8)
+    assert state.wall_avoidance.activation == pytest.approx(0.5)
+    rig.stub.set_wall_band(0.35, 0.6)
+    state = rig.wait(lambda s: s.wall_t_max == 0.6)
+    assert state.wall_t_min == 0.35
+    assert state.wall_avoidance.activation == 0.0  # beyond the narrower band
+    rig.loc.pose = Pose(x=1.8, y=0.0, z=0.6, yaw=0.0)  # 0.45 m from the wall
+    state = rig.wait(lambda s: s.wall_avoidance.activation > 0.0)
+    assert state.wall_avoidance.activation == pytest.approx(0.6)
+
+
+@pytest.mark.parametrize(
+    ("t_min_m", "t_max_m", "reason"),
+    [(0.8, 0.5, "t_min_m < t_max_m"), (-0.1, 0.5, "0 <= t_min_m"), (0.5, 3.0, "tank_radius_m"),
+     (math.nan, 0.8, "not a number")],
+)  # fmt: skip
+def test_an_invalid_wall_band_is_refused_and_the_band_kept(
+    rig: Rig, t_min_m: float, t_max_m: float, reason: str
+) -> None:
+    with pytest.raises(InvalidWallBand) as caught:
+        rig.stub.set_wall_band(t_min_m, t_max_m)
+    assert reason in caught.value.reason
+    state = rig.next_state()
+    assert (state.wall_t_min, state.wall_t_max) == (0.5, 0.8)
 
 
 def test_teleoperation_overrides_and_releases(rig: Rig) -> None:

@@ -32,6 +32,7 @@ from objects.supervision.thesis_setup import (
     PUSH_TARGET_END_M,
     START_YAW_RAD,
     TASK_EPSILON,
+    TASK_WALL_BAND_M,
     TELEOP,
 )
 from simulator.world import Simulator
@@ -88,6 +89,8 @@ def _state(reward: float) -> SimpleNamespace:
         pose=SimpleNamespace(x=0.0, y=0.0, yaw=0.0),
         target=SimpleNamespace(x=2.1, y=0.0),
         contacts=SimpleNamespace(wall=0, target=0),
+        wall_t_min=0.5,
+        wall_t_max=0.8,
     )
 
 
@@ -100,7 +103,7 @@ class SteppedScenario(TargetFollowingScenario):
 
 
 def _run(
-    plan: str, tmp_path: Path, failing: dict[str, set[str]] | None = None
+    plan: str, tmp_path: Path, failing: dict[str, set[str]] | None = None, **options: Any
 ) -> tuple[SteppedScenario, list[tuple[str, str, tuple]]]:
     calls: list[tuple[str, str, tuple[Any, ...]]] = []
     peers = {n: FakePeer(n, calls) for n in ("sim", "truth", "hlc", "llc", "sx", "syaw")}
@@ -124,6 +127,7 @@ def _run(
         stop_when_done=False,
         print_every_s=1e9,
         objects=[],
+        **options,
     )
     scenario._finish = lambda: None  # type: ignore[method-assign]  # no plots in this test
     for _ in range(400):
@@ -187,6 +191,37 @@ def test_dof_tests_learn_each_dof_alone_with_greedy_and_teleoperation_tests(
         surge, yaw, _ = TELEOP[dof]
         assert ("hlc", "teleoperate", (surge, yaw)) in ops
     assert sum(op == "release_teleoperation" for _, op, _ in ops) >= 3
+
+
+@pytest.mark.timeout(20)
+def test_the_task_has_its_wall_band_and_the_controller_gets_its_own_back(tmp_path: Path) -> None:
+    scenario, calls = _run("main", tmp_path)
+    bands = [(i, args) for i, (name, op, args) in enumerate(calls) if op == "set_wall_band"]
+    yaw_test = calls.index(("hlc", "set_following_dofs", (False, True)))
+    task = calls.index(("hlc", "set_following_dofs", (True, True)))
+    assert [args for _, args in bands] == [TASK_WALL_BAND_M]  # learning keeps the controller's
+    assert yaw_test < bands[0][0] < task
+    scenario._restore_wall_band()  # as the report is written
+    assert calls[-1] == ("hlc", "set_wall_band", (0.5, 0.8))
+
+
+@pytest.mark.timeout(20)
+@pytest.mark.parametrize(("plan", "band"), [("dof_tests", TASK_WALL_BAND_M), ("main", None)])
+def test_no_wall_band_is_set_without_the_task_or_with_none(
+    tmp_path: Path, plan: str, band: tuple[float, float] | None
+) -> None:
+    scenario, calls = _run(plan, tmp_path, task_wall_band_m=band)
+    assert not [c for c in calls if c[1] == "set_wall_band"]
+    scenario._restore_wall_band()
+    assert not [c for c in calls if c[1] == "set_wall_band"]
+
+
+@pytest.mark.parametrize(
+    "band", [(0.6, 0.35), (0.35,), (-0.1, 0.6), ("near", 0.6), (0.3, math.inf)]
+)
+def test_an_invalid_task_wall_band_is_refused_by_name(band: Any) -> None:
+    with pytest.raises(ValueError, match=r"task_wall_band_m must be \[t_min, t_max\]"):
+        TargetFollowingScenario(task_wall_band_m=band)
 
 
 def test_unknown_plan_is_refused_by_name() -> None:
