@@ -31,10 +31,11 @@ then, in the ``"main"`` plan (the main job; ``plan="dof_tests"`` ends here, with
    following and the thrusters off, then each learner starts a new episode: the placement is a
    jump the learners must not see); wall avoidance takes the task's band
    (``task_wall_band_m``, :data:`~.thesis_setup.TASK_WALL_BAND_M`, until the report is written,
-   when the controller's own is set back; None keeps the controller's); after ``present_s`` more the target is moved (by
-   hand, as in the thesis) to the circle's start (``circle_radius_m``, 0); ``following`` then
-   begins: the target goes round the tank axis on that circle at ``circle_speed_m_s`` for
-   ``following_s`` (Fig. 7.11–7.12); the robot follows it;
+   when the controller's own is set back; None keeps the controller's); after ``present_s``
+   more the target is moved (by hand, as in the thesis) to the circle's start
+   (``circle_radius_m``, 0); ``following`` then begins: the target goes round the tank axis on
+   that circle at ``circle_speed_m_s`` for ``following_s`` (Fig. 7.11–7.12); the robot follows
+   it;
 8. ``approaching`` and ``pushing`` — coordination (Fig. 7.13): the robot is put back to the
    wall (x = −1.2 m, facing +x, over a coded mark so that the localization finds itself again)
    with the target 0.95 m ahead of it, held still for ``settle_s`` as above, and follows it
@@ -353,12 +354,18 @@ class TargetFollowingScenario(TargetFollowingScenarioSkeleton):
                 self._errors.append(f"saving the {dof} learner: {exc}")
 
     def _set_task_wall_band(self) -> None:
-        """Wall avoidance's task band on the controller (its own band kept, back at the end)."""
+        """Wall avoidance's task band on the controller (its own band kept, back at the end).
+        A refusal is reported; the task goes on with the controller's band."""
         if self._task_band is None:
             return
-        state = self._hlc.call("state")
-        self._band_before = (float(state.wall_t_min), float(state.wall_t_max))
-        self._hlc.call("set_wall_band", *self._task_band)
+        try:
+            state = self._hlc.call("state")
+            band_before = (float(state.wall_t_min), float(state.wall_t_max))
+            self._hlc.call("set_wall_band", *self._task_band)
+        except (LinkDown, o2ca2.IdlException) as exc:
+            self._errors.append(f"presenting: the task's wall band: {exc}")
+            return
+        self._band_before = band_before
 
     def _restore_wall_band(self) -> None:
         if self._band_before is None:
