@@ -89,6 +89,7 @@ class System:
         self.resolved: dict[str, str] = {}  # name -> key prefix, from a name server
         self._lock = threading.Lock()
         self._closed = False
+        self._warmed_up = False  # the session's first large message sent (warm_up_bytes)
         _register_exit(self.close)
 
     # ------------------------------------------------------------------------------ objects
@@ -127,11 +128,25 @@ class System:
             )
             servant.enabled = enabled
             self._servants[name] = servant
+        self._warm_up()
         try:
             return servant.start()
         except BaseException:
             servant.stop(1.0)
             raise
+
+    def _warm_up(self) -> None:
+        """Once, before the first object starts: the session's first large message
+        (``SystemConfig.warm_up_bytes``), so that no periodic thread is running while it goes."""
+        if self._warmed_up or self.config.warm_up_bytes == 0:
+            return
+        self._warmed_up = True
+        try:
+            took_s = self.transport.warm_up(self.keys.warm_up(), self.config.warm_up_bytes)
+        except Exception as exc:  # best effort: the objects start anyway
+            _log.warning("warm-up of the %s session failed: %s", self.transport.kind, exc)
+            return
+        _log.debug("warm-up: %d bytes in %.1f ms", self.config.warm_up_bytes, 1e3 * took_s)
 
     def local_servant(self, name: str) -> Servant | None:
         """The servant of ``name`` if it runs in this process."""

@@ -107,6 +107,11 @@ class Transport(Protocol):
 
     def declare_token(self, key: str) -> Handle: ...
 
+    def warm_up(self, key: str, size_bytes: int) -> float:
+        """Send one ``size_bytes`` message on ``key`` (so that the first real one of that size
+        does not pay the session's first-time costs); returns how long it took [s, wall]."""
+        ...
+
     def liveliness_subscribe(
         self, key: str, callback: LivelinessCallback, history: bool = True
     ) -> Handle: ...

@@ -86,6 +86,10 @@ class Keys:
         """The object name in a liveliness token key."""
         return key.rsplit("/", 1)[-1]
 
+    def warm_up(self) -> str:
+        """The key a session's warm-up message goes to (no o2ca2 entity subscribes to it)."""
+        return f"{self.prefix}/warm-up"
+
     def naming_root(self, service_prefix: str = "ns") -> str:
         """Shared root every name-server replica answers on: ``<prefix>/<service_prefix>``."""
         return f"{self.prefix}/{service_prefix}"

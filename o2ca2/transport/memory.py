@@ -223,6 +223,9 @@ class MemoryTransport:
         ident = self._add(self.bus.subscribers, (sub, self.id))
         return _Handle(lambda: (self.bus.subscribers.pop(ident, None), sub.close()))
 
+    def warm_up(self, key: str, size_bytes: int) -> float:
+        return 0.0  # nothing to warm in memory
+
     def declare_token(self, key: str) -> _Handle:
         ident = self._add(self.bus.tokens, (key, self.id))
         self.bus.token_event(key, True)

@@ -17,6 +17,7 @@ import contextlib
 import logging
 import math
 import threading
+import time
 from collections import OrderedDict
 from collections.abc import Callable
 from typing import Any
@@ -277,6 +278,15 @@ class ZenohTransport:
         handle = _Publisher(self, pub)
         self._entities.add(handle)
         return handle
+
+    def warm_up(self, key: str, size_bytes: int) -> float:
+        started = time.perf_counter()
+        publisher = self.declare_publisher(key)
+        try:
+            publisher.put(bytes(size_bytes))
+        finally:
+            publisher.undeclare()
+        return time.perf_counter() - started
 
     def subscribe(self, key: str, callback: SampleCallback) -> _Entity:
         def on_sample(sample: zenoh.Sample) -> None:
