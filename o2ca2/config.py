@@ -85,7 +85,7 @@ class SystemConfig(_Strict):
     # Before this process serves its first object, one message this large is sent through the
     # session to a key nobody subscribes to (Keys.warm_up): the first large message of a Zenoh
     # session takes 20–80 ms, in which the process's periodic threads missed their deadlines
-    # (the simulator host's first camera frames, docs/runtime.md). 0: no warm-up.
+    # (the simulator host's first camera frames, docs/performance.md). 0: no warm-up.
     warm_up_bytes: int = Field(default=1 << 20, ge=0)
     naming: NamingConfig = NamingConfig()
 
