@@ -242,9 +242,7 @@ class HighLevelController(HighLevelControllerSkeleton):
         self._layer.following_dofs = (bool(surge), bool(yaw))
 
     def set_wall_band(self, t_min_m: float, t_max_m: float) -> None:
-        if not (math.isfinite(t_min_m) and math.isfinite(t_max_m)):
-            raise InvalidWallBand(t_min_m=t_min_m, t_max_m=t_max_m, reason="not a number")
-        try:
+        try:  # WallAvoidance's rule (0 <= t_min < t_max <= tank radius) also refuses NaN
             self._layer.set_wall_band(t_min_m, t_max_m)
         except ValueError as exc:
             raise InvalidWallBand(t_min_m=t_min_m, t_max_m=t_max_m, reason=str(exc)) from None

@@ -82,6 +82,7 @@ from idl.supervision.target_following_scenario import (
     ScenarioProgress,
     TargetFollowingScenarioSkeleton,
 )
+from objects.controllers.behaviours import WallAvoidance
 from objects.controllers.link import Link, LinkDown
 from objects.supervision.report import (
     Sample,
@@ -540,18 +541,17 @@ class TargetFollowingScenario(TargetFollowingScenarioSkeleton):
 
 
 def _wall_band(band_m: tuple[float, float] | list[float] | None) -> tuple[float, float] | None:
-    """``task_wall_band_m`` checked: None, or (t_min, t_max) [m] with 0 ≤ t_min < t_max."""
+    """``task_wall_band_m`` checked by wall avoidance's own rule (None: keep the controller's)."""
     if band_m is None:
         return None
     try:
         t_min, t_max = (float(v) for v in band_m)
-    except (TypeError, ValueError):
-        t_min = t_max = math.nan
-    if not (math.isfinite(t_min) and math.isfinite(t_max) and 0.0 <= t_min < t_max):
+        WallAvoidance(t_min_m=t_min, t_max_m=t_max)  # 0 <= t_min < t_max <= the tank's radius
+    except (TypeError, ValueError) as exc:
         raise ValueError(
-            "TargetFollowingScenario: task_wall_band_m must be [t_min, t_max] in metres with"
-            f" 0 <= t_min < t_max, got {band_m!r}"
-        )
+            f"TargetFollowingScenario: task_wall_band_m must be [t_min, t_max] in metres, got"
+            f" {band_m!r} ({exc})"
+        ) from None
     return t_min, t_max
 
 

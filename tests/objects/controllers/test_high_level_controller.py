@@ -176,7 +176,7 @@ def test_the_wall_band_is_set_through_the_service(rig: Rig) -> None:
 @pytest.mark.parametrize(
     ("t_min_m", "t_max_m", "reason"),
     [(0.8, 0.5, "t_min_m < t_max_m"), (-0.1, 0.5, "0 <= t_min_m"), (0.5, 3.0, "tank_radius_m"),
-     (math.nan, 0.8, "not a number")],
+     (math.nan, 0.8, "got nan")],
 )  # fmt: skip
 def test_an_invalid_wall_band_is_refused_and_the_band_kept(
     rig: Rig, t_min_m: float, t_max_m: float, reason: str
