@@ -6,6 +6,13 @@ process may use real-time scheduling (root or CAP_SYS_NICE) the thread gets ``SC
 gets a nice value: unprivileged processes can only lower their priority, so priorities below the
 default (50) map to positive nice values and higher ones stay at nice 0. One warning per process
 says which fallback is in use.
+
+The process's other threads (the main thread, the transport's callback threads) run no object
+code on a schedule but often hold the interpreter lock an object thread waits for: where
+real-time scheduling is permitted, :func:`favour_other_threads` gives them nice
+:data:`OTHER_THREADS_NICE` once the process serves objects, so that programs starting on the
+same machine cannot keep a lock holder off the CPU while the object threads wait (an inversion
+of priorities through the interpreter lock).
 """
 
 from __future__ import annotations
@@ -13,10 +20,19 @@ from __future__ import annotations
 import logging
 import os
 import threading
+from pathlib import Path
 
-__all__ = ["DEFAULT_PRIORITY", "apply_thread_priority", "nice_for"]
+__all__ = [
+    "DEFAULT_PRIORITY",
+    "OTHER_THREADS_NICE",
+    "apply_thread_priority",
+    "favour_other_threads",
+    "nice_for",
+]
 
 DEFAULT_PRIORITY = 50
+OTHER_THREADS_NICE = -10  # the process's SCHED_OTHER threads once it serves objects (auto mode)
+_TASKS = Path("/proc/self/task")
 _log = logging.getLogger("o2ca2.runtime.priority")
 _warned = threading.Event()
 
@@ -59,3 +75,29 @@ def apply_thread_priority(priority: int | None, who: str, mode: str = "auto") ->
             applied,
         )
     return applied
+
+
+def favour_other_threads(mode: str = "auto") -> int:
+    """Give every ``SCHED_OTHER`` thread of this process nice :data:`OTHER_THREADS_NICE`.
+
+    Only in ``auto`` mode and where permitted (the same privilege as real-time scheduling);
+    threads created later inherit it from their creator. Children never inherit it
+    (``SCHED_RESET_ON_FORK``). Returns how many threads were changed (0: not permitted, not
+    Linux, or another mode).
+    """
+    if mode != "auto" or not _TASKS.is_dir() or not hasattr(os, "SCHED_RESET_ON_FORK"):
+        return 0
+    changed = 0
+    for task in _TASKS.iterdir():
+        tid = int(task.name)
+        try:
+            if os.sched_getscheduler(tid) & ~os.SCHED_RESET_ON_FORK != os.SCHED_OTHER:
+                continue  # an object thread (real-time) keeps its own priority
+            os.sched_setscheduler(tid, os.SCHED_OTHER | os.SCHED_RESET_ON_FORK, os.sched_param(0))
+            os.setpriority(os.PRIO_PROCESS, tid, OTHER_THREADS_NICE)
+            changed += 1
+        except ProcessLookupError:  # the thread ended meanwhile
+            continue
+        except PermissionError:
+            return changed
+    return changed

@@ -19,6 +19,7 @@ from o2ca2.clock import clock
 from o2ca2.config import SystemConfig
 from o2ca2.interface import InterfaceSpec, Skeleton, Stub
 from o2ca2.runtime.periodic import OverrunPolicy
+from o2ca2.runtime.priority import OTHER_THREADS_NICE, favour_other_threads
 from o2ca2.runtime.servant import Servant
 from o2ca2.transport.base import Handle, Transport
 from o2ca2.transport.keyexpr import Keys, check_name
@@ -89,7 +90,7 @@ class System:
         self.resolved: dict[str, str] = {}  # name -> key prefix, from a name server
         self._lock = threading.Lock()
         self._closed = False
-        self._warmed_up = False  # the session's first large message sent (warm_up_bytes)
+        self._started_once = False  # _before_first_start ran (the first object's start)
         _register_exit(self.close)
 
     # ------------------------------------------------------------------------------ objects
@@ -128,19 +129,29 @@ class System:
             )
             servant.enabled = enabled
             self._servants[name] = servant
-        self._warm_up()
+        self._before_first_start()
         try:
             return servant.start()
         except BaseException:
             servant.stop(1.0)
             raise
 
-    def _warm_up(self) -> None:
-        """Once, before the first object starts: the session's first large message
-        (``SystemConfig.warm_up_bytes``), so that no periodic thread is running while it goes."""
-        if self._warmed_up or self.config.warm_up_bytes == 0:
+    def _before_first_start(self) -> None:
+        """Once, before the first object starts: the process's other threads favoured
+        (:func:`~o2ca2.runtime.priority.favour_other_threads`), then the session's warm-up."""
+        if self._started_once:
             return
-        self._warmed_up = True
+        self._started_once = True
+        favoured = favour_other_threads(self.config.priorities)
+        if favoured:
+            _log.debug("%d threads of the process at nice %d", favoured, OTHER_THREADS_NICE)
+        self._warm_up()
+
+    def _warm_up(self) -> None:
+        """The session's first large message (``SystemConfig.warm_up_bytes``), sent before any
+        periodic thread of the process is running."""
+        if self.config.warm_up_bytes == 0:
+            return
         try:
             took_s = self.transport.warm_up(self.keys.warm_up(), self.config.warm_up_bytes)
         except Exception as exc:  # best effort: the objects start anyway
