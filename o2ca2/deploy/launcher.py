@@ -356,7 +356,7 @@ class Launcher:
 
 
 def _said(child: Child, text: str) -> bool:
-    return any(text in line for line in child.log.tail)
+    return child.log.said(text)
 
 
 def _interactive(obj: ObjectSpec) -> bool:

@@ -27,7 +27,8 @@ class ProcessLog:
         self.sink = sink
         self.label = label
         self.path = path
-        self.tail: collections.deque[str] = collections.deque(maxlen=_TAIL_LINES)
+        self._tail: collections.deque[str] = collections.deque(maxlen=_TAIL_LINES)
+        self._tail_lock = threading.Lock()  # the pump appends while the launcher reads
         self._file: IO[str] | None = None
         if path is not None:
             path.parent.mkdir(parents=True, exist_ok=True)
@@ -36,7 +37,8 @@ class ProcessLog:
     def line(self, text: str) -> None:
         """Record one line of the process's own output."""
         text = text.rstrip("\n")
-        self.tail.append(text)
+        with self._tail_lock:
+            self._tail.append(text)
         with self.sink.lock:
             if self._file is not None:
                 self._file.write(text + "\n")
@@ -64,7 +66,12 @@ class ProcessLog:
 
     def last_lines(self, count: int = 10) -> list[str]:
         """The last ``count`` lines the process printed."""
-        return list(self.tail)[-count:]
+        with self._tail_lock:
+            return list(self._tail)[-count:]
+
+    def said(self, text: str) -> bool:
+        """Whether one of the last lines the process printed contains ``text``."""
+        return any(text in line for line in self.last_lines(_TAIL_LINES))
 
     def close(self) -> None:
         with self.sink.lock:

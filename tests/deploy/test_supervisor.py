@@ -52,8 +52,8 @@ def supervisor(tmp_path: Path):
 def test_stops_in_reverse_order_and_cleanly(supervisor: Supervisor, tmp_path: Path) -> None:
     a = supervisor.start(_spec("a", "serve"))
     b = supervisor.start(_spec("b", "serve"))
-    assert _wait(lambda: "fake serve up" in "".join(a.log.tail) + "|" and len(b.log.tail) > 0)
-    assert _wait(lambda: any("up" in line for line in a.log.tail))
+    assert _wait(lambda: a.log.said("fake serve up") and len(b.log.last_lines()) > 0)
+    assert _wait(lambda: a.log.said("up"))
     assert supervisor.stop_all(grace_s=5.0) is True
     text = supervisor.out.getvalue()  # type: ignore[attr-defined]
     assert text.index("h/b | --- stopped") < text.index("h/a | --- stopped")
@@ -90,7 +90,7 @@ def test_never_policy_leaves_failed_process_stopped(supervisor: Supervisor) -> N
 @pytest.mark.timeout(30)
 def test_stubborn_process_is_killed_and_stop_is_unclean(supervisor: Supervisor) -> None:
     child = supervisor.start(_spec("s", "stubborn"))
-    assert _wait(lambda: len(child.log.tail) > 0)
+    assert _wait(lambda: len(child.log.last_lines()) > 0)
     assert supervisor.stop_all(grace_s=0.5) is False
     assert child.killed and not _alive(child.pid)
 
