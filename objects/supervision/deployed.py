@@ -20,16 +20,20 @@ arrival, :data:`BASELINE`; ``--plan dof_tests``: the thesis's learning experimen
 
 from __future__ import annotations
 
+import contextlib
 import json
 import math
 import os
 import re
 import shutil
+import signal
 import subprocess
 import sys
 import tempfile
+import threading
 import time
 from collections import Counter
+from collections.abc import Iterator
 from pathlib import Path
 from typing import Any
 
@@ -159,6 +163,25 @@ def seed_object(obj: dict[str, Any], seed: int) -> None:
         params["seed"] = LEARNER_SEED_BASE[dof] + int(seed)
 
 
+@contextlib.contextmanager
+def _sigterm_raises() -> Iterator[None]:
+    """While the launch runs, SIGTERM raises ``SystemExit`` (in the main thread, when no handler
+    was installed), so that the ``finally`` below stops the launcher instead of orphaning it."""
+
+    def _exit(signum: int, _frame: object) -> None:
+        raise SystemExit(128 + signum)
+
+    main = threading.current_thread() is threading.main_thread()
+    if not main or signal.getsignal(signal.SIGTERM) is not signal.SIG_DFL:
+        yield
+        return
+    signal.signal(signal.SIGTERM, _exit)
+    try:
+        yield
+    finally:
+        signal.signal(signal.SIGTERM, signal.SIG_DFL)
+
+
 def run_deployed(
     deployment: Path,
     time_scale: float,
@@ -221,7 +244,7 @@ def run_deployed(
     samples: list[tuple[float, float]] = []
     per_process: list[dict[int, float]] = []
     t0 = time.monotonic()
-    with log.open("w") as sink:
+    with log.open("w") as sink, _sigterm_raises():
         proc = subprocess.Popen(cmd, stdout=sink, stderr=subprocess.STDOUT)
         try:
             while proc.poll() is None:

@@ -3,6 +3,8 @@
 from __future__ import annotations
 
 import math
+import subprocess
+import sys
 
 import pytest
 
@@ -147,3 +149,28 @@ def test_task_table_gives_the_circle_and_the_push_per_seed() -> None:
     lines = deployed.task_table([run, {"seed": 4, "scenario": {}}]).splitlines()
     assert lines[2] == "| 2 | 1.00 | +0.26 | +0.98 | 1.14 | 0.90 | 0.49 | 1.60 | 3 | 0 |"
     assert lines[3] == "| 4 | — | — | — | — | — | — | — | — | — |"  # a run that ended early
+
+
+SIGTERM_SCRIPT = """
+import os, signal, subprocess, sys, time
+from objects.supervision.deployed import _sigterm_raises
+child = subprocess.Popen([sys.executable, "-c", "import time; time.sleep(60)"])
+try:
+    with _sigterm_raises():
+        try:
+            os.kill(os.getpid(), signal.SIGTERM)
+            time.sleep(5)
+        finally:
+            child.terminate()  # what run_deployed does with the launcher
+            child.wait(10)
+except SystemExit as exc:
+    print("exit", exc.code, child.returncode, signal.getsignal(signal.SIGTERM) is signal.SIG_DFL)
+"""
+
+
+@pytest.mark.timeout(60)
+def test_sigterm_stops_the_launcher_instead_of_orphaning_it() -> None:
+    out = subprocess.run(
+        [sys.executable, "-c", SIGTERM_SCRIPT], capture_output=True, text=True, timeout=50
+    )
+    assert out.stdout.split() == ["exit", "143", "-15", "True"], out.stderr
