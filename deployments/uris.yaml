@@ -43,7 +43,7 @@ hosts:
          parameters: {camera: forward}}
       - {name: camera_downward, class: "simulator.objects:CameraDevice", group: simulator,
          parameters: {camera: downward}}
-      # last of its group: the 10 ms physics thread starts once its process has served the rest
+      # last of its group (a host starts its periodic threads once it has served every object)
       - {name: simulator, class: "simulator.objects:SimulatorObject", group: simulator}
 
       - {name: thruster_x1, class: "objects.actuators.thruster:Thruster",

@@ -121,8 +121,13 @@ def run_objects(
                     priority=spec.priority,
                     overrun=spec.overrun,
                     enabled=spec.enabled,
+                    start_periodic=False,
                 )
             )
+        # Every object reachable before any periodic thread runs: declaring an object's
+        # queryable held the interpreter lock for up to 65 ms (docs/performance.md, "Start-up").
+        for handle in handles:
+            handle.start_periodic()
         print("o2ca2-host ready:", " ".join(h.name for h in handles), flush=True)
         while not stop.wait(0.1):
             if handles and all(h.stopped for h in handles):

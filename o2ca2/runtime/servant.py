@@ -90,8 +90,12 @@ class Servant:
 
     # ----------------------------------------------------------------------------- lifecycle
 
-    def start(self) -> Servant:
-        """Start both threads, then make the object reachable (queryable, then token)."""
+    def start(self, periodic: bool = True) -> Servant:
+        """Start both threads, then make the object reachable (queryable, then token).
+
+        ``periodic=False`` leaves the periodic thread to :meth:`start_periodic` (a host serves
+        all its objects first: a declaration can hold the interpreter lock for tens of ms).
+        """
         tr = self.system.transport
         on_start = getattr(self.obj, "on_start", None)
         if callable(on_start):
@@ -99,14 +103,22 @@ class Servant:
                 on_start()
         self.state = "running"
         self._requests.start()
-        if self._periodic is not None:
-            self._periodic.start()
+        if periodic:
+            self.start_periodic()
         # One queryable: its callback only enqueues operations (or answers an error at once) and
         # answers meta-services inline. (direct=True, on zenoh's own thread, measured no faster.)
         self._declared.append(tr.declare_queryable(f"{self.root}/**", self.handle_query))
         self._declared.append(tr.declare_token(self.system.keys.token(self.name)))
         self.log.info("%s (%s) running", self.name, self.spec.name)
         return self
+
+    def start_periodic(self) -> None:
+        """Start the periodic thread, once, while the object runs (none: nothing to do)."""
+        with self._state_lock:
+            if self._periodic is None or self.state != "running":
+                return
+            if self._periodic.thread.ident is None:
+                self._periodic.start()
 
     def stop(self, timeout: float = 5.0) -> bool:
         """Stop the object; True when both threads joined within ``timeout`` [s, wall]."""

@@ -105,8 +105,12 @@ class System:
         overrun: OverrunPolicy = "skip",
         queue_size: int | None = None,
         enabled: bool = True,
+        start_periodic: bool = True,
     ) -> Servant:
-        """Run ``obj`` as ``name`` until stopped; returns its handle (see :func:`o2ca2.serve`)."""
+        """Run ``obj`` as ``name`` until stopped; returns its handle (see :func:`o2ca2.serve`).
+
+        ``start_periodic=False``: the object is reachable but its periodic thread waits for
+        :meth:`Servant.start_periodic` (how a host starts a process's objects together)."""
         check_name(name)
         if self._closed:
             raise errors.Stopped(name, "", "the system is closed")
@@ -131,7 +135,7 @@ class System:
             self._servants[name] = servant
         self._before_first_start()
         try:
-            return servant.start()
+            return servant.start(periodic=start_periodic)
         except BaseException:
             servant.stop(1.0)
             raise
