@@ -166,7 +166,7 @@ def seed_object(obj: dict[str, Any], seed: int) -> None:
 @contextlib.contextmanager
 def _sigterm_raises() -> Iterator[None]:
     """While the launch runs, SIGTERM raises ``SystemExit`` (in the main thread, when no handler
-    was installed), so that the ``finally`` below stops the launcher instead of orphaning it."""
+    was installed), so that run_deployed's ``finally`` stops the launcher, never orphaned."""
 
     def _exit(signum: int, _frame: object) -> None:
         raise SystemExit(128 + signum)
