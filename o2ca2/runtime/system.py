@@ -8,10 +8,11 @@ joins the transport's threads (so an unclosed session cannot hang the process).
 
 from __future__ import annotations
 
+import contextlib
 import logging
 import signal
 import threading
-from collections.abc import Callable
+from collections.abc import Callable, Iterator
 from typing import Any, TypeVar
 
 from o2ca2 import errors
@@ -46,16 +47,31 @@ def _register_exit(fn: Callable[[], None]) -> None:
     atexit.register(fn)
 
 
-def _sigterm_exits() -> None:
+def _sigterm_exits() -> bool:
     """Make SIGTERM raise ``SystemExit`` in the main thread (so ``with``/exit hooks stop every
-    object and close the session), unless the program installed its own handler."""
+    object and close the session), unless the program installed its own handler; True when
+    this call installed it."""
     if threading.current_thread() is not threading.main_thread():
-        return
+        return False
     try:
         if signal.getsignal(signal.SIGTERM) is signal.SIG_DFL:
             signal.signal(signal.SIGTERM, _raise_exit)
+            return True
     except (ValueError, OSError):  # not the main interpreter / unsupported
         pass
+    return False
+
+
+@contextlib.contextmanager
+def sigterm_raises() -> Iterator[None]:
+    """While inside, SIGTERM raises ``SystemExit`` as after :func:`init` (so that ``finally``
+    blocks run, e.g. one stopping a child process); the default handler comes back after."""
+    installed = _sigterm_exits()
+    try:
+        yield
+    finally:
+        if installed:
+            signal.signal(signal.SIGTERM, signal.SIG_DFL)
 
 
 def _raise_exit(signum: int, _frame: Any) -> None:

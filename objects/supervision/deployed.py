@@ -20,25 +20,22 @@ arrival, :data:`BASELINE`; ``--plan dof_tests``: the thesis's learning experimen
 
 from __future__ import annotations
 
-import contextlib
 import json
 import math
 import os
 import re
 import shutil
-import signal
 import subprocess
 import sys
 import tempfile
-import threading
 import time
 from collections import Counter
-from collections.abc import Iterator
 from pathlib import Path
 from typing import Any
 
 import yaml
 
+from o2ca2.runtime.system import sigterm_raises
 from objects.controllers.latency import parse_line
 from objects.supervision.thesis_setup import LEARNER_SEED_BASE
 
@@ -163,25 +160,6 @@ def seed_object(obj: dict[str, Any], seed: int) -> None:
         params["seed"] = LEARNER_SEED_BASE[dof] + int(seed)
 
 
-@contextlib.contextmanager
-def _sigterm_raises() -> Iterator[None]:
-    """While the launch runs, SIGTERM raises ``SystemExit`` (in the main thread, when no handler
-    was installed), so that run_deployed's ``finally`` stops the launcher, never orphaned."""
-
-    def _exit(signum: int, _frame: object) -> None:
-        raise SystemExit(128 + signum)
-
-    main = threading.current_thread() is threading.main_thread()
-    if not main or signal.getsignal(signal.SIGTERM) is not signal.SIG_DFL:
-        yield
-        return
-    signal.signal(signal.SIGTERM, _exit)
-    try:
-        yield
-    finally:
-        signal.signal(signal.SIGTERM, signal.SIG_DFL)
-
-
 def run_deployed(
     deployment: Path,
     time_scale: float,
@@ -244,7 +222,7 @@ def run_deployed(
     samples: list[tuple[float, float]] = []
     per_process: list[dict[int, float]] = []
     t0 = time.monotonic()
-    with log.open("w") as sink, _sigterm_raises():
+    with log.open("w") as sink, sigterm_raises():  # a SIGTERM stops the launcher too
         proc = subprocess.Popen(cmd, stdout=sink, stderr=subprocess.STDOUT)
         try:
             while proc.poll() is None:

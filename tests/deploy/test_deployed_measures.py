@@ -153,10 +153,10 @@ def test_task_table_gives_the_circle_and_the_push_per_seed() -> None:
 
 SIGTERM_SCRIPT = """
 import os, signal, subprocess, sys, time
-from objects.supervision.deployed import _sigterm_raises
+from o2ca2.runtime.system import sigterm_raises
 child = subprocess.Popen([sys.executable, "-c", "import time; time.sleep(60)"])
 try:
-    with _sigterm_raises():
+    with sigterm_raises():  # as objects.supervision.deployed.run_deployed
         try:
             os.kill(os.getpid(), signal.SIGTERM)
             time.sleep(5)
