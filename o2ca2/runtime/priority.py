@@ -12,15 +12,18 @@ code on a schedule but often hold the interpreter lock an object thread waits fo
 real-time scheduling is permitted, :func:`favour_other_threads` gives them nice
 :data:`OTHER_THREADS_NICE` once the process serves objects, so that programs starting on the
 same machine cannot keep a lock holder off the CPU while the object threads wait (an inversion
-of priorities through the interpreter lock).
+of priorities through the interpreter lock); threads started later take it as they start.
 """
 
 from __future__ import annotations
 
+import contextlib
 import logging
 import os
+import sys
 import threading
 from pathlib import Path
+from typing import Any
 
 __all__ = [
     "DEFAULT_PRIORITY",
@@ -80,24 +83,46 @@ def apply_thread_priority(priority: int | None, who: str, mode: str = "auto") ->
 def favour_other_threads(mode: str = "auto") -> int:
     """Give every ``SCHED_OTHER`` thread of this process nice :data:`OTHER_THREADS_NICE`.
 
-    Only in ``auto`` mode and where permitted (the same privilege as real-time scheduling);
-    threads created later inherit it from their creator. Children never inherit it
-    (``SCHED_RESET_ON_FORK``). Returns how many threads were changed (0: not permitted, not
-    Linux, or another mode).
+    Only in ``auto`` mode and where permitted (the same privilege as real-time scheduling).
+    Children never inherit it (``SCHED_RESET_ON_FORK``), and since the kernel applies that reset
+    to new threads as well, every thread later started from :mod:`threading` (the transport's
+    callback threads, thread pools) takes the nice itself as it starts (a one-shot
+    :func:`threading.setprofile` hook; a profile function set before is kept). Returns how many
+    threads were changed (0: not permitted, not Linux, or another mode).
     """
     if mode != "auto" or not _TASKS.is_dir() or not hasattr(os, "SCHED_RESET_ON_FORK"):
         return 0
     changed = 0
     for task in _TASKS.iterdir():
-        tid = int(task.name)
         try:
-            if os.sched_getscheduler(tid) & ~os.SCHED_RESET_ON_FORK != os.SCHED_OTHER:
-                continue  # an object thread (real-time) keeps its own priority
-            os.sched_setscheduler(tid, os.SCHED_OTHER | os.SCHED_RESET_ON_FORK, os.sched_param(0))
-            os.setpriority(os.PRIO_PROCESS, tid, OTHER_THREADS_NICE)
-            changed += 1
+            changed += _favour(int(task.name))
         except ProcessLookupError:  # the thread ended meanwhile
             continue
         except PermissionError:
             return changed
+    if changed:
+        _favour_threads_started_later()
     return changed
+
+
+def _favour(tid: int) -> bool:
+    """Thread ``tid`` at nice :data:`OTHER_THREADS_NICE` unless it is real-time (an object thread
+    keeps its own priority); whether it was changed."""
+    if os.sched_getscheduler(tid) & ~os.SCHED_RESET_ON_FORK != os.SCHED_OTHER:
+        return False
+    os.sched_setscheduler(tid, os.SCHED_OTHER | os.SCHED_RESET_ON_FORK, os.sched_param(0))
+    os.setpriority(os.PRIO_PROCESS, tid, OTHER_THREADS_NICE)
+    return True
+
+
+def _favour_threads_started_later() -> None:
+    previous = threading.getprofile()
+
+    def favour_on_start(frame: Any, event: str, arg: Any) -> Any:
+        sys.setprofile(previous)  # one shot: the thread's own profile function, if any, goes on
+        with contextlib.suppress(OSError):
+            _favour(threading.get_native_id())
+        return previous(frame, event, arg) if previous is not None else None
+
+    if getattr(previous, "__name__", "") != favour_on_start.__name__:  # once per process
+        threading.setprofile(favour_on_start)
