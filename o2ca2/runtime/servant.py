@@ -90,10 +90,10 @@ class Servant:
 
     # ----------------------------------------------------------------------------- lifecycle
 
-    def start(self, periodic: bool = True) -> Servant:
+    def start(self, start_periodic: bool = True) -> Servant:
         """Start both threads, then make the object reachable (queryable, then token).
 
-        ``periodic=False`` leaves the periodic thread to :meth:`start_periodic` (a host serves
+        ``start_periodic=False`` leaves the periodic thread to :meth:`start_periodic` (a host serves
         all its objects first: a declaration can hold the interpreter lock for tens of ms).
         """
         tr = self.system.transport
@@ -103,7 +103,7 @@ class Servant:
                 on_start()
         self.state = "running"
         self._requests.start()
-        if periodic:
+        if start_periodic:
             self.start_periodic()
         # One queryable: its callback only enqueues operations (or answers an error at once) and
         # answers meta-services inline. (direct=True, on zenoh's own thread, measured no faster.)

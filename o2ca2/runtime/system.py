@@ -151,7 +151,7 @@ class System:
             self._servants[name] = servant
         self._before_first_start()
         try:
-            return servant.start(periodic=start_periodic)
+            return servant.start(start_periodic=start_periodic)
         except BaseException:
             servant.stop(1.0)
             raise
