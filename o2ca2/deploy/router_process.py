@@ -2,7 +2,10 @@
 
 It opens a router-mode Zenoh session from the generated configuration (TLS, usrpwd and ACL
 included), prints one ``router <name> up: <endpoints>`` line, and keeps it open until SIGTERM or
-SIGINT, then closes the session and exits 0. No secret is ever printed.
+SIGINT, then closes the session and exits 0. No secret is ever printed. Every message between two
+processes passes through a router, so where real-time scheduling is permitted its threads run at
+the nice the object processes give their plain threads
+(:func:`o2ca2.runtime.priority.favour_this_process`).
 """
 
 from __future__ import annotations
@@ -24,6 +27,9 @@ def main(argv: list[str] | None = None) -> int:
         return 2
     import zenoh
 
+    from o2ca2.runtime.priority import favour_this_process
+
+    favour_this_process()  # before the session starts its threads: they inherit it
     path = Path(args[0])
     data = json.loads(path.read_text())
     name = data.get("metadata", {}).get("name", "router")

@@ -30,6 +30,7 @@ __all__ = [
     "OTHER_THREADS_NICE",
     "apply_thread_priority",
     "favour_other_threads",
+    "favour_this_process",
     "nice_for",
 ]
 
@@ -103,6 +104,22 @@ def favour_other_threads(mode: str = "auto") -> int:
     if changed:
         _favour_threads_started_later()
     return changed
+
+
+def favour_this_process(mode: str = "auto") -> bool:
+    """The calling thread, and every thread started from it later, at nice
+    :data:`OTHER_THREADS_NICE`: for a process that runs no object but carries the objects'
+    messages (a host's router), called before it starts its threads. Plain inheritance, no
+    ``SCHED_RESET_ON_FORK``: such a process starts no other program. Only in ``auto`` mode and
+    where permitted; whether it was applied.
+    """
+    if mode != "auto" or not hasattr(os, "SCHED_RESET_ON_FORK"):
+        return False
+    try:
+        os.setpriority(os.PRIO_PROCESS, threading.get_native_id(), OTHER_THREADS_NICE)
+    except PermissionError:
+        return False
+    return True
 
 
 def _favour(tid: int) -> bool:

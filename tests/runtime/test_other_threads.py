@@ -69,6 +69,44 @@ def test_auto_gives_the_other_threads_their_nice_and_keeps_object_threads_real_t
     assert got["child"] == got["before"]  # never inherited by a child process
 
 
+PROCESS_SCRIPT = """
+import json, os, threading, time
+from o2ca2.runtime.priority import favour_this_process
+
+before = os.getpriority(os.PRIO_PROCESS, 0)
+applied = favour_this_process({mode!r})
+nices = {{}}
+def record():
+    nices["started-later"] = os.getpriority(os.PRIO_PROCESS, threading.get_native_id())
+t = threading.Thread(target=record)
+t.start()
+t.join()
+nices["MainThread"] = os.getpriority(os.PRIO_PROCESS, threading.get_native_id())
+print(json.dumps({{"before": before, "applied": applied, "nices": nices}}))
+"""
+
+
+def _run_process(mode: str) -> dict:
+    out = subprocess.run(
+        [sys.executable, "-c", PROCESS_SCRIPT.format(mode=mode)],
+        capture_output=True,
+        text=True,
+        timeout=50,
+        check=True,
+    )
+    return json.loads(out.stdout.strip().splitlines()[-1])
+
+
+@pytest.mark.skipif(not _may_favour(), reason="needs root (or CAP_SYS_NICE) and Linux")
+def test_a_router_process_favours_itself_and_every_thread_it_starts() -> None:
+    got = _run_process("auto")
+    assert got["applied"] is True
+    assert got["nices"] == {"MainThread": OTHER_THREADS_NICE, "started-later": OTHER_THREADS_NICE}
+    off = _run_process("off")
+    assert off["applied"] is False
+    assert set(off["nices"].values()) == {off["before"]}
+
+
 def test_off_leaves_every_thread_as_it_was() -> None:
     got = _run("off")
     assert {nice for _fifo, nice in got["threads"].values()} == {got["before"]}
