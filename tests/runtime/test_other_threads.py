@@ -42,9 +42,10 @@ print(json.dumps({{"before": before, "threads": threads, "child": child,
 """
 
 
-def _run(mode: str) -> dict:
+def _run(mode: str, script: str = SCRIPT) -> dict:
+    """``script`` for ``mode`` in a child process; its last line, as JSON."""
     out = subprocess.run(
-        [sys.executable, "-c", SCRIPT.format(mode=mode)],
+        [sys.executable, "-c", script.format(mode=mode)],
         capture_output=True,
         text=True,
         timeout=50,
@@ -86,23 +87,12 @@ print(json.dumps({{"before": before, "applied": applied, "nices": nices}}))
 """
 
 
-def _run_process(mode: str) -> dict:
-    out = subprocess.run(
-        [sys.executable, "-c", PROCESS_SCRIPT.format(mode=mode)],
-        capture_output=True,
-        text=True,
-        timeout=50,
-        check=True,
-    )
-    return json.loads(out.stdout.strip().splitlines()[-1])
-
-
 @pytest.mark.skipif(not _may_favour(), reason="needs root (or CAP_SYS_NICE) and Linux")
 def test_a_router_process_favours_itself_and_every_thread_it_starts() -> None:
-    got = _run_process("auto")
+    got = _run("auto", PROCESS_SCRIPT)
     assert got["applied"] is True
     assert got["nices"] == {"MainThread": OTHER_THREADS_NICE, "started-later": OTHER_THREADS_NICE}
-    off = _run_process("off")
+    off = _run("off", PROCESS_SCRIPT)
     assert off["applied"] is False
     assert set(off["nices"].values()) == {off["before"]}
 
