@@ -12,18 +12,15 @@ code on a schedule but often hold the interpreter lock an object thread waits fo
 real-time scheduling is permitted, :func:`favour_other_threads` gives them nice
 :data:`OTHER_THREADS_NICE` once the process serves objects, so that programs starting on the
 same machine cannot keep a lock holder off the CPU while the object threads wait (an inversion
-of priorities through the interpreter lock); threads started later take it as they start.
+of priorities through the interpreter lock).
 """
 
 from __future__ import annotations
 
-import contextlib
 import logging
 import os
-import sys
 import threading
 from pathlib import Path
-from typing import Any
 
 __all__ = [
     "DEFAULT_PRIORITY",
@@ -86,23 +83,26 @@ def favour_other_threads(mode: str = "auto") -> int:
 
     Only in ``auto`` mode and where permitted (the same privilege as real-time scheduling).
     Children never inherit it (``SCHED_RESET_ON_FORK``), and since the kernel applies that reset
-    to new threads as well, every thread later started from :mod:`threading` (the transport's
-    callback threads, thread pools) takes the nice itself as it starts (a one-shot
-    :func:`threading.setprofile` hook; a profile function set before is kept). Returns how many
-    threads were changed (0: not permitted, not Linux, or another mode).
+    to new threads as well, threads started later (the transport's callback threads, thread
+    pools) start at nice 0: giving them the nice too was measured and not kept
+    (docs/performance.md, "Threads started later"). Returns how many threads were changed (0:
+    not permitted, not Linux, or another mode).
     """
     if mode != "auto" or not _TASKS.is_dir() or not hasattr(os, "SCHED_RESET_ON_FORK"):
         return 0
     changed = 0
     for task in _TASKS.iterdir():
+        tid = int(task.name)
         try:
-            changed += _favour(int(task.name))
+            if os.sched_getscheduler(tid) & ~os.SCHED_RESET_ON_FORK != os.SCHED_OTHER:
+                continue  # an object thread (real-time) keeps its own priority
+            os.sched_setscheduler(tid, os.SCHED_OTHER | os.SCHED_RESET_ON_FORK, os.sched_param(0))
+            os.setpriority(os.PRIO_PROCESS, tid, OTHER_THREADS_NICE)
+            changed += 1
         except ProcessLookupError:  # the thread ended meanwhile
             continue
         except PermissionError:
             return changed
-    if changed:
-        _favour_threads_started_later()
     return changed
 
 
@@ -120,26 +120,3 @@ def favour_this_process(mode: str = "auto") -> bool:
     except PermissionError:
         return False
     return True
-
-
-def _favour(tid: int) -> bool:
-    """Thread ``tid`` at nice :data:`OTHER_THREADS_NICE` unless it is real-time (an object thread
-    keeps its own priority); whether it was changed."""
-    if os.sched_getscheduler(tid) & ~os.SCHED_RESET_ON_FORK != os.SCHED_OTHER:
-        return False
-    os.sched_setscheduler(tid, os.SCHED_OTHER | os.SCHED_RESET_ON_FORK, os.sched_param(0))
-    os.setpriority(os.PRIO_PROCESS, tid, OTHER_THREADS_NICE)
-    return True
-
-
-def _favour_threads_started_later() -> None:
-    previous = threading.getprofile()
-
-    def favour_on_start(frame: Any, event: str, arg: Any) -> Any:
-        sys.setprofile(previous)  # one shot: the thread's own profile function, if any, goes on
-        with contextlib.suppress(OSError):
-            _favour(threading.get_native_id())
-        return previous(frame, event, arg) if previous is not None else None
-
-    if getattr(previous, "__name__", "") != favour_on_start.__name__:  # once per process
-        threading.setprofile(favour_on_start)

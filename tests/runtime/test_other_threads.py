@@ -23,13 +23,8 @@ from o2ca2.runtime.system import System
 from o2ca2.testing.demo import Counter
 
 before = os.getpriority(os.PRIO_PROCESS, 0)
-profiled = set()  # a profile function of the program's own goes on in threads started later
-threading.setprofile(lambda frame, event, arg: profiled.add(threading.current_thread().name))
 with System(SystemConfig(priorities={mode!r}, warm_up_bytes=0)) as system:
     system.serve(Counter(), "c", period_s=0.01, priority=60)
-    time.sleep(0.1)
-    later = threading.Thread(target=time.sleep, args=(0.3,), name="started-later")
-    later.start()  # by the favoured main thread: the kernel resets a new thread's nice
     time.sleep(0.1)
     threads = {{}}
     for t in threading.enumerate():
@@ -37,8 +32,7 @@ with System(SystemConfig(priorities={mode!r}, warm_up_bytes=0)) as system:
         policy = os.sched_getscheduler(tid) & ~os.SCHED_RESET_ON_FORK
         threads[t.name] = [policy == os.SCHED_FIFO, os.getpriority(os.PRIO_PROCESS, tid)]
     child = int(os.popen("nice").read())  # a child process of the favoured main thread
-print(json.dumps({{"before": before, "threads": threads, "child": child,
-                  "profiled": "started-later" in profiled}}))
+print(json.dumps({{"before": before, "threads": threads, "child": child}}))
 """
 
 
@@ -65,8 +59,6 @@ def test_auto_gives_the_other_threads_their_nice_and_keeps_object_threads_real_t
     assert threads["MainThread"] == [False, OTHER_THREADS_NICE]
     assert threads["c:periodic"][0] is True  # the object's threads stay SCHED_FIFO
     assert threads["c:requests"][0] is True
-    assert threads["started-later"] == [False, OTHER_THREADS_NICE]  # takes it as it starts
-    assert got["profiled"] is True
     assert got["child"] == got["before"]  # never inherited by a child process
 
 
