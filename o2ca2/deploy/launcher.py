@@ -218,7 +218,7 @@ class Launcher:
         self.prepare()
         timeout = self.loaded.spec.system.startup_timeout_s
         routers = [self.supervisor.start(self._router_child(h)) for h in self.hosts]
-        self._wait(lambda: [r for r in routers if not _said(r, " up:")], timeout, "router")
+        self._wait(lambda: [r for r in routers if not r.log.said(" up:")], timeout, "router")
         self._probe = Probe(self._system(self.hosts[0]))
         groups = list(self.groups)
         if self.options.name_server:
@@ -241,7 +241,7 @@ class Launcher:
             present, _ = self._probe.up() if self._probe else (set(), "")
             for label in started:
                 child = self._group_children[label]
-                if label in up or not _said(child, HOST_READY):
+                if label in up or not child.log.said(HOST_READY):
                     continue
                 if all(o in present for o in names[label]):
                     up.add(label)
@@ -353,10 +353,6 @@ class Launcher:
         clean = self.supervisor.stop_all(self.loaded.spec.system.stop_timeout_s)
         shutil.rmtree(self.run_dir, ignore_errors=True)
         return clean
-
-
-def _said(child: Child, text: str) -> bool:
-    return child.log.said(text)
 
 
 def _interactive(obj: ObjectSpec) -> bool:
