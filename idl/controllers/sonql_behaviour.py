@@ -91,6 +91,8 @@ class SonqlParameters(IdlStruct):
     """|f| = 1 counts as not observed: acts, learns nothing (false)"""
     action_limit: float = 0.0
     """largest |action| chosen, in (0, 1]; a change resets (0.5)"""
+    learning: bool = True
+    """false: acts on what it learnt, stores and updates nothing"""
 
 
 class SonqlStatistics(IdlStruct):
@@ -246,6 +248,7 @@ _SONQL_BEHAVIOUR_IDL = (
     "  controllers::LostSample lost_sample;\n"
     "  boolean saturation_unobserved;\n"
     "  double action_limit;\n"
+    "  @default(value=TRUE) boolean learning;\n"
     "};\n"
     "struct controllers::SonqlStatistics {\n"
     "  uint64 samples;\n"
@@ -264,7 +267,7 @@ _SONQL_BEHAVIOUR_IDL = (
 SONQL_BEHAVIOUR_INTERFACE = InterfaceSpec(
     name="controllers::SonqlBehaviour",
     idl_text=_SONQL_BEHAVIOUR_IDL,
-    version_hash="4ae5a19e863aa411",
+    version_hash="f53e31b0aede39a1",
     operations={
         "new_sample": OperationSpec(
             name="new_sample",

@@ -41,6 +41,10 @@ at about the same spacing; nearer, within ±``action_limit``; learning bootstrap
 resuming the sweep where the previous step stopped, so learning is continuous and requests are
 never kept waiting for more than one short step (thesis §5.7, Fig. 5.6).
 
+*Learning off* (``SonqlParameters.learning`` false): ``new_sample`` still computes the reward
+and answers the ε-greedy action of what was learnt, but stores no sample, and the periodic
+thread updates nothing; the first sample after learning is switched on again starts an episode.
+
 Parameters default to §7.1.1: one hidden layer of 6 neurons, α = 0.1, γ = 0.9, ε = 0.3, t = 0.5,
 learning with a_{t-1}.
 """
@@ -101,6 +105,7 @@ class SonqlBehaviour(SonqlBehaviourSkeleton):
         saturation_unobserved: bool = False,
         fill_budget: bool = False,
         action_limit: float = 0.5,
+        learning: bool = True,
         limit_normalized: bool = False,
         action_lookahead_s: float = 0.0,
         saturation_edge: float = 1.0,
@@ -162,6 +167,7 @@ class SonqlBehaviour(SonqlBehaviourSkeleton):
             lost_sample=_LOST_SAMPLES[lost_sample],
             saturation_unobserved=saturation_unobserved,
             action_limit=action_limit,
+            learning=learning,
         )
         self._agent = SONQL(self._config(self._parameters))
         self._reset_statistics()
@@ -170,6 +176,8 @@ class SonqlBehaviour(SonqlBehaviourSkeleton):
     # ------------------------------------------------------------------ periodic thread
 
     def step(self, tick: o2ca2.Tick) -> None:
+        if not self._parameters.learning:
+            return
         agent = self._agent
         cap = self._sweeps_per_sample
         if cap > 0.0 and agent.sweeps - self._sweeps_at_sample >= cap:
@@ -197,6 +205,12 @@ class SonqlBehaviour(SonqlBehaviourSkeleton):
         self._rewards.append(reward)
         self._last_reward = reward
         self._sweeps_at_sample = agent.sweeps
+        if not self._parameters.learning:  # act on what was learnt; no sample links across
+            self.forget_episode()
+            if state is None:
+                return 0.0
+            self._last_position, self._last_velocity = float(state[0]), float(state[1])
+            return self._act(state)
         bound = self._parameters.action_limit if self._limit_normalized else 1.0
         executed = (
             max(-bound, min(bound, executed_action)) if math.isfinite(executed_action) else None

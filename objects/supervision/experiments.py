@@ -7,9 +7,9 @@
   the maximum reward again.
 * :func:`approach_from_start` — both learnt DOFs from the learning's start (the far end of the
   X DOF: the target 2.1 m away).
-* :func:`follow_circle` — task achievement (Fig. 7.11–7.12): both learnt DOFs, learning goes on
-  (ε = :data:`~.thesis_setup.TASK_EPSILON`); from the learnt distance, the target moves on a
-  circle about the tank axis.
+* :func:`follow_circle` — task achievement (Fig. 7.11–7.12): both learnt DOFs (ε =
+  :data:`~.thesis_setup.TASK_EPSILON`, learning as :data:`~.thesis_setup.TASK_LEARNING`); from
+  the learnt distance, the target moves on a circle about the tank axis.
 * :func:`push_to_wall` — coordination (Fig. 7.13): the target is pushed towards the robot, which
   backs off until wall avoidance stops it between target and wall.
 * :func:`loaded_run` — a learner loaded from a file instead of learnt (e.g. a deployed run's
@@ -40,6 +40,7 @@ from objects.supervision.thesis_setup import (
     START_YAW_RAD,
     TARGET_NEAR_WALL_M,
     TASK_EPSILON,
+    TASK_LEARNING,
     TASK_WALL_BAND_M,
     TELEOP,
     iterations_to_learn,
@@ -104,10 +105,10 @@ def _greedy(loop: ClosedLoop, on: bool) -> None:
     _set_epsilon(loop, 0.0 if on else loop.config.sonql.get("epsilon", 0.3))
 
 
-def _set_epsilon(loop: ClosedLoop, epsilon: float) -> None:
+def _set_epsilon(loop: ClosedLoop, epsilon: float, learning: bool = True) -> None:
     for learner in loop.learners.values():
         p = learner.get_parameters()
-        learner.set_parameters(p.model_copy(update={"epsilon": epsilon}))
+        learner.set_parameters(p.model_copy(update={"epsilon": epsilon, "learning": learning}))
 
 
 def _task_loop(
@@ -116,13 +117,14 @@ def _task_loop(
     config: LoopConfig,
     epsilon: float,
 ) -> ClosedLoop:
-    """A closed loop with both learnt learners (their episode forgotten) at ε ``epsilon``."""
+    """A closed loop with both learnt learners (their episode forgotten) at ε ``epsilon``,
+    learning on or off as :data:`~.thesis_setup.TASK_LEARNING`."""
     loop = ClosedLoop(config)
     loop.learners["x"] = x_run.loop.learners["x"]
     loop.learners["yaw"] = yaw_run.loop.learners["yaw"]
     for learner in loop.learners.values():
         learner.forget_episode()
-    _set_epsilon(loop, epsilon)
+    _set_epsilon(loop, epsilon, TASK_LEARNING)
     return loop
 
 
@@ -247,7 +249,7 @@ def follow_circle(
     vision: bool = False,
     wall_band_m: tuple[float, float] | None = TASK_WALL_BAND_M,
 ) -> ClosedLoop:
-    """Both learnt DOFs follow a target moving on a circle (learning continues at ``epsilon``),
+    """Both learnt DOFs follow a target moving on a circle (at ε ``epsilon``),
     as the deployed scenario's ``presenting`` and ``following``: the robot at the tank centre
     with the target at the learnt distance in front of it for ``present_s``, the target moved to
     the circle's start, then ``duration_s`` on the circle (the records hold all three).

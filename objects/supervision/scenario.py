@@ -25,7 +25,8 @@ then, in the ``"main"`` plan (the main job; ``plan="dof_tests"`` ends here, with
 
 7. ``presenting`` and ``following`` — what each learner learnt is saved to ``report_dir``
    (``learnt_x.npz``, ``learnt_yaw.npz``); both DOFs act, both learners exploit it (ε =
-   :data:`~.thesis_setup.TASK_EPSILON` to the end of the push; learning goes on); the robot is
+   :data:`~.thesis_setup.TASK_EPSILON` to the end of the push; learning on or off as
+   ``task_learning``, :data:`~.thesis_setup.TASK_LEARNING`); the robot is
    put back at the tank centre facing +x with the target at the learnt distance in front of it
    (:data:`~.thesis_setup.FOLLOW_TARGET_START_M`) and held still for ``settle_s`` (target
    following and the thrusters off, then each learner starts a new episode: the placement is a
@@ -101,6 +102,7 @@ from objects.supervision.thesis_setup import (
     START_YAW_RAD,
     TARGET_NEAR_WALL_M,
     TASK_EPSILON,
+    TASK_LEARNING,
     TASK_WALL_BAND_M,
     TELEOP,
     move_out_s,
@@ -167,6 +169,7 @@ class TargetFollowingScenario(TargetFollowingScenarioSkeleton):
         push_s: float = 30.0,
         push_speed_m_s: float = 0.05,
         task_wall_band_m: tuple[float, float] | list[float] | None = TASK_WALL_BAND_M,
+        task_learning: bool = TASK_LEARNING,
         seed: int = 1,
         report_dir: str = "runs/target-following",
         print_every_s: float = 10.0,
@@ -203,6 +206,7 @@ class TargetFollowingScenario(TargetFollowingScenarioSkeleton):
             "presenting": settle_s + present_s + move_out_s(circle_radius_m, circle_speed_m_s),
         } | {phase: command[2] + return_s for phase, command in self._teleop.items()}
         self._epsilon: dict[str, float] = {}  # a learner's ε while its greedy test runs
+        self._task_learning = bool(task_learning)
         self._circle = (circle_radius_m, circle_speed_m_s)
         self._settle_s = settle_s
         self._present_s = present_s  # at the learnt distance, before the target is moved
@@ -326,7 +330,7 @@ class TargetFollowingScenario(TargetFollowingScenarioSkeleton):
             self._set_task_wall_band()
             self._hlc.call("set_following_dofs", True, True)
             for dof in self._sonql:
-                self._set_epsilon(dof, TASK_EPSILON)
+                self._set_epsilon(dof, TASK_EPSILON, learning=self._task_learning)
             self._hold()
             self._place(FOLLOW_ROBOT_START, FOLLOW_TARGET_START_M)
         elif phase == "following":
@@ -413,16 +417,17 @@ class TargetFollowingScenario(TargetFollowingScenarioSkeleton):
         except (LinkDown, o2ca2.IdlException) as exc:
             self._errors.append(f"{self._phase}: {exc}")
 
-    def _set_epsilon(self, dof: str, epsilon: float | None) -> None:
-        """ε = ``epsilon`` on ``dof``'s learner (its learning ε kept), or, with None, its learning
-        ε back; learning goes on."""
+    def _set_epsilon(self, dof: str, epsilon: float | None, learning: bool = True) -> None:
+        """ε = ``epsilon`` on ``dof``'s learner (its learning ε kept) and its learning on or off,
+        or, with None, its learning ε back and learning on."""
         link = self._sonql[dof]
         parameters = link.call("get_parameters")
         if epsilon is not None:
             self._epsilon.setdefault(dof, float(parameters.epsilon))
         else:
-            epsilon = self._epsilon.pop(dof, float(parameters.epsilon))
-        link.call("set_parameters", parameters.model_copy(update={"epsilon": epsilon}))
+            epsilon, learning = self._epsilon.pop(dof, float(parameters.epsilon)), True
+        update = {"epsilon": epsilon, "learning": learning}
+        link.call("set_parameters", parameters.model_copy(update=update))
 
     def _move_to_circle(self) -> None:
         radius, speed = self._circle

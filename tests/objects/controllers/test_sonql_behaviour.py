@@ -174,6 +174,35 @@ def test_a_saturated_position_is_not_learnt_from_but_acted_on() -> None:
     assert _db(plain).sample(len(_db(plain)) - 1).next_state[0] == pytest.approx(1.0)
 
 
+def test_with_learning_off_it_acts_on_what_it_learnt_and_stores_nothing() -> None:
+    """``learning`` false (a parameter, for a task run on a learnt behaviour): the learner answers
+    its greedy action and counts the reward, but the database and the network stay as they were;
+    switched on again, it learns from the next sample on, none linking across the frozen steps."""
+    learner = SonqlBehaviour("x", seed=4, epsilon=0.0)
+    for position in (0.6, 0.4, 0.2, 0.0):
+        learner.new_sample(position, -0.2, True, -0.25)
+    learner.step(None)  # type: ignore[arg-type]
+    learner.set_parameters(learner.get_parameters().model_copy(update={"learning": False}))
+    db, weights = _db(learner), learner._agent.params.copy()
+    stored, samples = len(db), learner.statistics().samples
+    for position in (-0.25, -0.6, -1.0):
+        greedy = float(learner._agent.greedy_action(learner._state(position, 0.3))[0])
+        assert learner.new_sample(position, 0.3, True, 0.5) == greedy
+        learner.step(None)  # type: ignore[arg-type]
+    assert len(db) == stored and (learner._agent.params == weights).all()
+    assert learner.statistics().samples == samples + 3
+    assert learner.statistics().last_reward == -1.0 and learner.statistics().last_position == -1.0
+    learner.set_parameters(learner.get_parameters().model_copy(update={"learning": True}))
+    learner.new_sample(-0.9, 0.3, True, 0.5)  # starts an episode: no sample yet
+    assert len(_db(learner)) == stored
+    learner.new_sample(-0.8, 0.3, True, 0.5)
+    learner.new_sample(-0.7, 0.3, True, 0.5)  # learning with a_(t-1): the first sample
+    newest = _db(learner).sample(len(_db(learner)) - 1)
+    assert newest.state[0] == pytest.approx(-0.8) and newest.next_state[0] == pytest.approx(-0.7)
+    learner.step(None)  # type: ignore[arg-type]
+    assert (learner._agent.params != weights).any()
+
+
 def test_far_end_samples_are_replaced_only_by_far_end_samples() -> None:
     """With ``far_group`` 0.9, X samples whose state lies ≥ 0.9 from the goal (f_x ≥ 0.65) form
     their own group: the samples nearer the goal never remove them, while far-end samples still

@@ -32,6 +32,7 @@ from objects.supervision.thesis_setup import (
     PUSH_TARGET_END_M,
     START_YAW_RAD,
     TASK_EPSILON,
+    TASK_LEARNING,
     TASK_WALL_BAND_M,
     TELEOP,
 )
@@ -40,6 +41,7 @@ from simulator.world import Simulator
 
 class FakeParameters(BaseModel):
     epsilon: float = 0.3
+    learning: bool = True
 
 
 class FakePeer:
@@ -143,6 +145,19 @@ def _phases_seen(scenario: SteppedScenario) -> list[str]:
 
 
 @pytest.mark.timeout(20)
+def test_the_task_can_run_with_learning_off(tmp_path: Path) -> None:
+    """``task_learning=False``: both learners stop learning as the task begins (greedy tests
+    before it learn on) and learn again when the report is written."""
+    _, calls = _run("main", tmp_path, task_learning=False)
+    changes = [(n, a[0].epsilon, a[0].learning) for n, op, a in calls if op == "set_parameters"]
+    assert [c for c in changes if not c[2]] == [
+        ("sx", TASK_EPSILON, False),
+        ("syaw", TASK_EPSILON, False),
+    ]
+    assert changes[-2:] == [("syaw", 0.3, True), ("sx", 0.3, True)]
+
+
+@pytest.mark.timeout(20)
 def test_the_main_plan_adds_the_moving_target_and_the_push(tmp_path: Path) -> None:
     scenario, calls = _run("main", tmp_path)
     assert _phases_seen(scenario) == list(PLANS["main"])
@@ -157,6 +172,13 @@ def test_the_main_plan_adds_the_moving_target_and_the_push(tmp_path: Path) -> No
         ("syaw", TASK_EPSILON),
         ("syaw", 0.3),
         ("sx", 0.3),
+    ]
+    learning = [(n, a[0].learning) for n, op, a in calls if op == "set_parameters"]
+    assert learning[3:] == [
+        ("sx", TASK_LEARNING),
+        ("syaw", TASK_LEARNING),
+        ("syaw", True),
+        ("sx", True),
     ]
     report = calls.index(("sx", "set_parameters", (FakeParameters(epsilon=0.3),)), tests_end)
     assert report > calls.index(("sim", "move_target", (*PUSH_TARGET_END_M, 0.05)))
