@@ -24,7 +24,8 @@ class Telemetry:
         self.servant = servant
         self._publishers: dict[str, Publisher] = {}
         self._last_miss_log = -1e9  # time.monotonic() of the last deadline-miss log line
-        self._missed_unlogged = 0
+        self._missed_unlogged = 0  # misses since that line, logged with the next one or at stop
+        self._last_unlogged = ""  # the message of the last of them
 
     def close(self) -> None:
         for pub in self._publishers.values():
@@ -67,11 +68,14 @@ class Telemetry:
             now = time.monotonic()
             if now - self._last_miss_log < 1.0:
                 self._missed_unlogged += 1
-                logged = None
+                self._last_unlogged, logged = message, None
             else:
                 if self._missed_unlogged:
                     logged = f"{message} (+{self._missed_unlogged} more)"
                 self._last_miss_log, self._missed_unlogged = now, 0
+        elif kind == "stopped" and self._missed_unlogged:  # the misses no later line counted
+            n, self._missed_unlogged = self._missed_unlogged, 0
+            sv.log.warning("%s%s", self._last_unlogged, f" (+{n - 1} more)" if n > 1 else "")
         if logged is not None:
             level = logging.WARNING if kind in ("deadline_missed", "step_error") else logging.INFO
             sv.log.log(level, "%s", logged)

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import itertools
+import re
 import time
 
 import pytest
@@ -64,6 +65,21 @@ def test_overruns_counted_and_notified():
     assert note.object == "c" and note.kind == "deadline_missed"
     assert note.data["period_s"] == 0.02 and note.data["lateness_s"] > 0
     assert note.data["overruns"] >= 1
+
+
+def test_every_overrun_reaches_the_log_by_the_stop(caplog: pytest.LogCaptureFixture) -> None:
+    """Deadline misses are logged at most once a second, a line counting the misses since the
+    one before ("(+N more)"); those after the last line are logged as the object stops, so the
+    log counts every overrun the status does."""
+    late = re.compile(r"step \d+ ended [\d.]+ ms after its deadline(?: \(\+(\d+) more\))?$")
+    with caplog.at_level("WARNING", logger="o2ca2.object.c"), memory_system() as h:
+        handle = h.serve(Counter(step_work_s=0.03), "c", period_s=0.02)
+        time.sleep(0.4)  # several misses within the first second: one line so far
+        handle.stop()
+        overruns = handle.status().overruns
+    lines = [m for r in caplog.records if (m := late.search(r.getMessage()))]
+    assert overruns >= 3 and len(lines) >= 2
+    assert sum(1 + int(m.group(1) or 0) for m in lines) == overruns
 
 
 def test_skip_policy_releases_on_grid():
