@@ -7,11 +7,12 @@
   the maximum reward again.
 * :func:`approach_from_start` — both learnt DOFs from the learning's start (the far end of the
   X DOF: the target 2.1 m away).
-* :func:`follow_circle` — task achievement (Fig. 7.11–7.12): both learnt DOFs (ε =
-  :data:`~.thesis_setup.TASK_EPSILON`, learning as :data:`~.thesis_setup.TASK_LEARNING`); from
-  the learnt distance, the target moves on a circle about the tank axis.
+* :func:`follow_circle` — task achievement (Fig. 7.11–7.12): both learnt DOFs, learning goes on
+  (ε = :data:`~.thesis_setup.TASK_EPSILON`); from the learnt distance, the target moves on a
+  circle about the tank axis.
 * :func:`push_to_wall` — coordination (Fig. 7.13): the target is pushed towards the robot, which
-  backs off until wall avoidance stops it between target and wall.
+  backs off until wall avoidance stops it between target and wall (learning as
+  :data:`~.thesis_setup.PUSH_LEARNING`).
 * :func:`loaded_run` — a learner loaded from a file instead of learnt (e.g. a deployed run's
   ``report/learnt_x.npz``), for the task functions above.
 
@@ -34,13 +35,13 @@ from objects.supervision.thesis_setup import (
     CIRCLE_SPEED_MPS,
     FOLLOW_ROBOT_START,
     FOLLOW_TARGET_START_M,
+    PUSH_LEARNING,
     PUSH_ROBOT_START,
     PUSH_TARGET_END_M,
     PUSH_TARGET_START_M,
     START_YAW_RAD,
     TARGET_NEAR_WALL_M,
     TASK_EPSILON,
-    TASK_LEARNING,
     TASK_WALL_BAND_M,
     TELEOP,
     iterations_to_learn,
@@ -116,15 +117,16 @@ def _task_loop(
     yaw_run: DofRun,
     config: LoopConfig,
     epsilon: float,
+    learning: bool = True,
 ) -> ClosedLoop:
     """A closed loop with both learnt learners (their episode forgotten) at ε ``epsilon``,
-    learning on or off as :data:`~.thesis_setup.TASK_LEARNING`."""
+    learning on or off."""
     loop = ClosedLoop(config)
     loop.learners["x"] = x_run.loop.learners["x"]
     loop.learners["yaw"] = yaw_run.loop.learners["yaw"]
     for learner in loop.learners.values():
         learner.forget_episode()
-    _set_epsilon(loop, epsilon, TASK_LEARNING)
+    _set_epsilon(loop, epsilon, learning)
     return loop
 
 
@@ -286,7 +288,7 @@ def push_to_wall(
     ``wall_band_m``: as :func:`follow_circle`'s."""
     x, y, z, yaw = PUSH_ROBOT_START
     config = _config(seed, (x, y, z, 0.0, 0.0, yaw), latency, _task_layer(layer, wall_band_m))
-    loop = _task_loop(x_run, yaw_run, config, epsilon)
+    loop = _task_loop(x_run, yaw_run, config, epsilon, PUSH_LEARNING)
     x, y, z = PUSH_TARGET_START_M
     loop.sim.set_scenario("static", x=x, y=y, z=z)
     loop.run_steps(round(10.0 / 0.3))  # settle at the learnt distance

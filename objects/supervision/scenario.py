@@ -25,8 +25,7 @@ then, in the ``"main"`` plan (the main job; ``plan="dof_tests"`` ends here, with
 
 7. ``presenting`` and ``following`` — what each learner learnt is saved to ``report_dir``
    (``learnt_x.npz``, ``learnt_yaw.npz``); both DOFs act, both learners exploit it (ε =
-   :data:`~.thesis_setup.TASK_EPSILON` to the end of the push; learning on or off as
-   ``task_learning``, :data:`~.thesis_setup.TASK_LEARNING`); the robot is
+   :data:`~.thesis_setup.TASK_EPSILON` to the end of the push; learning goes on); the robot is
    put back at the tank centre facing +x with the target at the learnt distance in front of it
    (:data:`~.thesis_setup.FOLLOW_TARGET_START_M`) and held still for ``settle_s`` (target
    following and the thrusters off, then each learner starts a new episode: the placement is a
@@ -37,8 +36,10 @@ then, in the ``"main"`` plan (the main job; ``plan="dof_tests"`` ends here, with
    (``circle_radius_m``, 0); ``following`` then begins: the target goes round the tank axis on
    that circle at ``circle_speed_m_s`` for ``following_s`` (Fig. 7.11–7.12); the robot follows
    it;
-8. ``approaching`` and ``pushing`` — coordination (Fig. 7.13): the robot is put back to the
-   wall (x = −1.2 m, facing +x, over a coded mark so that the localization finds itself again)
+8. ``approaching`` and ``pushing`` — coordination (Fig. 7.13), the learners learning on or off
+   as ``push_learning`` (:data:`~.thesis_setup.PUSH_LEARNING`; on again at the report): the
+   robot is put back to the wall (x = −1.2 m, facing +x, over a coded mark so that the
+   localization finds itself again)
    with the target 0.95 m ahead of it, held still for ``settle_s`` as above, and follows it
    for ``approach_s``; then the target is pushed towards the robot (to x = −1.0 m at
    ``push_speed_m_s``) for ``push_s``: wall avoidance must stop the robot between target and
@@ -96,13 +97,13 @@ from objects.supervision.thesis_setup import (
     CIRCLE_SPEED_MPS,
     FOLLOW_ROBOT_START,
     FOLLOW_TARGET_START_M,
+    PUSH_LEARNING,
     PUSH_ROBOT_START,
     PUSH_TARGET_END_M,
     PUSH_TARGET_START_M,
     START_YAW_RAD,
     TARGET_NEAR_WALL_M,
     TASK_EPSILON,
-    TASK_LEARNING,
     TASK_WALL_BAND_M,
     TELEOP,
     move_out_s,
@@ -169,7 +170,7 @@ class TargetFollowingScenario(TargetFollowingScenarioSkeleton):
         push_s: float = 30.0,
         push_speed_m_s: float = 0.05,
         task_wall_band_m: tuple[float, float] | list[float] | None = TASK_WALL_BAND_M,
-        task_learning: bool = TASK_LEARNING,
+        push_learning: bool = PUSH_LEARNING,
         seed: int = 1,
         report_dir: str = "runs/target-following",
         print_every_s: float = 10.0,
@@ -206,7 +207,7 @@ class TargetFollowingScenario(TargetFollowingScenarioSkeleton):
             "presenting": settle_s + present_s + move_out_s(circle_radius_m, circle_speed_m_s),
         } | {phase: command[2] + return_s for phase, command in self._teleop.items()}
         self._epsilon: dict[str, float] = {}  # a learner's ε while its greedy test runs
-        self._task_learning = bool(task_learning)
+        self._push_learning = bool(push_learning)
         self._circle = (circle_radius_m, circle_speed_m_s)
         self._settle_s = settle_s
         self._present_s = present_s  # at the learnt distance, before the target is moved
@@ -330,13 +331,15 @@ class TargetFollowingScenario(TargetFollowingScenarioSkeleton):
             self._set_task_wall_band()
             self._hlc.call("set_following_dofs", True, True)
             for dof in self._sonql:
-                self._set_epsilon(dof, TASK_EPSILON, learning=self._task_learning)
+                self._set_epsilon(dof, TASK_EPSILON)
             self._hold()
             self._place(FOLLOW_ROBOT_START, FOLLOW_TARGET_START_M)
         elif phase == "following":
             radius, speed = self._circle
             self._sim.call("set_scenario", "circle", radius, 0.0, 0.6, speed)
         elif phase == "approaching":  # as the fast mode's experiments.push_to_wall
+            for dof in self._sonql:
+                self._set_epsilon(dof, TASK_EPSILON, learning=self._push_learning)
             self._hold()
             self._place(PUSH_ROBOT_START, PUSH_TARGET_START_M)
         elif phase == "pushing":

@@ -11,7 +11,8 @@ Shared by the in-process experiments (:mod:`.experiments`) and the deployed scen
 * the coordination test (Fig. 7.13): the robot with its back to the wall follows the target,
   which is then pushed towards it;
 * the task (following, Fig. 7.11–7.12, and the coordination test): both learners exploit what
-  they learnt, ε = :data:`TASK_EPSILON`, learning on or off as :data:`TASK_LEARNING`;
+  they learnt, ε = :data:`TASK_EPSILON`; they go on learning, in the coordination test as
+  :data:`PUSH_LEARNING`;
 * the criterion (:func:`iterations_to_learn`): the first iteration at which the mean of the last
   20 rewards reaches 0.9 — "near 1" — during learning, with ε = 0.3; the thesis's figures are
   :data:`THESIS_ITERATIONS`.
@@ -29,13 +30,13 @@ __all__ = [
     "FOLLOW_ROBOT_START",
     "FOLLOW_TARGET_START_M",
     "LEARNER_SEED_BASE",
+    "PUSH_LEARNING",
     "PUSH_ROBOT_START",
     "PUSH_TARGET_END_M",
     "PUSH_TARGET_START_M",
     "START_YAW_RAD",
     "TARGET_NEAR_WALL_M",
     "TASK_EPSILON",
-    "TASK_LEARNING",
     "TASK_WALL_BAND_M",
     "TELEOP",
     "THESIS_ITERATIONS",
@@ -88,8 +89,11 @@ THESIS_ITERATIONS = {"x": 370, "yaw": 200}  # iterations to learn, thesis §7.1.
 # ε (0.3) every third action is random, and in the fast mode the robot lost a target moving at
 # 0.05 m/s or lagged it (docs/controllers.md, "Seventh round")
 TASK_EPSILON = 0.0
-# whether both learners go on learning in the task (SonqlParameters.learning)
-TASK_LEARNING = True
+# whether both learners go on learning in the coordination test (SonqlParameters.learning).
+# Held at the wall with the target within 0.70 m, the X learner's state is saturated (f_x = -1)
+# and r = -1 whatever it does: learning there levels Q over the actions at about -10 and the
+# greedy surge turned forward into the target (docs/controllers.md, seventeenth round)
+PUSH_LEARNING = True
 # wall avoidance's band (t_min, t_max [m] from the wall; thesis §7.1: "obtained experimentally")
 # during the task. Learning keeps the controller's 0.5 / 0.8 m: its target sits against the wall,
 # and with the narrower band X learnt from there reached the criterion in 14 of 20 fast runs

@@ -32,7 +32,6 @@ from objects.supervision.thesis_setup import (
     PUSH_TARGET_END_M,
     START_YAW_RAD,
     TASK_EPSILON,
-    TASK_LEARNING,
     TASK_WALL_BAND_M,
     TELEOP,
 )
@@ -145,16 +144,20 @@ def _phases_seen(scenario: SteppedScenario) -> list[str]:
 
 
 @pytest.mark.timeout(20)
-def test_the_task_can_run_with_learning_off(tmp_path: Path) -> None:
-    """``task_learning=False``: both learners stop learning as the task begins (greedy tests
-    before it learn on) and learn again when the report is written."""
-    _, calls = _run("main", tmp_path, task_learning=False)
+@pytest.mark.parametrize("push_learning", [False, True])
+def test_the_push_runs_with_learning_on_or_off(tmp_path: Path, push_learning: bool) -> None:
+    """``push_learning``: both learners learn on or off from the push's placement to the end of
+    the push (through the tests and the circle they learn), and learn again at the report."""
+    _, calls = _run("main", tmp_path, push_learning=push_learning)
     changes = [(n, a[0].epsilon, a[0].learning) for n, op, a in calls if op == "set_parameters"]
-    assert [c for c in changes if not c[2]] == [
-        ("sx", TASK_EPSILON, False),
-        ("syaw", TASK_EPSILON, False),
+    placement = calls.index(("sim", "reset", (1, *PUSH_ROBOT_START)))
+    set_before = sum(op == "set_parameters" for _, op, _ in calls[:placement])
+    assert all(c[2] for c in changes[: set_before - 2])
+    assert changes[set_before - 2 : set_before] == [
+        ("sx", TASK_EPSILON, push_learning),
+        ("syaw", TASK_EPSILON, push_learning),
     ]
-    assert changes[-2:] == [("syaw", 0.3, True), ("sx", 0.3, True)]
+    assert changes[set_before:] == [("syaw", 0.3, True), ("sx", 0.3, True)]
 
 
 @pytest.mark.timeout(20)
@@ -167,18 +170,9 @@ def test_the_main_plan_adds_the_moving_target_and_the_push(tmp_path: Path) -> No
     # both learners exploit (TASK_EPSILON) from the following to the end of the push, then their
     # learning ε again at the report
     epsilons = [(n, a[0].epsilon) for n, op, a in calls if op == "set_parameters"]
-    assert epsilons[3:] == [
-        ("sx", TASK_EPSILON),
-        ("syaw", TASK_EPSILON),
+    assert epsilons[3:] == [("sx", TASK_EPSILON), ("syaw", TASK_EPSILON)] * 2 + [
         ("syaw", 0.3),
         ("sx", 0.3),
-    ]
-    learning = [(n, a[0].learning) for n, op, a in calls if op == "set_parameters"]
-    assert learning[3:] == [
-        ("sx", TASK_LEARNING),
-        ("syaw", TASK_LEARNING),
-        ("syaw", True),
-        ("sx", True),
     ]
     report = calls.index(("sx", "set_parameters", (FakeParameters(epsilon=0.3),)), tests_end)
     assert report > calls.index(("sim", "move_target", (*PUSH_TARGET_END_M, 0.05)))
