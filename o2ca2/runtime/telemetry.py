@@ -75,7 +75,8 @@ class Telemetry:
                 self._last_miss_log, self._missed_unlogged = now, 0
         elif kind == "stopped" and self._missed_unlogged:  # the misses no later line counted
             n, self._missed_unlogged = self._missed_unlogged, 0
-            sv.log.warning("%s%s", self._last_unlogged, f" (+{n - 1} more)" if n > 1 else "")
+            more = f" (+{n - 1} more)" if n > 1 else ""
+            sv.log.warning("%s%s, not logged until the stop", self._last_unlogged, more)
         if logged is not None:
             level = logging.WARNING if kind in ("deadline_missed", "step_error") else logging.INFO
             sv.log.log(level, "%s", logged)

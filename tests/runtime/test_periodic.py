@@ -71,7 +71,10 @@ def test_every_overrun_reaches_the_log_by_the_stop(caplog: pytest.LogCaptureFixt
     """Deadline misses are logged at most once a second, a line counting the misses since the
     one before ("(+N more)"); those after the last line are logged as the object stops, so the
     log counts every overrun the status does."""
-    late = re.compile(r"step \d+ ended [\d.]+ ms after its deadline(?: \(\+(\d+) more\))?$")
+    late = re.compile(
+        r"step \d+ ended [\d.]+ ms after its deadline"
+        r"(?: \(\+(\d+) more\))?(?:, not logged until the stop)?$"
+    )
     with caplog.at_level("WARNING", logger="o2ca2.object.c"), memory_system() as h:
         handle = h.serve(Counter(step_work_s=0.03), "c", period_s=0.02)
         time.sleep(0.4)  # several misses within the first second: one line so far
