@@ -37,13 +37,12 @@ then, in the ``"main"`` plan (the main job; ``plan="dof_tests"`` ends here, with
    that circle at ``circle_speed_m_s`` for ``following_s`` (Fig. 7.11–7.12); the robot follows
    it;
 8. ``approaching`` and ``pushing`` — coordination (Fig. 7.13), the learners learning on or off
-   as ``push_learning`` (:data:`~.thesis_setup.PUSH_LEARNING`; on again at the report): the
+   as ``push_learning`` (:data:`~.thesis_setup.PUSH_LEARNING`: off; on again at the report): the
    robot is put back to the wall (x = −1.2 m, facing +x, over a coded mark so that the
-   localization finds itself again)
-   with the target 0.95 m ahead of it, held still for ``settle_s`` as above, and follows it
-   for ``approach_s``; then the target is pushed towards the robot (to x = −1.0 m at
-   ``push_speed_m_s``) for ``push_s``: wall avoidance must stop the robot between target and
-   wall;
+   localization finds itself again) with the target 0.95 m ahead of it, held still for
+   ``settle_s`` as above, and follows it for ``approach_s``; then the target is pushed towards
+   the robot (to x = −1.0 m at ``push_speed_m_s``) for ``push_s``: wall avoidance must stop the
+   robot between target and wall;
 9. ``report``.
 
 The report adds, per DOF, the iterations to the criterion (mean of the last 20 rewards ≥ 0.9),

@@ -89,11 +89,12 @@ THESIS_ITERATIONS = {"x": 370, "yaw": 200}  # iterations to learn, thesis §7.1.
 # ε (0.3) every third action is random, and in the fast mode the robot lost a target moving at
 # 0.05 m/s or lagged it (docs/controllers.md, "Seventh round")
 TASK_EPSILON = 0.0
-# whether both learners go on learning in the coordination test (SonqlParameters.learning).
-# Held at the wall with the target within 0.70 m, the X learner's state is saturated (f_x = -1)
-# and r = -1 whatever it does: learning there levels Q over the actions at about -10 and the
-# greedy surge turned forward into the target (docs/controllers.md, seventeenth round)
-PUSH_LEARNING = True
+# whether both learners go on learning in the coordination test (SonqlParameters.learning):
+# not. Held at the wall with the target within 0.70 m, the X learner's state is saturated
+# (f_x = -1) and r = -1 whatever it does: learning there levels Q over the actions at about -10,
+# and the greedy surge turned forward into the target. The circle learns on: frozen, a policy
+# that settles outside the r = 1 band stays there (docs/controllers.md, seventeenth round)
+PUSH_LEARNING = False
 # wall avoidance's band (t_min, t_max [m] from the wall; thesis §7.1: "obtained experimentally")
 # during the task. Learning keeps the controller's 0.5 / 0.8 m: its target sits against the wall,
 # and with the narrower band X learnt from there reached the criterion in 14 of 20 fast runs
