@@ -257,9 +257,9 @@ def fast(args: argparse.Namespace, out: Path) -> dict[str, object]:
 
 def learnt(args: argparse.Namespace) -> dict[str, object]:
     """The task with the learners saved in each ``--learnt`` folder, on ``--seeds`` circle seeds:
-    the circle from the learnt distance (learning goes on), then the push from the saved
-    learners again. Counts: followed (detected ≥ 0.95 of the circle and mean r_x ≥ +0.5), the
-    push without touching the target, wall contacts."""
+    the circle from the learnt distance (learning goes on), then the push (learning as
+    ``PUSH_LEARNING``) from the saved learners again. Counts: followed (detected ≥ 0.95 of the
+    circle and mean r_x ≥ +0.5), the push without touching the target, wall contacts."""
     n = 1 if args.quick else (4 if args.seeds is None else args.seeds)
     circle_s, push_s = _task_lengths_s(args)
     task = {

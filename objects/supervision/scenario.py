@@ -25,14 +25,14 @@ then, in the ``"main"`` plan (the main job; ``plan="dof_tests"`` ends here, with
 
 7. ``presenting`` and ``following`` — what each learner learnt is saved to ``report_dir``
    (``learnt_x.npz``, ``learnt_yaw.npz``); both DOFs act, both learners exploit it (ε =
-   :data:`~.thesis_setup.TASK_EPSILON` to the end of the push; learning goes on); the robot is
-   put back at the tank centre facing +x with the target at the learnt distance in front of it
-   (:data:`~.thesis_setup.FOLLOW_TARGET_START_M`) and held still for ``settle_s`` (target
-   following and the thrusters off, then each learner starts a new episode: the placement is a
-   jump the learners must not see); wall avoidance takes the task's band
-   (``task_wall_band_m``, :data:`~.thesis_setup.TASK_WALL_BAND_M`, until the report is written,
-   when the controller's own is set back; None keeps the controller's); after ``present_s``
-   more the target is moved (by hand, as in the thesis) to the circle's start
+   :data:`~.thesis_setup.TASK_EPSILON` to the end of the push; learning goes on, until the push:
+   8.); the robot is put back at the tank centre facing +x with the target at the learnt
+   distance in front of it (:data:`~.thesis_setup.FOLLOW_TARGET_START_M`) and held still for
+   ``settle_s`` (target following and the thrusters off, then each learner starts a new
+   episode: the placement is a jump the learners must not see); wall avoidance takes the
+   task's band (``task_wall_band_m``, :data:`~.thesis_setup.TASK_WALL_BAND_M`, until the report
+   is written, when the controller's own is set back; None keeps the controller's); after
+   ``present_s`` more the target is moved (by hand, as in the thesis) to the circle's start
    (``circle_radius_m``, 0); ``following`` then begins: the target goes round the tank axis on
    that circle at ``circle_speed_m_s`` for ``following_s`` (Fig. 7.11–7.12); the robot follows
    it;

@@ -85,9 +85,10 @@ PUSH_TARGET_END_M = (-1.0, 0.0, 0.6)
 LEARNER_SEED_BASE = {"x": 1000, "yaw": 2000}  # run seed N seeds the learners base + N (both modes)
 THESIS_ITERATIONS = {"x": 370, "yaw": 200}  # iterations to learn, thesis §7.1.2 (110 s, 60 s)
 # ε of both learners while they do the task after learning (following and the push). SONQL is
-# off-policy (§7.1.4), so learning goes on while the greedy actions are taken; with the learning
-# ε (0.3) every third action is random, and in the fast mode the robot lost a target moving at
-# 0.05 m/s or lagged it (docs/controllers.md, "Seventh round")
+# off-policy (§7.1.4), so learning goes on while the greedy actions are taken (in the circle;
+# the push: PUSH_LEARNING); with the learning ε (0.3) every third action is random, and in the
+# fast mode the robot lost a target moving at 0.05 m/s or lagged it (docs/controllers.md,
+# "Seventh round")
 TASK_EPSILON = 0.0
 # whether both learners go on learning in the coordination test (SonqlParameters.learning):
 # not. Held at the wall with the target within 0.70 m, the X learner's state is saturated
