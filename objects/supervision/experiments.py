@@ -103,10 +103,11 @@ def _reward(record: StepRecord, dof: str) -> float:
 
 
 def _greedy(loop: ClosedLoop, on: bool) -> None:
-    _set_epsilon(loop, 0.0 if on else loop.config.sonql.get("epsilon", 0.3))
+    _configure_learners(loop, 0.0 if on else loop.config.sonql.get("epsilon", 0.3))
 
 
-def _set_epsilon(loop: ClosedLoop, epsilon: float, learning: bool = True) -> None:
+def _configure_learners(loop: ClosedLoop, epsilon: float, learning: bool = True) -> None:
+    """Both learners at ε ``epsilon``, learning on or off."""
     for learner in loop.learners.values():
         p = learner.get_parameters()
         learner.set_parameters(p.model_copy(update={"epsilon": epsilon, "learning": learning}))
@@ -126,7 +127,7 @@ def _task_loop(
     loop.learners["yaw"] = yaw_run.loop.learners["yaw"]
     for learner in loop.learners.values():
         learner.forget_episode()
-    _set_epsilon(loop, epsilon, learning)
+    _configure_learners(loop, epsilon, learning)
     return loop
 
 

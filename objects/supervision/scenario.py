@@ -309,7 +309,7 @@ class TargetFollowingScenario(TargetFollowingScenarioSkeleton):
         """What changes in the world, the controller and the learners as ``phase`` begins."""
         for dof in list(self._epsilon):  # a greedy test ends with its teleoperation test
             if phase not in (f"greedy_{dof}", f"teleop_{dof}", *_TASK_PHASES):
-                self._set_epsilon(dof, None)
+                self._configure_learner(dof, None)
         if phase in ("learning_x", "learning_yaw"):  # from the DOF's own start
             if phase == "learning_x":  # the thesis's start, with fresh learners
                 for link in self._sonql.values():
@@ -317,7 +317,7 @@ class TargetFollowingScenario(TargetFollowingScenarioSkeleton):
             self._llc.call("enable_control")  # PIDs reset
             self._hlc.call("enable_controller")
         elif phase.startswith("greedy_"):
-            self._set_epsilon(phase.removeprefix("greedy_"), 0.0)
+            self._configure_learner(phase.removeprefix("greedy_"), 0.0)
         elif phase == "resetting":  # held like the task's placements: the X learner goes on
             self._hlc.call("disable_controller")
             self._hlc.call("release_teleoperation")
@@ -330,7 +330,7 @@ class TargetFollowingScenario(TargetFollowingScenarioSkeleton):
             self._set_task_wall_band()
             self._hlc.call("set_following_dofs", True, True)
             for dof in self._sonql:
-                self._set_epsilon(dof, TASK_EPSILON)
+                self._configure_learner(dof, TASK_EPSILON)
             self._hold()
             self._place(FOLLOW_ROBOT_START, FOLLOW_TARGET_START_M)
         elif phase == "following":
@@ -338,7 +338,7 @@ class TargetFollowingScenario(TargetFollowingScenarioSkeleton):
             self._sim.call("set_scenario", "circle", radius, 0.0, 0.6, speed)
         elif phase == "approaching":  # as the fast mode's experiments.push_to_wall
             for dof in self._sonql:
-                self._set_epsilon(dof, TASK_EPSILON, learning=self._push_learning)
+                self._configure_learner(dof, TASK_EPSILON, learning=self._push_learning)
             self._hold()
             self._place(PUSH_ROBOT_START, PUSH_TARGET_START_M)
         elif phase == "pushing":
@@ -419,7 +419,7 @@ class TargetFollowingScenario(TargetFollowingScenarioSkeleton):
         except (LinkDown, o2ca2.IdlException) as exc:
             self._errors.append(f"{self._phase}: {exc}")
 
-    def _set_epsilon(self, dof: str, epsilon: float | None, learning: bool = True) -> None:
+    def _configure_learner(self, dof: str, epsilon: float | None, learning: bool = True) -> None:
         """ε = ``epsilon`` on ``dof``'s learner (its learning ε kept) and its learning on or off,
         or, with None, its learning ε back and learning on."""
         link = self._sonql[dof]
