@@ -205,8 +205,7 @@ class SonqlBehaviour(SonqlBehaviourSkeleton):
         self._rewards.append(reward)
         self._last_reward = reward
         self._sweeps_at_sample = agent.sweeps
-        if not self._parameters.learning:  # act on what was learnt; no sample links across
-            self.forget_episode()
+        if not self._parameters.learning:  # act on what was learnt (see set_parameters)
             if state is None:
                 return 0.0
             self._last_position, self._last_velocity = float(state[0]), float(state[1])
@@ -319,6 +318,8 @@ class SonqlBehaviour(SonqlBehaviourSkeleton):
             return
         self._agent.config = config
         self._agent.database.density = float(parameters.density)
+        if parameters.learning != old.learning:  # no sample links across the frozen steps
+            self.forget_episode()
 
     def reset(self) -> None:
         self._agent = SONQL(self._config(self._parameters))
