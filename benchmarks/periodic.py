@@ -4,6 +4,10 @@ idle and with a CPU-bound process running beside it.
     python benchmarks/periodic.py                 # 60 s per case (about 4 minutes)
     python benchmarks/periodic.py --quick         # 3 s per case
     python benchmarks/periodic.py --priorities off --duration 20   # without real-time priority
+    python benchmarks/periodic.py --rates 100 --loads idle --duration 430   # the machine's floor
+
+"steal ms" is the time the hypervisor ran something else on this virtual machine's CPUs during
+the case (``/proc/stat``, all CPUs): a stall no priority inside the machine can prevent.
 """
 
 from __future__ import annotations
@@ -37,6 +41,14 @@ def _burn() -> None:  # the CPU-bound neighbour
         x += 1
 
 
+def steal_ms() -> float:
+    """CPU time stolen by the hypervisor since boot, all CPUs [ms] (0 where not reported)."""
+    with open("/proc/stat", encoding="ascii") as fh:
+        fields = fh.readline().split()  # cpu user nice system idle iowait irq softirq steal ...
+    ticks = int(fields[8]) if len(fields) > 8 else 0
+    return ticks * 1e3 / os.sysconf("SC_CLK_TCK")
+
+
 def run_case(rate_hz: float, loaded: bool, duration_s: float, priorities: str) -> dict:
     neighbour = None
     if loaded:
@@ -47,7 +59,9 @@ def run_case(rate_hz: float, loaded: bool, duration_s: float, priorities: str) -
         with o2ca2.init(o2ca2.SystemConfig(priorities=priorities)) as system:
             probe = Probe()
             handle = system.serve(probe, "probe", period_s=1.0 / rate_hz, priority=60)
+            stolen_before_ms = steal_ms()
             time.sleep(duration_s)
+            stolen_ms = steal_ms() - stolen_before_ms
             status = handle.status()
             handle.stop()
     finally:
@@ -63,21 +77,34 @@ def run_case(rate_hz: float, loaded: bool, duration_s: float, priorities: str) -
         "p99_ms": late[int(0.99 * (len(late) - 1))] * 1e3,
         "max_ms": late[-1] * 1e3,
         "overruns": status.overruns,
+        "steal_ms": stolen_ms,
         "priority": status.priority_applied,
     }
 
 
-def main() -> int:
+def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--quick", action="store_true", help="3 s per case")
     parser.add_argument("--duration", type=float, default=60.0, help="seconds per case")
     parser.add_argument("--priorities", choices=["auto", "nice", "off"], default="auto")
-    args = parser.parse_args()
+    parser.add_argument(
+        "--rates", type=float, nargs="+", default=[10.0, 100.0], help="step rates [Hz]"
+    )
+    parser.add_argument(
+        "--loads",
+        nargs="+",
+        choices=["idle", "busy"],
+        default=["idle", "busy"],
+        help="idle, and/or with a CPU-bound process beside the probe",
+    )
+    args = parser.parse_args(argv)
+    if any(not rate > 0 for rate in args.rates):
+        parser.error(f"--rates: every rate must be > 0 Hz, got {args.rates}")
     duration = 3.0 if args.quick else args.duration
     rows = [
-        run_case(rate, loaded, duration, args.priorities)
-        for rate in (10.0, 100.0)
-        for loaded in (False, True)
+        run_case(rate, load == "busy", duration, args.priorities)
+        for rate in args.rates
+        for load in args.loads
     ]
     print(
         f"\nPeriodic lateness, {duration:g} s per case, {os.cpu_count()} CPUs, "
@@ -85,12 +112,13 @@ def main() -> int:
     )
     print(
         f"{'rate':>6} {'CPU load':>9} {'steps':>6} {'median ms':>10} {'p99 ms':>8} "
-        f"{'max ms':>8} {'overruns':>9}"
+        f"{'max ms':>8} {'overruns':>9} {'steal ms':>9}"
     )
     for r in rows:
         print(
             f"{r['rate_hz']:5.0f}Hz {'1 busy' if r['loaded'] else 'idle':>9} {r['steps']:6d} "
-            f"{r['median_ms']:10.3f} {r['p99_ms']:8.3f} {r['max_ms']:8.3f} {r['overruns']:9d}"
+            f"{r['median_ms']:10.3f} {r['p99_ms']:8.3f} {r['max_ms']:8.3f} {r['overruns']:9d} "
+            f"{r['steal_ms']:9.0f}"
         )
     return 0
 
