@@ -22,6 +22,7 @@ import time
 import o2ca2
 from o2ca2.interface import Tick
 from o2ca2.testing.demo import Counter
+from objects.supervision.deployed import stolen_cpu_ms
 
 
 class Probe(Counter):
@@ -41,14 +42,6 @@ def _burn() -> None:  # the CPU-bound neighbour
         x += 1
 
 
-def steal_ms() -> float:
-    """CPU time stolen by the hypervisor since boot, all CPUs [ms] (0 where not reported)."""
-    with open("/proc/stat", encoding="ascii") as fh:
-        fields = fh.readline().split()  # cpu user nice system idle iowait irq softirq steal ...
-    ticks = int(fields[8]) if len(fields) > 8 else 0
-    return ticks * 1e3 / os.sysconf("SC_CLK_TCK")
-
-
 def run_case(rate_hz: float, loaded: bool, duration_s: float, priorities: str) -> dict:
     neighbour = None
     if loaded:
@@ -59,9 +52,9 @@ def run_case(rate_hz: float, loaded: bool, duration_s: float, priorities: str) -
         with o2ca2.init(o2ca2.SystemConfig(priorities=priorities)) as system:
             probe = Probe()
             handle = system.serve(probe, "probe", period_s=1.0 / rate_hz, priority=60)
-            stolen_before_ms = steal_ms()
+            stolen_before_ms = stolen_cpu_ms()
             time.sleep(duration_s)
-            stolen_ms = steal_ms() - stolen_before_ms
+            stolen_ms = stolen_cpu_ms() - stolen_before_ms
             status = handle.status()
             handle.stop()
     finally:

@@ -48,6 +48,7 @@ __all__ = [
     "plan_over_seeds",
     "run_deployed",
     "seed_object",
+    "stolen_cpu_ms",
     "task_table",
     "tree_cpu_s",
 ]
@@ -119,6 +120,16 @@ def tree_cpu_s(pid: int, seen: dict[int, float], labels: dict[int, str] | None =
         if labels is not None and p not in labels:
             labels[p] = process_label(p)
     return sum(seen.values())
+
+
+def stolen_cpu_ms() -> float:
+    """CPU time the hypervisor gave to something else since boot, all CPUs [ms] (``/proc/stat``
+    "steal"; 0 where not reported): while it steals, no thread of this machine runs, whatever
+    its priority."""
+    with open("/proc/stat", encoding="ascii") as fh:
+        fields = fh.readline().split()  # cpu user nice system idle iowait irq softirq steal ...
+    ticks = int(fields[8]) if len(fields) > 8 else 0
+    return ticks * 1e3 / os.sysconf("SC_CLK_TCK")
 
 
 def process_label(pid: int) -> str:
@@ -222,6 +233,7 @@ def run_deployed(
     samples: list[tuple[float, float]] = []
     per_process: list[dict[int, float]] = []
     t0 = time.monotonic()
+    stolen_at_start_ms = stolen_cpu_ms()
     with log.open("w") as sink, sigterm_raises():  # a SIGTERM stops the launcher too
         proc = subprocess.Popen(cmd, stdout=sink, stderr=subprocess.STDOUT)
         try:
@@ -234,6 +246,7 @@ def run_deployed(
                 proc.terminate()
                 proc.wait(30)
     wall = time.monotonic() - t0
+    stolen_ms = stolen_cpu_ms() - stolen_at_start_ms
     text = log.read_text()
     up = next((i for i, line in enumerate(text.splitlines()) if "phase starting" in line), None)
     summary_path = report / "summary.json"
@@ -267,6 +280,7 @@ def run_deployed(
         "wall_s": round(wall, 1),
         "cpu_cores_mean": cpu,
         "cpu_cores_by_process": cpu_by_process,
+        "steal_ms": round(stolen_ms),  # by the hypervisor, both CPUs, over the whole run
         "overruns_total": sum(overruns.values()),
         "overruns": overruns,
         "overruns_during_scenario": during,  # from the scenario's first phase on
@@ -363,10 +377,10 @@ def _plot_convergence(runs: list[dict[str, Any]], out: Path, tag: str) -> None:
 
 def dof_tests_table(runs: list[dict[str, Any]]) -> str:
     """One row per seed (criterion iterations, greedy mean, return iterations per DOF, wall
-    contacts, overruns, CPU), then the counts over the seeds. Overruns: every late step of every
-    object by its runtime status (complete, start-up included), and those the launch log shows
-    from the scenario's first phase on (the log groups late steps per second, so it may count
-    fewer)."""
+    contacts, overruns, CPU, the hypervisor's steal), then the counts over the seeds.
+    Overruns: every late step of every object by its runtime status (complete, start-up
+    included), and those the launch log shows from the scenario's first phase on (the log
+    groups late steps per second, so it may count fewer)."""
     from objects.supervision.thesis_setup import THESIS_ITERATIONS
 
     def cell(value: Any, form: str = "{}") -> str:
@@ -394,13 +408,14 @@ def dof_tests_table(runs: list[dict[str, Any]]) -> str:
             cell(contacts),
             f"{total} / {during}",
             cell(run.get("cpu_cores_mean")),
+            cell(run.get("steal_ms")),
         ]
         tally["no overrun"] += total == 0 and during == 0
         rows.append("| " + " | ".join(cells) + " |")
     head = (
         "| seed | X it. | X greedy | X back | yaw it. | yaw greedy | yaw back | wall contacts"
-        " | overruns: all (status) / scenario (log) | CPU [cores] |\n"
-        "|---|---|---|---|---|---|---|---|---|---|"
+        " | overruns: all (status) / scenario (log) | CPU [cores] | steal [ms] |\n"
+        "|---|---|---|---|---|---|---|---|---|---|---|"
     )
     n = len(runs)
     counts = ", ".join(f"{k} {v}/{n}" for k, v in tally.items())

@@ -117,12 +117,13 @@ def test_dof_tests_table_has_a_row_per_seed_and_the_counts() -> None:
             "overruns_total": 2 + during,
             "overruns_during_scenario": {"sim": during},
             "cpu_cores_mean": 0.5,
+            "steal_ms": 40 if seed == 1 else None,
         }
 
     table = deployed.dof_tests_table([run(1, 80, 1.0, 0), run(2, None, 0.5, 3)])
     lines = table.splitlines()
-    assert lines[2].startswith("| 1 | 80 | +0.95 | 12 | 60 | +1.00 | — | 0 | 0 / 0 | 0.5 |")
-    assert lines[3].startswith("| 2 | — | +0.95 | 12 | 60 | +0.50 | — | 0 | 6 / 3 |")
+    assert lines[2].startswith("| 1 | 80 | +0.95 | 12 | 60 | +1.00 | — | 0 | 0 / 0 | 0.5 | 40 |")
+    assert lines[3].startswith("| 2 | — | +0.95 | 12 | 60 | +0.50 | — | 0 | 6 / 3 | 0.5 | — |")
     counts = lines[-1]
     for part in (
         "x ≤ thesis 1/2",

@@ -29,7 +29,6 @@ def test_one_case_prints_its_row_with_the_stolen_time(capsys: pytest.CaptureFixt
     rows = [line.split() for line in out.splitlines() if line.strip().startswith("100Hz")]
     assert len(rows) == 1 and rows[0][1] == "idle"
     assert int(rows[0][2]) > 250  # 3 s at 100 Hz
-    assert bench.steal_ms() >= 0.0
 
 
 def test_a_rate_that_is_not_positive_is_refused(capsys: pytest.CaptureFixture[str]) -> None:
