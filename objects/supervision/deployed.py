@@ -3,7 +3,8 @@
 :func:`run_deployed` writes a copy of the deployment file with the requested
 ``system.time_scale`` (and, for ``quick``, short scenario phases), runs ``o2ca2 launch COPY
 --headless`` (every object, three simulated hosts on this machine), and meanwhile samples the CPU
-time of the whole process tree from ``/proc`` once a second. Afterwards it counts each object's
+time of the whole process tree from ``/proc`` once a second (and the hypervisor's steal over the
+run, :func:`stolen_cpu_ms`). Afterwards it counts each object's
 periodic-thread overruns from the launch output (the runtime logs every late step, with
 "(+N more)" when it groups them), reads the scenario's ``summary.json`` and puts together the
 latency of the path from a camera frame to the thrusters (:func:`latency_breakdown`) from the
