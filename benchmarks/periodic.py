@@ -75,7 +75,7 @@ def run_case(rate_hz: float, loaded: bool, duration_s: float, priorities: str) -
     }
 
 
-def main(argv: list[str] | None = None) -> int:
+def main() -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--quick", action="store_true", help="3 s per case")
     parser.add_argument("--duration", type=float, default=60.0, help="seconds per case")
@@ -90,7 +90,7 @@ def main(argv: list[str] | None = None) -> int:
         default=["idle", "busy"],
         help="idle, and/or with a CPU-bound process beside the probe",
     )
-    args = parser.parse_args(argv)
+    args = parser.parse_args()
     if any(not rate > 0 for rate in args.rates):
         parser.error(f"--rates: every rate must be > 0 Hz, got {args.rates}")
     duration = 3.0 if args.quick else args.duration
