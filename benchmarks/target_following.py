@@ -14,12 +14,16 @@ Two modes:
   ``--task-every-seed``: the task with every seed's own learners (from the learning's start:
   the far end; the circle, from the learnt distance as deployed; the push), one table row
   per seed (as the deployed ``--plan main`` series does); the plots are then the task seed's.
-  Wall contacts are counted over every run.
+  Wall contacts are counted over every run. Each seed's row also has its learnt X surge at
+  the near end (``NEAR_END_STATE``: f_x = −1, the target approaching; < 0 backs off), the
+  corner the push's contacts come from — a quick judge of learning variants there
+  (``--sonql``, ``--x-iterations 383 --latency deployed`` as deployed).
 * ``--mode deployed``: the whole system as deployed (``o2ca2 launch deployments/uris.yaml
   --headless``: every object, three simulated hosts, Zenoh, the headless scenario of
   :mod:`objects.supervision.scenario`), at ``--time-scale`` (a copy of the deployment file with
   that ``system.time_scale``); it measures the CPU use of the whole process tree from /proc and
-  counts the periodic threads' overruns in the logs, and copies the scenario's report. With
+  the hypervisor's steal, counts the periodic threads' overruns in the logs, reads the saved X
+  learner's near-end surge, and copies the scenario's report. With
   ``--plan dof_tests`` the scenario is the thesis's learning experiments instead (X alone, then
   yaw alone, each with its greedy and teleoperation tests; ``objects.supervision.deployed.
   DOF_TESTS``), once per seed ``--first-seed``.. (``--seeds``, default 10), one launch after
@@ -79,6 +83,7 @@ from objects.supervision.report import Sample  # noqa: E402
 from objects.supervision.thesis_setup import (  # noqa: E402
     CIRCLE_RADIUS_M,
     CIRCLE_SPEED_MPS,
+    NEAR_END_STATE,
     TASK_WALL_BAND_M,
     THESIS_ITERATIONS,
 )
@@ -115,6 +120,15 @@ def _task_lengths_s(args: argparse.Namespace) -> tuple[float, float]:
     return (150.0 if args.circle_s is None else args.circle_s), 45.0
 
 
+def _near_end_surge(run: DofRun) -> float:
+    """The learnt X greedy surge at ``NEAR_END_STATE`` (f_x = −1, the target approaching):
+    backward (< 0) keeps the robot off a target pushed at it (docs/controllers.md, eighteenth
+    round)."""
+    f_x, fv_x = NEAR_END_STATE
+    actions, _ = run.loop.learners["x"].policy_map(f_x, f_x, 1, fv_x, fv_x, 1)
+    return actions[0]
+
+
 def _fmt(v: float | int | None) -> str:
     return "—" if v is None else (f"{v:.2f}" if isinstance(v, float) else str(v))
 
@@ -129,7 +143,10 @@ def fast(args: argparse.Namespace, out: Path) -> dict[str, object]:
     t0 = time.perf_counter()
     sim_s = 0.0
     latency = args.latency
-    print("seed | yaw it | yaw greedy | yaw back | X it | X greedy | X back | contacts", flush=True)
+    print(
+        "seed | yaw it | yaw greedy | yaw back | X it | X greedy | X back | X near end | contacts",
+        flush=True,
+    )
     for seed in seeds:
         greedy = 20 if quick else 60
         kw = {"greedy_steps": greedy, "sonql": args.sonql, "latency": latency, "layer": args.layer}
@@ -148,6 +165,7 @@ def fast(args: argparse.Namespace, out: Path) -> dict[str, object]:
             "x_greedy": round(x.greedy_mean, 3),
             "x_back": x.teleop_return_steps,
             "x_last100": round(float(np.mean(x.rewards[-100:])), 3),
+            "x_near_end_surge": _near_end_surge(x),
             "contacts": c,
         }
         rows.append(row)
@@ -163,6 +181,7 @@ def fast(args: argparse.Namespace, out: Path) -> dict[str, object]:
                     "x_iterations",
                     "x_greedy",
                     "x_back",
+                    "x_near_end_surge",
                     "contacts",
                 )
             ),
@@ -198,6 +217,8 @@ def fast(args: argparse.Namespace, out: Path) -> dict[str, object]:
         result[f"{dof}_back"] = f"{sum(b is not None for b in back)}/{len(back)}"
         last = [float(r[f"{dof}_last100"]) for r in rows]  # type: ignore[arg-type]
         result[f"{dof}_last100_mean"] = round(float(np.mean(last)), 3)
+    backs = sum(float(r["x_near_end_surge"]) < 0.0 for r in rows)  # type: ignore[arg-type]
+    result["x_backs_off_at_near_end"] = f"{backs}/{len(rows)}"
     # the task and coordination runs use the learners of the seed whose worse greedy test was best
     best = max(seeds, key=lambda k: min(runs[k][0].greedy_mean, runs[k][1].greedy_mean))
     result["task_seed"] = best

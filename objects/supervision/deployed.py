@@ -38,7 +38,7 @@ import yaml
 
 from o2ca2.runtime.system import sigterm_raises
 from objects.controllers.latency import parse_line
-from objects.supervision.thesis_setup import LEARNER_SEED_BASE
+from objects.supervision.thesis_setup import LEARNER_SEED_BASE, NEAR_END_STATE
 
 __all__ = [
     "BASELINE",
@@ -46,6 +46,7 @@ __all__ = [
     "count_overruns",
     "dof_tests_table",
     "latency_breakdown",
+    "near_end_surge",
     "plan_over_seeds",
     "run_deployed",
     "seed_object",
@@ -131,6 +132,15 @@ def stolen_cpu_ms() -> float:
         fields = fh.readline().split()  # cpu user nice system idle iowait irq softirq steal ...
     ticks = int(fields[8]) if len(fields) > 8 else 0
     return ticks * 1e3 / os.sysconf("SC_CLK_TCK")
+
+
+def near_end_surge(learnt_x: Path) -> float:
+    """The greedy surge of an X learner saved by the scenario (``learnt_x.npz``) at
+    :data:`~.thesis_setup.NEAR_END_STATE`: backward (< 0) keeps the robot off an approaching
+    target."""
+    from objects.controllers.sonql.persistence import load
+
+    return float(load(learnt_x).greedy_action(NEAR_END_STATE)[0])
 
 
 def process_label(pid: int) -> str:
@@ -252,6 +262,8 @@ def run_deployed(
     up = next((i for i, line in enumerate(text.splitlines()) if "phase starting" in line), None)
     summary_path = report / "summary.json"
     summary = yaml.safe_load(summary_path.read_text()) if summary_path.exists() else {}
+    learnt_x = report / "learnt_x.npz"
+    surge = round(near_end_surge(learnt_x), 2) if learnt_x.exists() else None
     cpu = _steady_cpu(samples, text)
     cpu_by_process = _steady_cpu_by_process(samples, per_process, labels)
     out.mkdir(parents=True, exist_ok=True)
@@ -286,6 +298,7 @@ def run_deployed(
         "overruns": overruns,
         "overruns_during_scenario": during,  # from the scenario's first phase on
         "scenario_started": up is not None,
+        "x_near_end_surge": surge,  # the learnt X policy at NEAR_END_STATE (None: not saved)
         "latency_ms": latency_breakdown(text),
         "scenario": summary,
         "log": str(log),
@@ -330,7 +343,7 @@ def task_table(runs: list[dict[str, Any]]) -> str:
     """The task after learning (plan ``main``), one row per seed: the circle (detected, mean
     rewards, mean robot–target distance) and the push (detected, highest wall-avoidance
     activation, the hull's largest distance from the tank axis), robot–target and wall
-    contacts over the run."""
+    contacts over the run, and the learnt X surge at the near end (:func:`near_end_surge`)."""
 
     def cell(phase: dict[str, Any], key: str, form: str) -> str:
         value = phase.get(key)
@@ -352,12 +365,14 @@ def task_table(runs: list[dict[str, Any]]) -> str:
             cell(push, "max_radius_m", "{:.2f}"),
             cell(summary, "target_contacts", "{}"),
             cell(summary, "wall_contacts", "{}"),
+            cell(run, "x_near_end_surge", "{:+.2f}"),
         ]
         rows.append("| " + " | ".join(cells) + " |")
     head = (
         "| seed | circle: detected | r_x | r_yaw | distance [m] | push: detected"
         " | wall avoidance max | hull from the axis max [m] | robot–target contacts"
-        " | wall contacts |\n|---|---|---|---|---|---|---|---|---|---|"
+        " | wall contacts | X surge at f_x = −1, fv_x = −1 |\n"
+        "|---|---|---|---|---|---|---|---|---|---|---|"
     )
     return "\n".join([head, *rows])
 

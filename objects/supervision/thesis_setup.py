@@ -30,6 +30,7 @@ __all__ = [
     "FOLLOW_ROBOT_START",
     "FOLLOW_TARGET_START_M",
     "LEARNER_SEED_BASE",
+    "NEAR_END_STATE",
     "PUSH_LEARNING",
     "PUSH_ROBOT_START",
     "PUSH_TARGET_END_M",
@@ -96,6 +97,10 @@ TASK_EPSILON = 0.0
 # and the greedy surge turned forward into the target. The circle learns on: frozen, a policy
 # that settles outside the r = 1 band stays there (docs/controllers.md, seventeenth round)
 PUSH_LEARNING = False
+# (f_x, fv_x) where the push's contacts came from: the target at the near end of the f range and
+# approaching. A learnt X surge forward there drives the robot at the target (about a quarter of
+# learners, deployed and fast alike: docs/controllers.md, eighteenth round); both modes report it
+NEAR_END_STATE = (-1.0, -1.0)
 # wall avoidance's band (t_min, t_max [m] from the wall; thesis §7.1: "obtained experimentally")
 # during the task. Learning keeps the controller's 0.5 / 0.8 m: its target sits against the wall,
 # and with the narrower band X learnt from there reached the criterion in 14 of 20 fast runs

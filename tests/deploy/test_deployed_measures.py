@@ -5,11 +5,14 @@ from __future__ import annotations
 import math
 import subprocess
 import sys
+from pathlib import Path
 
 import pytest
 
+from objects.controllers.sonql_behaviour import SonqlBehaviour
 from objects.supervision import deployed
 from objects.supervision.deployed import STEP_S, count_overruns, state_quality
+from objects.supervision.thesis_setup import NEAR_END_STATE
 
 
 def test_overruns_are_counted_per_object_with_grouped_lines() -> None:
@@ -146,10 +149,21 @@ def test_task_table_gives_the_circle_and_the_push_per_seed() -> None:
             "target_contacts": 3,
             "wall_contacts": 0,
         },
+        "x_near_end_surge": 0.5,
     }
     lines = deployed.task_table([run, {"seed": 4, "scenario": {}}]).splitlines()
-    assert lines[2] == "| 2 | 1.00 | +0.26 | +0.98 | 1.14 | 0.90 | 0.49 | 1.60 | 3 | 0 |"
-    assert lines[3] == "| 4 | — | — | — | — | — | — | — | — | — |"  # a run that ended early
+    assert lines[2] == "| 2 | 1.00 | +0.26 | +0.98 | 1.14 | 0.90 | 0.49 | 1.60 | 3 | 0 | +0.50 |"
+    assert lines[3] == "| 4 | — | — | — | — | — | — | — | — | — | — |"  # a run that ended early
+
+
+def test_the_near_end_surge_of_a_saved_learner_is_its_greedy_action_there(tmp_path: Path) -> None:
+    learner = SonqlBehaviour(seed=3)
+    path = tmp_path / "learnt_x.npz"
+    learner.save(str(path))
+    f_x, fv_x = NEAR_END_STATE
+    actions, _ = learner.policy_map(f_x, f_x, 1, fv_x, fv_x, 1)
+    assert deployed.near_end_surge(path) == actions[0]
+    assert -0.5 <= actions[0] <= 0.5
 
 
 SIGTERM_SCRIPT = """

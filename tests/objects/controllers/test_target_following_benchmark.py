@@ -29,6 +29,8 @@ def test_quick_benchmark_runs(tmp_path: Path) -> None:
     assert bench.main(["--quick", "--task-every-seed", "--out", str(tmp_path)]) == 0
     res = json.loads((tmp_path / "target-following_fast_quick.json").read_text())
     assert len(res["runs"]) == 1
+    assert -0.5 <= res["runs"][0]["x_near_end_surge"] <= 0.5  # a learnt action, in ±action_limit
+    assert res["x_backs_off_at_near_end"] in ("0/1", "1/1")
     assert res["wall_contacts"] == 0
     assert 0.0 <= res["circle"]["detected"] <= 1.0
     # one seed: its task row is the task seed's circle and push, after the start's approach
