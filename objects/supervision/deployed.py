@@ -21,6 +21,7 @@ arrival, :data:`BASELINE`; ``--plan dof_tests``: the thesis's learning experimen
 
 from __future__ import annotations
 
+import contextlib
 import json
 import math
 import os
@@ -262,8 +263,9 @@ def run_deployed(
     up = next((i for i, line in enumerate(text.splitlines()) if "phase starting" in line), None)
     summary_path = report / "summary.json"
     summary = yaml.safe_load(summary_path.read_text()) if summary_path.exists() else {}
-    learnt_x = report / "learnt_x.npz"
-    surge = round(near_end_surge(learnt_x), 2) if learnt_x.exists() else None
+    surge: float | None = None  # not saved, or unreadable: the run's other results stand
+    with contextlib.suppress(OSError, ValueError, KeyError):
+        surge = round(near_end_surge(report / "learnt_x.npz"), 2)
     cpu = _steady_cpu(samples, text)
     cpu_by_process = _steady_cpu_by_process(samples, per_process, labels)
     out.mkdir(parents=True, exist_ok=True)
@@ -298,7 +300,7 @@ def run_deployed(
         "overruns": overruns,
         "overruns_during_scenario": during,  # from the scenario's first phase on
         "scenario_started": up is not None,
-        "x_near_end_surge": surge,  # the learnt X policy at NEAR_END_STATE (None: not saved)
+        "x_near_end_surge": surge,  # the learnt X policy at NEAR_END_STATE (None: none read)
         "latency_ms": latency_breakdown(text),
         "scenario": summary,
         "log": str(log),
