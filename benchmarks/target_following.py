@@ -83,9 +83,9 @@ from objects.supervision.report import Sample  # noqa: E402
 from objects.supervision.thesis_setup import (  # noqa: E402
     CIRCLE_RADIUS_M,
     CIRCLE_SPEED_MPS,
-    NEAR_END_STATE,
     TASK_WALL_BAND_M,
     THESIS_ITERATIONS,
+    near_end_surge,
 )
 
 
@@ -118,15 +118,6 @@ def _task_lengths_s(args: argparse.Namespace) -> tuple[float, float]:
     if args.quick:
         return 20.0, 10.0
     return (150.0 if args.circle_s is None else args.circle_s), 45.0
-
-
-def _near_end_surge(run: DofRun) -> float:
-    """The learnt X greedy surge at ``NEAR_END_STATE`` (f_x = −1, the target approaching):
-    backward (< 0) keeps the robot off a target pushed at it (docs/controllers.md, eighteenth
-    round)."""
-    f_x, fv_x = NEAR_END_STATE
-    actions, _ = run.loop.learners["x"].policy_map(f_x, f_x, 1, fv_x, fv_x, 1)
-    return actions[0]
 
 
 def _fmt(v: float | int | None) -> str:
@@ -165,7 +156,7 @@ def fast(args: argparse.Namespace, out: Path) -> dict[str, object]:
             "x_greedy": round(x.greedy_mean, 3),
             "x_back": x.teleop_return_steps,
             "x_last100": round(float(np.mean(x.rewards[-100:])), 3),
-            "x_near_end_surge": _near_end_surge(x),
+            "x_near_end_surge": near_end_surge(x.loop.learners["x"]),
             "contacts": c,
         }
         rows.append(row)

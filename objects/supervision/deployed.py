@@ -37,9 +37,10 @@ from typing import Any
 
 import yaml
 
+import o2ca2
 from o2ca2.runtime.system import sigterm_raises
 from objects.controllers.latency import parse_line
-from objects.supervision.thesis_setup import LEARNER_SEED_BASE, NEAR_END_STATE
+from objects.supervision.thesis_setup import LEARNER_SEED_BASE, near_end_surge
 
 __all__ = [
     "BASELINE",
@@ -47,9 +48,9 @@ __all__ = [
     "count_overruns",
     "dof_tests_table",
     "latency_breakdown",
-    "near_end_surge",
     "plan_over_seeds",
     "run_deployed",
+    "saved_near_end_surge",
     "seed_object",
     "stolen_cpu_ms",
     "task_table",
@@ -135,13 +136,15 @@ def stolen_cpu_ms() -> float:
     return ticks * 1e3 / os.sysconf("SC_CLK_TCK")
 
 
-def near_end_surge(learnt_x: Path) -> float:
-    """The greedy surge of an X learner saved by the scenario (``learnt_x.npz``) at
-    :data:`~.thesis_setup.NEAR_END_STATE`: backward (< 0) keeps the robot off an approaching
-    target."""
-    from objects.controllers.sonql.persistence import load
+def saved_near_end_surge(learnt_x: Path) -> float:
+    """:func:`~.thesis_setup.near_end_surge` of the X learner the scenario saved
+    (``learnt_x.npz``, loaded into a learner as deployed); raises ``PersistenceError`` when the
+    file cannot be read."""
+    from objects.controllers.sonql_behaviour import SonqlBehaviour
 
-    return float(load(learnt_x).greedy_action(NEAR_END_STATE)[0])
+    learner = SonqlBehaviour(dof="x")
+    learner.load(str(learnt_x))
+    return near_end_surge(learner)
 
 
 def process_label(pid: int) -> str:
@@ -264,8 +267,8 @@ def run_deployed(
     summary_path = report / "summary.json"
     summary = yaml.safe_load(summary_path.read_text()) if summary_path.exists() else {}
     surge: float | None = None  # not saved, or unreadable: the run's other results stand
-    with contextlib.suppress(OSError, ValueError, KeyError):
-        surge = round(near_end_surge(report / "learnt_x.npz"), 2)
+    with contextlib.suppress(o2ca2.IdlException):  # PersistenceError
+        surge = round(saved_near_end_surge(report / "learnt_x.npz"), 2)
     cpu = _steady_cpu(samples, text)
     cpu_by_process = _steady_cpu_by_process(samples, per_process, labels)
     out.mkdir(parents=True, exist_ok=True)
@@ -345,7 +348,7 @@ def task_table(runs: list[dict[str, Any]]) -> str:
     """The task after learning (plan ``main``), one row per seed: the circle (detected, mean
     rewards, mean robot–target distance) and the push (detected, highest wall-avoidance
     activation, the hull's largest distance from the tank axis), robot–target and wall
-    contacts over the run, and the learnt X surge at the near end (:func:`near_end_surge`)."""
+    contacts over the run, and the learnt X surge at the near end (:func:`saved_near_end_surge`)."""
 
     def cell(phase: dict[str, Any], key: str, form: str) -> str:
         value = phase.get(key)

@@ -21,6 +21,7 @@ Shared by the in-process experiments (:mod:`.experiments`) and the deployed scen
 from __future__ import annotations
 
 from collections.abc import Sequence
+from typing import Any
 
 from objects.supervision.plots import running_mean_20
 
@@ -43,6 +44,7 @@ __all__ = [
     "THESIS_ITERATIONS",
     "iterations_to_learn",
     "move_out_s",
+    "near_end_surge",
 ]
 
 TARGET_NEAR_WALL_M = (2.1, 0.0, 0.6)  # [m] the thesis's start: target next to the wall
@@ -110,6 +112,14 @@ NEAR_END_STATE = (-1.0, -1.0)
 # and went through the push without touching the target in 19 of 20 (11 of 20), no wall contact
 # (docs/controllers.md, fourteenth and fifteenth rounds)
 TASK_WALL_BAND_M = (0.35, 0.6)
+
+
+def near_end_surge(learner: Any) -> float:
+    """The X learner's greedy surge at :data:`NEAR_END_STATE` (a ``SonqlBehaviour``): backward
+    (< 0) keeps the robot off a target pushed at it."""
+    f_x, fv_x = NEAR_END_STATE
+    actions, _ = learner.policy_map(f_x, f_x, 1, fv_x, fv_x, 1)
+    return actions[0]
 
 
 def iterations_to_learn(rewards: Sequence[float], threshold: float = 0.9) -> int | None:

@@ -9,10 +9,11 @@ from pathlib import Path
 
 import pytest
 
+import o2ca2
 from objects.controllers.sonql_behaviour import SonqlBehaviour
 from objects.supervision import deployed
 from objects.supervision.deployed import STEP_S, count_overruns, state_quality
-from objects.supervision.thesis_setup import NEAR_END_STATE
+from objects.supervision.thesis_setup import NEAR_END_STATE, near_end_surge
 
 
 def test_overruns_are_counted_per_object_with_grouped_lines() -> None:
@@ -162,8 +163,10 @@ def test_the_near_end_surge_of_a_saved_learner_is_its_greedy_action_there(tmp_pa
     learner.save(str(path))
     f_x, fv_x = NEAR_END_STATE
     actions, _ = learner.policy_map(f_x, f_x, 1, fv_x, fv_x, 1)
-    assert deployed.near_end_surge(path) == actions[0]
+    assert deployed.saved_near_end_surge(path) == near_end_surge(learner) == actions[0]
     assert -0.5 <= actions[0] <= 0.5
+    with pytest.raises(o2ca2.IdlException, match="load"):
+        deployed.saved_near_end_surge(tmp_path / "missing.npz")
 
 
 SIGTERM_SCRIPT = """
