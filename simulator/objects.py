@@ -73,7 +73,8 @@ def _finite(**values: float) -> None:
 
 
 class SimulatorObject(SimulationSkeleton):
-    """Steps the shared world every 10 ms of the o2ca2 clock and serves simulation control.
+    """Steps the shared world on the o2ca2 clock, every period (10 ms by the IDL: one physics
+    step; a longer period runs the physics steps due), and serves simulation control.
 
     ``params`` is a :class:`~simulator.params.SimulatorParams` as a dict (from a deployment
     file), ``params_file`` a JSON file of one; ``seed`` overrides the parameters' seed.
@@ -101,7 +102,12 @@ class SimulatorObject(SimulationSkeleton):
         sys.setswitchinterval(min(sys.getswitchinterval(), SWITCH_INTERVAL_S))
 
     def step(self, tick: o2ca2.Tick) -> None:
-        self._world.advance_to(self.clock.now())
+        # Up to the step's release, not to when it woke up: simulated time then runs on the
+        # period's grid, a camera tick (80 ms) falls on a release and its snapshot is taken at
+        # once. Paced by the wake-up, which is a little later at one step than at the first
+        # (the origin), the last physics step of a period was often not due yet and waited,
+        # with the snapshot, for the next period (a frame up to one period older).
+        self._world.advance_to(tick.scheduled_s)
 
     def reset(self, seed: int, x: float, y: float, z: float, yaw: float) -> None:
         _finite(x=x, y=y, z=z, yaw=yaw)

@@ -73,6 +73,23 @@ def test_objects_implement_their_skeletons() -> None:
         check_object(obj)
 
 
+def test_the_physics_runs_to_each_release_whenever_the_step_wakes_up() -> None:
+    """A 20 ms period runs two 10 ms physics steps per step, up to the step's release: a step
+    that woke up earlier after its release than the first one did still runs both, and the
+    camera tick at 80 ms is taken by the step released at 80 ms."""
+    name = f"release-{next(_WORLDS)}"
+    sim, live = SimulatorObject(world_name=name), world(name)
+    start_s, lateness_s = 50.0, [0.004, 0.0001, 0.002, 0.0, 0.0003]
+    serials = []
+    for k, late_s in enumerate(lateness_s):
+        release_s = start_s + 0.02 * k
+        sim.step(o2ca2.Tick(k, release_s, release_s + late_s, 0.02))
+        assert live.sim.time_s == pytest.approx(0.02 * k)
+        serials.append(live.wait_snapshot(0, 0.0))
+    assert serials == [1, 1, 1, 1, 2]  # the first step's snapshot, then the one at 80 ms
+    assert live.frame("forward").stamp_s == pytest.approx(start_s + 0.08)
+
+
 def test_real_time_physics_cameras_and_motor_drivers(rig) -> None:
     wait_for(lambda: rig["sim"].status().sim_time_s > 0.6)
     status = rig["sim"].status()
