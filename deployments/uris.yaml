@@ -43,8 +43,12 @@ hosts:
          parameters: {camera: forward}}
       - {name: camera_downward, class: "simulator.objects:CameraDevice", group: simulator,
          parameters: {camera: downward}}
-      # last of its group (a host starts its periodic threads once it has served every object)
-      - {name: simulator, class: "simulator.objects:SimulatorObject", group: simulator}
+      # last of its group (a host starts its periodic threads once it has served every object).
+      # Its thread runs every 20 ms, two 10 ms physics steps each (the IDL's 0.01 s is one): this
+      # virtual machine stalls a vCPU up to ~9.5 ms now and then, which made a 10 ms thread miss
+      # its deadline 0-1 times a run (docs/performance.md, "The machine's floor")
+      - {name: simulator, class: "simulator.objects:SimulatorObject", group: simulator,
+         period: 0.02}
 
       - {name: thruster_x1, class: "objects.actuators.thruster:Thruster",
          parameters: {motor: motor_x1}, depends_on: [motor_x1]}
