@@ -1,13 +1,14 @@
 """A simulator shared by the device objects of one process, paced by the o2ca2 clock.
 
-The simulator object calls :meth:`LiveWorld.advance_to` from its 10 ms periodic thread with the
-o2ca2 clock time; the world runs as many physics steps as are due (so simulated time follows the
-clock, including a deployment's time scale) and, at every camera tick (80 ms), takes a
-*snapshot* of what the cameras see. Frames are rendered from the latest snapshot by whoever
-asks first (:meth:`LiveWorld.frame`: the camera objects, in their own threads), so the 10 ms
-physics period never waits for rendering and a camera nobody serves costs nothing; a camera
-waits for the next snapshot with :meth:`LiveWorld.wait_snapshot` (a frame grabber's "frame
-complete") and renders it at once.
+The simulator object calls :meth:`LiveWorld.advance_to` from its periodic thread (10 ms by the
+IDL, 20 ms in ``uris.yaml``) with the o2ca2 clock time of the step's release; the world runs as
+many 10 ms physics steps as are due (so simulated time follows the clock, including a
+deployment's time scale) and, at every camera tick (80 ms), takes a *snapshot* of what the
+cameras see. Frames are rendered from the latest snapshot by whoever asks first
+(:meth:`LiveWorld.frame`: the camera objects, in their own threads), so the physics thread never
+waits for rendering and a camera nobody serves costs nothing; a camera waits for the next
+snapshot with :meth:`LiveWorld.wait_snapshot` (a frame grabber's "frame complete") and renders it
+at once.
 
 When the host is too slow, at most :data:`MAX_CATCH_UP_STEPS` steps run per call and the rest
 are dropped (counted in ``lagging_steps``): simulated time then runs slower than the clock, which
@@ -103,7 +104,7 @@ class LiveWorld:
         """Reset the simulator (validated first: a bad pose leaves everything unchanged).
 
         The reset state (new renderers, random streams: ~30 ms) is built on a copy *outside*
-        :attr:`lock` and swapped in, so the 10 ms physics thread and the cameras never wait for
+        :attr:`lock` and swapped in, so the physics thread and the cameras never wait for
         it; the old simulator keeps running until the swap.
         """
         with self.lock:

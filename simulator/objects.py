@@ -2,8 +2,9 @@
 
 All objects of one process share one :class:`~simulator.live.LiveWorld` (``world_name``):
 
-* ``simulator`` — :class:`SimulatorObject`, ``devices::Simulation``: 10 ms physics on the o2ca2
-  clock, a camera snapshot every 80 ms; scenarios, faults, leaks, sunlight, pause, status;
+* ``simulator`` — :class:`SimulatorObject`, ``devices::Simulation``: 10 ms physics steps on the
+  o2ca2 clock, run up to each periodic step's release, a camera snapshot every 80 ms;
+  scenarios, faults, leaks, sunlight, pause, status;
 * ``motor_x1`` … ``motor_z2`` — :class:`MotorDriverDevice`, ``devices::MotorDriver``: set
   speed, enable, disable, read speed and current;
 * ``camera_forward``, ``camera_downward`` — :class:`CameraDevice`, ``devices::Camera``: renders
@@ -96,9 +97,9 @@ class SimulatorObject(SimulationSkeleton):
             p = p.model_copy(update={"seed": int(seed)})
         self._world = world(world_name)
         self._world.configure(p)
-        # The 10 ms physics thread shares its process (and interpreter) with the device objects:
-        # a thread that wants the GIL waits up to the switch interval (default 5 ms, half the
-        # period) before the holder is asked to drop it; 1 ms bounds that wait.
+        # The physics thread (10 or 20 ms) shares its process (and interpreter) with the device
+        # objects: a thread that wants the GIL waits up to the switch interval (default 5 ms,
+        # half the IDL's period) before the holder is asked to drop it; 1 ms bounds that wait.
         sys.setswitchinterval(min(sys.getswitchinterval(), SWITCH_INTERVAL_S))
 
     def step(self, tick: o2ca2.Tick) -> None:
