@@ -35,10 +35,15 @@ from numpy.typing import NDArray
 from simulator.params import SimulatorParams
 from simulator.world import Simulator
 
-__all__ = ["CAMERAS", "MAX_CATCH_UP_STEPS", "LiveFrame", "LiveWorld", "world"]
+__all__ = ["CAMERAS", "DUE_SLACK_S", "MAX_CATCH_UP_STEPS", "LiveFrame", "LiveWorld", "world"]
 
 MAX_CATCH_UP_STEPS = 10
 """Largest number of 10 ms physics steps run in one call (100 ms of simulated time)."""
+DUE_SLACK_S = 1e-6
+"""A physics step due within this long after ``clock_s`` runs [s]. A periodic thread's release
+times are sums of periods whose rounding errors add up (1e-10 s within minutes); a tighter
+margin left the world one step behind its grid from then on, every camera snapshot a period
+late."""
 RTF_WINDOW_S = 2.0
 """Window of the real-time factor [clock s]."""
 CAMERAS: tuple[str, ...] = ("forward", "downward")
@@ -130,7 +135,7 @@ class LiveWorld:
             if self.paused:
                 self.origin_s = clock_s - sim.time_s
                 return 0
-            due = int((clock_s - self.origin_s - sim.time_s) / sim.dt_s + 1e-9)
+            due = int((clock_s - self.origin_s - sim.time_s + DUE_SLACK_S) / sim.dt_s)
             run = min(max(due, 0), MAX_CATCH_UP_STEPS)
             if due > run:
                 self.lagging_steps += due - run

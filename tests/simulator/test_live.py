@@ -40,6 +40,21 @@ def test_time_scale_and_late_calls_catch_up() -> None:
     assert w.sim.time_s == pytest.approx(0.05)
 
 
+def test_releases_summed_as_a_periodic_thread_does_keep_the_world_on_its_grid() -> None:
+    """Release times are sums of periods (o2ca2.runtime.periodic): from 300.1 s their rounding
+    error reached a step's due margin at the 550th 20 ms release; every call still runs two
+    steps, so the camera tick stays on a release."""
+    w = LiveWorld()
+    release_s = 300.1
+    w.advance_to(release_s)
+    runs = []
+    for _ in range(600):
+        release_s += 0.02
+        runs.append(w.advance_to(release_s))
+    assert runs == [2] * 600
+    assert w.stamp() == pytest.approx(release_s, abs=1e-6)
+
+
 def test_a_stalled_host_drops_steps_and_lowers_the_real_time_factor() -> None:
     w = LiveWorld()
     w.advance_to(0.0)
