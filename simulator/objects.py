@@ -104,10 +104,10 @@ class SimulatorObject(SimulationSkeleton):
 
     def step(self, tick: o2ca2.Tick) -> None:
         # Up to the step's release, not to when it woke up: simulated time then runs on the
-        # period's grid, a camera tick (80 ms) falls on a release and its snapshot is taken at
-        # once. Paced by the wake-up, which is a little later at one step than at the first
-        # (the origin), the last physics step of a period was often not due yet and waited,
-        # with the snapshot, for the next period (a frame up to one period older).
+        # period's grid, a camera tick (80 ms, a multiple of the period) falls on a release and
+        # its snapshot is taken at once. Paced by the wake-up, which is a little later at one
+        # step than at the first (the origin), the last physics step of a period was often not
+        # due yet and waited, with the snapshot, for the next period (a frame a period older).
         self._world.advance_to(tick.scheduled_s)
 
     def reset(self, seed: int, x: float, y: float, z: float, yaw: float) -> None:
