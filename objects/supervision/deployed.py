@@ -136,14 +136,14 @@ def stolen_cpu_ms() -> float:
     return ticks * 1e3 / os.sysconf("SC_CLK_TCK")
 
 
-def saved_near_end_surge(learnt_x: Path) -> float:
-    """:func:`~.thesis_setup.near_end_surge` of the X learner the scenario saved
-    (``learnt_x.npz``, loaded into a learner as deployed); raises ``PersistenceError`` when the
-    file cannot be read."""
+def saved_near_end_surge(saved_x: Path) -> float:
+    """:func:`~.thesis_setup.near_end_surge` of an X learner the scenario saved (``learnt_x.npz``
+    before the task, ``push_x.npz`` as the push begins; loaded into a learner as deployed);
+    raises ``PersistenceError`` when the file cannot be read."""
     from objects.controllers.sonql_behaviour import SonqlBehaviour
 
     learner = SonqlBehaviour(dof="x")
-    learner.load(str(learnt_x))
+    learner.load(str(saved_x))
     return near_end_surge(learner)
 
 
@@ -266,9 +266,11 @@ def run_deployed(
     up = next((i for i, line in enumerate(text.splitlines()) if "phase starting" in line), None)
     summary_path = report / "summary.json"
     summary = yaml.safe_load(summary_path.read_text()) if summary_path.exists() else {}
-    surge: float | None = None  # not saved, or unreadable: the run's other results stand
-    with contextlib.suppress(o2ca2.IdlException):  # PersistenceError
-        surge = round(saved_near_end_surge(report / "learnt_x.npz"), 2)
+    surges: dict[str, float | None] = {}  # None: not saved, or unreadable (the rest stands)
+    for stage in ("learnt", "push"):
+        surges[stage] = None
+        with contextlib.suppress(o2ca2.IdlException):  # PersistenceError
+            surges[stage] = round(saved_near_end_surge(report / f"{stage}_x.npz"), 2)
     cpu = _steady_cpu(samples, text)
     cpu_by_process = _steady_cpu_by_process(samples, per_process, labels)
     out.mkdir(parents=True, exist_ok=True)
@@ -303,7 +305,9 @@ def run_deployed(
         "overruns": overruns,
         "overruns_during_scenario": during,  # from the scenario's first phase on
         "scenario_started": up is not None,
-        "x_near_end_surge": surge,  # the learnt X policy at NEAR_END_STATE (None: none read)
+        # the X policy at NEAR_END_STATE as learnt (before the task) and in the push (None: none)
+        "x_near_end_surge": surges["learnt"],
+        "x_push_near_end_surge": surges["push"],
         "latency_ms": latency_breakdown(text),
         "scenario": summary,
         "log": str(log),
@@ -370,13 +374,15 @@ def task_table(runs: list[dict[str, Any]]) -> str:
             cell(push, "max_radius_m", "{:.2f}"),
             cell(summary, "target_contacts", "{}"),
             cell(summary, "wall_contacts", "{}"),
-            cell(run, "x_near_end_surge", "{:+.2f}"),
+            cell(run, "x_near_end_surge", "{:+.2f}")
+            + " / "
+            + cell(run, "x_push_near_end_surge", "{:+.2f}"),
         ]
         rows.append("| " + " | ".join(cells) + " |")
     head = (
         "| seed | circle: detected | r_x | r_yaw | distance [m] | push: detected"
         " | wall avoidance max | hull from the axis max [m] | robot–target contacts"
-        " | wall contacts | X surge at f_x = −1, fv_x = −1 |\n"
+        " | wall contacts | X surge at f_x = −1, fv_x = −1: learnt / push |\n"
         "|---|---|---|---|---|---|---|---|---|---|---|"
     )
     return "\n".join([head, *rows])

@@ -25,17 +25,17 @@ then, in the ``"main"`` plan (the main job; ``plan="dof_tests"`` ends here, with
 
 7. ``presenting`` and ``following`` — what each learner learnt is saved to ``report_dir``
    (``learnt_x.npz``, ``learnt_yaw.npz``); both DOFs act, both learners exploit it (ε =
-   :data:`~.thesis_setup.TASK_EPSILON` to the end of the push; learning goes on, until the push:
-   8.); the robot is put back at the tank centre facing +x with the target at the learnt
-   distance in front of it (:data:`~.thesis_setup.FOLLOW_TARGET_START_M`) and held still for
-   ``settle_s`` (target following and the thrusters off, then each learner starts a new
-   episode: the placement is a jump the learners must not see); wall avoidance takes the
-   task's band (``task_wall_band_m``, :data:`~.thesis_setup.TASK_WALL_BAND_M`, until the report
-   is written, when the controller's own is set back; None keeps the controller's); after
-   ``present_s`` more the target is moved (by hand, as in the thesis) to the circle's start
-   (``circle_radius_m``, 0); ``following`` then begins: the target goes round the tank axis on
-   that circle at ``circle_speed_m_s`` for ``following_s`` (Fig. 7.11–7.12); the robot follows
-   it;
+   :data:`~.thesis_setup.TASK_EPSILON` to the end of the push; learning goes on, until the push: 8.,
+   where they are saved again, ``push_x.npz``, ``push_yaw.npz``); the robot is put back at the tank
+   centre facing +x with the target at the learnt distance in front of it
+   (:data:`~.thesis_setup.FOLLOW_TARGET_START_M`) and held still for ``settle_s`` (target following
+   and the thrusters off, then each learner starts a new episode: the placement is a jump the
+   learners must not see); wall avoidance takes the task's band (``task_wall_band_m``,
+   :data:`~.thesis_setup.TASK_WALL_BAND_M`, until the report is written, when the controller's own
+   is set back; None keeps the controller's); after ``present_s`` more the target is moved (by hand,
+   as in the thesis) to the circle's start (``circle_radius_m``, 0); ``following`` then begins: the
+   target goes round the tank axis on that circle at ``circle_speed_m_s`` for ``following_s`` (Fig.
+   7.11–7.12); the robot follows it;
 8. ``approaching`` and ``pushing`` — coordination (Fig. 7.13), the learners learning on or off
    as ``push_learning`` (:data:`~.thesis_setup.PUSH_LEARNING`: off; on again at the report): the
    robot is put back to the wall (x = −1.2 m, facing +x, over a coded mark so that the
@@ -326,7 +326,7 @@ class TargetFollowingScenario(TargetFollowingScenarioSkeleton):
             self._sonql["yaw"].call("reset")
             self._hlc.call("set_following_dofs", False, True)
         elif phase == "presenting":
-            self._save_learnt()
+            self._save_learnt("learnt")
             self._set_task_wall_band()
             self._hlc.call("set_following_dofs", True, True)
             for dof in self._sonql:
@@ -337,6 +337,7 @@ class TargetFollowingScenario(TargetFollowingScenarioSkeleton):
             radius, speed = self._circle
             self._sim.call("set_scenario", "circle", radius, 0.0, 0.6, speed)
         elif phase == "approaching":  # as the fast mode's experiments.push_to_wall
+            self._save_learnt("push")
             for dof in self._sonql:
                 self._configure_learner(dof, TASK_EPSILON, learning=self._push_learning)
             self._hold()
@@ -344,11 +345,13 @@ class TargetFollowingScenario(TargetFollowingScenarioSkeleton):
         elif phase == "pushing":
             self._sim.call("move_target", *PUSH_TARGET_END_M, self._push_speed_m_s)
 
-    def _save_learnt(self) -> None:
-        """Each learner's network and database as learnt, before the task, into ``report_dir``
-        (``learnt_x.npz``, ``learnt_yaw.npz``; the learner's ``load`` service reads them back).
-        The learner's own process writes the file: on separate computers, on its own disk. A
-        failure is reported; the task goes on."""
+    def _save_learnt(self, stage: str) -> None:
+        """Each learner's network and database into ``report_dir`` as ``{stage}_{dof}.npz``:
+        ``learnt_x.npz``, ``learnt_yaw.npz`` as learnt, before the task; ``push_x.npz``,
+        ``push_yaw.npz`` as the push begins (after the circle's learning: the push's policy).
+        The learner's ``load`` service reads them back. The learner's own process writes the
+        file: on separate computers, on its own disk. A failure is reported; the task goes
+        on."""
         try:
             self._report_dir.mkdir(parents=True, exist_ok=True)
         except OSError as exc:
@@ -356,7 +359,7 @@ class TargetFollowingScenario(TargetFollowingScenarioSkeleton):
             return
         for dof, link in self._sonql.items():
             try:
-                link.call("save", str(self._report_dir.resolve() / f"learnt_{dof}.npz"))
+                link.call("save", str(self._report_dir.resolve() / f"{stage}_{dof}.npz"))
             except (LinkDown, o2ca2.IdlException) as exc:
                 self._errors.append(f"saving the {dof} learner: {exc}")
 

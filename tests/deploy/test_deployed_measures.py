@@ -151,10 +151,13 @@ def test_task_table_gives_the_circle_and_the_push_per_seed() -> None:
             "wall_contacts": 0,
         },
         "x_near_end_surge": 0.5,
+        "x_push_near_end_surge": -0.3,
     }
     lines = deployed.task_table([run, {"seed": 4, "scenario": {}}]).splitlines()
-    assert lines[2] == "| 2 | 1.00 | +0.26 | +0.98 | 1.14 | 0.90 | 0.49 | 1.60 | 3 | 0 | +0.50 |"
-    assert lines[3] == "| 4 | — | — | — | — | — | — | — | — | — | — |"  # a run that ended early
+    assert lines[2] == (
+        "| 2 | 1.00 | +0.26 | +0.98 | 1.14 | 0.90 | 0.49 | 1.60 | 3 | 0 | +0.50 / -0.30 |"
+    )
+    assert lines[3] == "| 4 | — | — | — | — | — | — | — | — | — | — / — |"  # ended early
 
 
 def test_the_near_end_surge_of_a_saved_learner_is_its_greedy_action_there(tmp_path: Path) -> None:

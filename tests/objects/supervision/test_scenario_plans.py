@@ -398,13 +398,21 @@ def test_each_placement_after_learning_began_is_held_still_and_unseen_by_the_lea
     assert first_release < calls.index(("sim", "move_target", (1.4, 0.0, 0.6, 0.05)))
 
 
-def test_what_each_learner_learnt_is_saved_before_the_task(tmp_path: Path) -> None:
+def test_what_each_learner_learnt_is_saved_before_the_task_and_the_push(tmp_path: Path) -> None:
     _, calls = _run("main", tmp_path)
     saves = [(name, args) for name, op, args in calls if op == "save"]
     assert saves == [
         ("sx", (str(tmp_path.resolve() / "learnt_x.npz"),)),
         ("syaw", (str(tmp_path.resolve() / "learnt_yaw.npz"),)),
+        ("sx", (str(tmp_path.resolve() / "push_x.npz"),)),
+        ("syaw", (str(tmp_path.resolve() / "push_yaw.npz"),)),
     ]
+    # the push's: after the circle, before its learners are set (learning off) and placed
+    pushed = calls.index(("sx", "save", saves[2][1]))
+    circle = [i for i, (n, op, a) in enumerate(calls) if op == "set_scenario" and a[0] == "circle"]
+    configured = [i for i, (n, op, a) in enumerate(calls) if op == "set_parameters"]
+    placement = calls.index(("sim", "reset", (1, *PUSH_ROBOT_START)))
+    assert circle[0] < pushed < min(i for i in configured if i > circle[0]) < placement
     # after both DOFs' tests (the yaw test's teleoperation), before the task begins
     saved = calls.index(("sx", "save", saves[0][1]))
     surge, yaw, _ = TELEOP["yaw"]
@@ -415,9 +423,11 @@ def test_what_each_learner_learnt_is_saved_before_the_task(tmp_path: Path) -> No
 def test_a_learner_that_cannot_save_is_reported_and_the_task_goes_on(tmp_path: Path) -> None:
     scenario, calls = _run("main", tmp_path, failing={"sx": {"save"}})
     assert _phases_seen(scenario) == list(PLANS["main"])
-    (error,) = [e for e in scenario._errors if "saving" in e]
-    assert error.startswith("saving the x learner: ") and "save: disk full" in error
+    errors = [e for e in scenario._errors if "saving" in e]
+    assert len(errors) == 2  # before the task and before the push
+    assert all(e.startswith("saving the x learner: ") and "save: disk full" in e for e in errors)
     assert ("syaw", "save", (str(tmp_path.resolve() / "learnt_yaw.npz"),)) in calls
+    assert ("syaw", "save", (str(tmp_path.resolve() / "push_yaw.npz"),)) in calls
     assert ("hlc", "set_following_dofs", (True, True)) in calls
 
 
