@@ -337,9 +337,9 @@ class TargetFollowingScenario(TargetFollowingScenarioSkeleton):
             radius, speed = self._circle
             self._sim.call("set_scenario", "circle", radius, 0.0, 0.6, speed)
         elif phase == "approaching":  # as the fast mode's experiments.push_to_wall
-            self._save_learnt("push")
             for dof in self._sonql:
                 self._configure_learner(dof, TASK_EPSILON, learning=self._push_learning)
+            self._save_learnt("push")  # frozen (PUSH_LEARNING off): what the push will use
             self._hold()
             self._place(PUSH_ROBOT_START, PUSH_TARGET_START_M)
         elif phase == "pushing":
@@ -361,7 +361,7 @@ class TargetFollowingScenario(TargetFollowingScenarioSkeleton):
             try:
                 link.call("save", str(self._report_dir.resolve() / f"{stage}_{dof}.npz"))
             except (LinkDown, o2ca2.IdlException) as exc:
-                self._errors.append(f"saving the {dof} learner: {exc}")
+                self._errors.append(f"saving the {dof} learner to {stage}_{dof}.npz: {exc}")
 
     def _set_task_wall_band(self) -> None:
         """Wall avoidance's task band on the controller (its own band kept, back at the end).

@@ -407,12 +407,12 @@ def test_what_each_learner_learnt_is_saved_before_the_task_and_the_push(tmp_path
         ("sx", (str(tmp_path.resolve() / "push_x.npz"),)),
         ("syaw", (str(tmp_path.resolve() / "push_yaw.npz"),)),
     ]
-    # the push's: after the circle, before its learners are set (learning off) and placed
+    # the push's: after the circle and its learners' setting for the push, before its placement
     pushed = calls.index(("sx", "save", saves[2][1]))
     circle = [i for i, (n, op, a) in enumerate(calls) if op == "set_scenario" and a[0] == "circle"]
     configured = [i for i, (n, op, a) in enumerate(calls) if op == "set_parameters"]
     placement = calls.index(("sim", "reset", (1, *PUSH_ROBOT_START)))
-    assert circle[0] < pushed < min(i for i in configured if i > circle[0]) < placement
+    assert circle[0] < max(i for i in configured if i < placement) < pushed < placement
     # after both DOFs' tests (the yaw test's teleoperation), before the task begins
     saved = calls.index(("sx", "save", saves[0][1]))
     surge, yaw, _ = TELEOP["yaw"]
@@ -424,8 +424,11 @@ def test_a_learner_that_cannot_save_is_reported_and_the_task_goes_on(tmp_path: P
     scenario, calls = _run("main", tmp_path, failing={"sx": {"save"}})
     assert _phases_seen(scenario) == list(PLANS["main"])
     errors = [e for e in scenario._errors if "saving" in e]
-    assert len(errors) == 2  # before the task and before the push
-    assert all(e.startswith("saving the x learner: ") and "save: disk full" in e for e in errors)
+    assert [e.split(": ")[0] for e in errors] == [
+        "saving the x learner to learnt_x.npz",
+        "saving the x learner to push_x.npz",
+    ]
+    assert all("save: disk full" in e for e in errors)
     assert ("syaw", "save", (str(tmp_path.resolve() / "learnt_yaw.npz"),)) in calls
     assert ("syaw", "save", (str(tmp_path.resolve() / "push_yaw.npz"),)) in calls
     assert ("hlc", "set_following_dofs", (True, True)) in calls
