@@ -46,7 +46,7 @@ hosts:
       # last of its group (a host starts its periodic threads once it has served every object).
       # Its thread runs every 20 ms, two 10 ms physics steps each (the IDL's 0.01 s is one): this
       # virtual machine stalls a vCPU up to ~9.5 ms now and then, which made a 10 ms thread miss
-      # its deadline 0-1 times a run (docs/performance.md, "The machine's floor")
+      # its deadline 0-2 times a run (docs/performance.md, "A 20 ms simulator thread")
       - {name: simulator, class: "simulator.objects:SimulatorObject", group: simulator,
          period: 0.02}
 
