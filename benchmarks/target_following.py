@@ -22,8 +22,9 @@ Two modes:
   --headless``: every object, three simulated hosts, Zenoh, the headless scenario of
   :mod:`objects.supervision.scenario`), at ``--time-scale`` (a copy of the deployment file with
   that ``system.time_scale``); it measures the CPU use of the whole process tree from /proc and
-  the hypervisor's steal, counts the periodic threads' overruns in the logs, reads the saved X
-  learner's near-end surge, and copies the scenario's report. With
+  the hypervisor's steal, counts the periodic threads' overruns in the logs, reads the near-end
+  surge of the X learner saved before the task and of the push's, and copies the scenario's
+  report. With
   ``--plan dof_tests`` the scenario is the thesis's learning experiments instead (X alone, then
   yaw alone, each with its greedy and teleoperation tests; ``objects.supervision.deployed.
   DOF_TESTS``), once per seed ``--first-seed``.. (``--seeds``, default 10), one launch after

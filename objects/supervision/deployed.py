@@ -352,7 +352,8 @@ def task_table(runs: list[dict[str, Any]]) -> str:
     """The task after learning (plan ``main``), one row per seed: the circle (detected, mean
     rewards, mean robot–target distance) and the push (detected, highest wall-avoidance
     activation, the hull's largest distance from the tank axis), robot–target and wall
-    contacts over the run, and the learnt X surge at the near end (:func:`saved_near_end_surge`)."""
+    contacts over the run, and the X surge at the near end (:func:`saved_near_end_surge`) of the
+    learner saved before the task and of the push's."""
 
     def cell(phase: dict[str, Any], key: str, form: str) -> str:
         value = phase.get(key)
