@@ -5,6 +5,7 @@ from __future__ import annotations
 import argparse
 import importlib
 import logging
+import os
 import sys
 from collections.abc import Sequence
 
@@ -29,8 +30,21 @@ def build_parser() -> argparse.ArgumentParser:
     return parser
 
 
+def import_from_working_directory() -> None:
+    """Put the current directory first on ``sys.path``, as ``python -m`` does.
+
+    Object classes are named ``module:Class`` (deployment files, host configs). The processes the
+    launcher starts run ``python -m`` in this directory and import them from it; the console
+    script's own path starts at its ``bin`` folder, so without this the launcher's parameter check
+    could not import a class that its processes can."""
+    cwd = os.getcwd()
+    if cwd not in sys.path and "" not in sys.path:
+        sys.path.insert(0, cwd)
+
+
 def main(argv: Sequence[str] | None = None) -> int:
     """Entry point of the console script; returns the process exit status."""
+    import_from_working_directory()
     args = build_parser().parse_args(argv)
     logging.basicConfig(
         level=args.log_level.upper(), format="%(asctime)s %(levelname)s %(name)s: %(message)s"
