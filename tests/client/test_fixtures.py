@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import time
+
 import pytest
 
 from o2ca2.testing.demo import Counter, CounterStub, Relay
@@ -20,4 +22,9 @@ def test_zenoh_fixture(o2ca2_zenoh):
     assert stub.add(2) == 2
     from naming_server import naming_stub
 
-    assert "c" in {r.name for r in naming_stub(o2ca2_zenoh.client).list("*")}
+    # the name server learns of "c" from its liveliness token, then describes it: eventually
+    names = naming_stub(o2ca2_zenoh.client)
+    deadline = time.monotonic() + 10
+    while "c" not in {r.name for r in names.list("*")} and time.monotonic() < deadline:
+        time.sleep(0.05)
+    assert "c" in {r.name for r in names.list("*")}
