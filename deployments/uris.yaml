@@ -39,10 +39,14 @@ hosts:
          parameters: {thruster: z2}}
       - {name: water_sensors, class: "simulator.objects:WaterSensorsDevice", group: simulator}
       - {name: ground_truth, class: "simulator.objects:GroundTruthDevice", group: simulator}
+      # each camera's frame thread publishes a frame as the simulator takes it; the periodic
+      # step is only the fallback for a stopped frame thread, so it polls once per camera tick
+      # (80 ms) instead of the IDL's 20 ms: a stalled vCPU (up to ~9.5 ms) made it miss its
+      # deadline while doing nothing (docs/results/target-following-deployed.md §27)
       - {name: camera_forward, class: "simulator.objects:CameraDevice", group: simulator,
-         parameters: {camera: forward}}
+         parameters: {camera: forward}, period: 0.08}
       - {name: camera_downward, class: "simulator.objects:CameraDevice", group: simulator,
-         parameters: {camera: downward}}
+         parameters: {camera: downward}, period: 0.08}
       # last of its group (a host starts its periodic threads once it has served every object).
       # Its thread runs every 20 ms, two 10 ms physics steps each (the IDL's 0.01 s is one): this
       # virtual machine stalls a vCPU up to ~9.5 ms now and then, which made a 10 ms thread miss
