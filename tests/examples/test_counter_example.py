@@ -113,5 +113,19 @@ def test_the_deployment_serves_the_counter_to_the_client_in_another_process(
         except subprocess.TimeoutExpired:
             launch.kill()
             launch.wait()
-    assert launch.returncode == 0, out.read_text()
-    assert "stopped cleanly" in out.read_text()
+    text = out.read_text()
+    assert launch.returncode == 0, text
+    assert "stopped cleanly" in text
+    pids = [int(pid) for pid in re.findall(r"started, pid (\d+)", text)]
+    assert len(pids) == 3  # the router, the name server, the counter's process
+    assert not _alive(pids)
+
+
+def _alive(pids: list[int], timeout_s: float = 5.0) -> list[int]:
+    """Those of ``pids`` still running after ``timeout_s``."""
+    deadline = time.monotonic() + timeout_s
+    while True:
+        alive = [pid for pid in pids if Path(f"/proc/{pid}").exists()]
+        if not alive or time.monotonic() > deadline:
+            return alive
+        time.sleep(0.05)
