@@ -540,9 +540,12 @@ def main(argv: list[str] | None = None) -> int:
         " (each DOF alone, greedy and teleoperation tests)",
     )
     parser.add_argument("--deployment", type=Path, default=Path("deployments/uris.yaml"))
-    parser.add_argument("--out", type=Path, default=None, help="default docs/results")
+    parser.add_argument(
+        "--out", type=Path, default=None, help="default docs/results (deployed: docs/results/runs)"
+    )
     args = parser.parse_args(argv)
-    out = args.out or (Path(tempfile.mkdtemp(prefix="tf-")) if args.quick else Path("docs/results"))
+    results = Path("docs/results/runs" if args.mode == "deployed" else "docs/results")
+    out = args.out or (Path(tempfile.mkdtemp(prefix="tf-")) if args.quick else results)
     out.mkdir(parents=True, exist_ok=True)
     if args.learnt and args.mode != "fast":
         parser.error("--learnt: fast mode only")
