@@ -136,7 +136,8 @@ def fast(args: argparse.Namespace, out: Path) -> dict[str, object]:
     sim_s = 0.0
     latency = args.latency
     print(
-        "seed | yaw it | yaw greedy | yaw back | X it | X greedy | X back | X near end | contacts",
+        "seed | yaw it | yaw greedy | yaw back | X it | X greedy | X back | X released far end"
+        " | X near end | contacts",
         flush=True,
     )
     for seed in seeds:
@@ -157,6 +158,7 @@ def fast(args: argparse.Namespace, out: Path) -> dict[str, object]:
             "x_greedy": round(x.greedy_mean, 3),
             "x_back": x.teleop_return_steps,
             "x_last100": round(float(np.mean(x.rewards[-100:])), 3),
+            "x_released_far_end_surge": x.released_far_end_surge,
             "x_near_end_surge": near_end_surge(x.loop.learners["x"]),
             "contacts": c,
         }
@@ -173,6 +175,7 @@ def fast(args: argparse.Namespace, out: Path) -> dict[str, object]:
                     "x_iterations",
                     "x_greedy",
                     "x_back",
+                    "x_released_far_end_surge",
                     "x_near_end_surge",
                     "contacts",
                 )
@@ -211,6 +214,12 @@ def fast(args: argparse.Namespace, out: Path) -> dict[str, object]:
         result[f"{dof}_last100_mean"] = round(float(np.mean(last)), 3)
     backs = sum(float(r["x_near_end_surge"]) < 0.0 for r in rows)  # type: ignore[arg-type]
     result["x_backs_off_at_near_end"] = f"{backs}/{len(rows)}"
+    # does the policy at the far end as the operator releases the robot tell the X return?
+    released = [float(r["x_released_far_end_surge"] or 0.0) for r in rows]  # type: ignore[arg-type]
+    for side, forward in (("forward", True), ("not_forward", False)):
+        group = [r for r, surge in zip(rows, released, strict=True) if (surge > 0.0) == forward]
+        back = sum(r["x_back"] is not None for r in group)
+        result[f"x_back_when_released_{side}"] = f"{back}/{len(group)}"
     # the task and coordination runs use the learners of the seed whose worse greedy test was best
     best = max(seeds, key=lambda k: min(runs[k][0].greedy_mean, runs[k][1].greedy_mean))
     result["task_seed"] = best

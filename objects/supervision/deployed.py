@@ -40,7 +40,12 @@ import yaml
 import o2ca2
 from o2ca2.runtime.system import sigterm_raises
 from objects.controllers.latency import parse_line
-from objects.supervision.thesis_setup import LEARNER_SEED_BASE, near_end_surge
+from objects.supervision.thesis_setup import (
+    FAR_END_STATE,
+    LEARNER_SEED_BASE,
+    NEAR_END_STATE,
+    greedy_surge,
+)
 
 __all__ = [
     "BASELINE",
@@ -50,7 +55,7 @@ __all__ = [
     "latency_breakdown",
     "plan_over_seeds",
     "run_deployed",
-    "saved_near_end_surge",
+    "saved_surge",
     "seed_object",
     "stolen_cpu_ms",
     "task_table",
@@ -136,15 +141,16 @@ def stolen_cpu_ms() -> float:
     return ticks * 1e3 / os.sysconf("SC_CLK_TCK")
 
 
-def saved_near_end_surge(saved_x: Path) -> float:
-    """:func:`~.thesis_setup.near_end_surge` of an X learner the scenario saved (``learnt_x.npz``
-    before the task, ``push_x.npz`` as the push begins; loaded into a learner as deployed);
-    raises ``PersistenceError`` when the file cannot be read."""
+def saved_surge(saved_x: Path, state: tuple[float, float]) -> float:
+    """:func:`~.thesis_setup.greedy_surge` at ``state`` of an X learner the scenario saved
+    (``released_x.npz`` as its teleoperation test releases it, ``learnt_x.npz`` before the task,
+    ``push_x.npz`` as the push begins; loaded into a learner as deployed); raises
+    ``PersistenceError`` when the file cannot be read."""
     from objects.controllers.sonql_behaviour import SonqlBehaviour
 
     learner = SonqlBehaviour(dof="x")
     learner.load(str(saved_x))
-    return near_end_surge(learner)
+    return greedy_surge(learner, state)
 
 
 def process_label(pid: int) -> str:
@@ -267,10 +273,14 @@ def run_deployed(
     summary_path = report / "summary.json"
     summary = yaml.safe_load(summary_path.read_text()) if summary_path.exists() else {}
     surges: dict[str, float | None] = {}  # None: not saved, or unreadable (the rest stands)
-    for stage in ("learnt", "push"):
+    for stage, state in (
+        ("released", FAR_END_STATE),
+        ("learnt", NEAR_END_STATE),
+        ("push", NEAR_END_STATE),
+    ):
         surges[stage] = None
         with contextlib.suppress(o2ca2.IdlException):  # PersistenceError
-            surges[stage] = round(saved_near_end_surge(report / f"{stage}_x.npz"), 2)
+            surges[stage] = round(saved_surge(report / f"{stage}_x.npz", state), 2)
     cpu = _steady_cpu(samples, text)
     cpu_by_process = _steady_cpu_by_process(samples, per_process, labels)
     out.mkdir(parents=True, exist_ok=True)
@@ -305,7 +315,9 @@ def run_deployed(
         "overruns": overruns,
         "overruns_during_scenario": during,  # from the scenario's first phase on
         "scenario_started": up is not None,
-        # the X policy at NEAR_END_STATE as learnt (before the task) and in the push (None: none)
+        # the X policy at FAR_END_STATE as its teleoperation test released it, and at
+        # NEAR_END_STATE as learnt (before the task) and in the push (None: not saved)
+        "x_released_far_end_surge": surges["released"],
         "x_near_end_surge": surges["learnt"],
         "x_push_near_end_surge": surges["push"],
         "latency_ms": latency_breakdown(text),
@@ -352,7 +364,7 @@ def task_table(runs: list[dict[str, Any]]) -> str:
     """The task after learning (plan ``main``), one row per seed: the circle (detected, mean
     rewards, mean robot–target distance) and the push (detected, highest wall-avoidance
     activation, the hull's largest distance from the tank axis), robot–target and wall
-    contacts over the run, and the X surge at the near end (:func:`saved_near_end_surge`) of the
+    contacts over the run, and the X surge at the near end (:func:`saved_surge`) of the
     learner saved before the task and of the push's."""
 
     def cell(phase: dict[str, Any], key: str, form: str) -> str:
@@ -404,7 +416,8 @@ def _plot_convergence(runs: list[dict[str, Any]], out: Path, tag: str) -> None:
 
 
 def dof_tests_table(runs: list[dict[str, Any]]) -> str:
-    """One row per seed (criterion iterations, greedy mean, return iterations per DOF, wall
+    """One row per seed (criterion iterations, greedy mean, return iterations per DOF, the X
+    surge at :data:`~.thesis_setup.FAR_END_STATE` as the X test released the robot, wall
     contacts, overruns, CPU, the hypervisor's steal), then the counts over the seeds.
     Overruns: every late step of every object by its runtime status (complete, start-up
     included), and those the launch log shows from the scenario's first phase on (the log
@@ -433,6 +446,7 @@ def dof_tests_table(runs: list[dict[str, Any]]) -> str:
             tally[f"{dof} returns"] += t.get("teleop_return_iterations") is not None
         contacts = (run.get("scenario") or {}).get("wall_contacts")
         cells += [
+            cell(run.get("x_released_far_end_surge"), "{:+.2f}"),
             cell(contacts),
             f"{total} / {during}",
             cell(run.get("cpu_cores_mean")),
@@ -441,9 +455,10 @@ def dof_tests_table(runs: list[dict[str, Any]]) -> str:
         tally["no overrun"] += total == 0 and during == 0
         rows.append("| " + " | ".join(cells) + " |")
     head = (
-        "| seed | X it. | X greedy | X back | yaw it. | yaw greedy | yaw back | wall contacts"
+        "| seed | X it. | X greedy | X back | yaw it. | yaw greedy | yaw back"
+        " | X surge at f_x = 0.7, fv_x = 0, released | wall contacts"
         " | overruns: all (status) / scenario (log) | CPU [cores] | steal [ms] |\n"
-        "|---|---|---|---|---|---|---|---|---|---|---|"
+        "|---|---|---|---|---|---|---|---|---|---|---|---|"
     )
     n = len(runs)
     counts = ", ".join(f"{k} {v}/{n}" for k, v in tally.items())

@@ -33,6 +33,7 @@ from objects.supervision.closed_loop import ClosedLoop, LoopConfig, StepRecord
 from objects.supervision.thesis_setup import (
     CIRCLE_RADIUS_M,
     CIRCLE_SPEED_MPS,
+    FAR_END_STATE,
     FOLLOW_ROBOT_START,
     FOLLOW_TARGET_START_M,
     PUSH_LEARNING,
@@ -44,6 +45,7 @@ from objects.supervision.thesis_setup import (
     TASK_EPSILON,
     TASK_WALL_BAND_M,
     TELEOP,
+    greedy_surge,
     iterations_to_learn,
     move_out_s,
 )
@@ -71,6 +73,8 @@ class DofRun:
     teleop_return_steps: int | None  # iterations after release until r = 1 again
     teleop_rewards: list[float]  # rewards of the teleoperation test (drive away, release)
     loop: ClosedLoop
+    # X: the learner's greedy surge at FAR_END_STATE as the operator released the robot
+    released_far_end_surge: float | None = None
 
 
 def _config(
@@ -175,6 +179,7 @@ def learn_dof(
     _greedy(loop, True)
     greedy = loop.run_steps(greedy_steps)
     back: int | None = None
+    released: float | None = None
     teleop_rewards: list[float] = []
     if teleop:
         surge, yaw, duration = TELEOP[dof]
@@ -182,6 +187,8 @@ def learn_dof(
             loop.teleoperate(surge, yaw)
             teleop_rewards += [_reward(r, dof) for r in loop.run_steps(1)]
         loop.layer.teleoperation.command(0.0, 0.0, loop.sim.time_s, active=False)
+        if dof == "x":
+            released = greedy_surge(loop.learners["x"], FAR_END_STATE)
         after = [_reward(r, dof) for r in loop.run_steps(60)]
         teleop_rewards += after
         back = next((i + 1 for i, r in enumerate(after) if r == 1.0), None)
@@ -195,6 +202,7 @@ def learn_dof(
         teleop_return_steps=back,
         teleop_rewards=teleop_rewards,
         loop=loop,
+        released_far_end_surge=released,
     )
 
 

@@ -13,13 +13,14 @@ learning experiments of Fig. 7.4 and 7.7, each DOF on its own, as the fast mode'
    following acts (the yaw DOF's action is 0): the X learner learns online for ``learning_x_s``;
 3. ``greedy_x`` — the X learner's ε = 0 (learning goes on) for ``greedy_s``;
 4. ``teleop_x`` — still greedy, the operator drives the robot full astern for 4 s and releases
-   it; the behaviour must bring it back to the maximum reward within ``return_s``;
+   it (the X learner is saved then, ``released_x.npz``: the policy the return uses); the
+   behaviour must bring it back to the maximum reward within ``return_s``;
 5. ``resetting`` — controllers off, the X learner's ε back, the robot back at the centre with the
    target 20° to starboard, the yaw learner reset, only the yaw DOF on, held still for
    ``settle_s`` as the task's placements are (7., below): the X learner, which goes on learning
    through the yaw test, never sees the placement's jump;
 6. ``learning_yaw``, ``greedy_yaw``, ``teleop_yaw`` — the same for the yaw DOF (X action 0;
-   the teleoperation command is a full turn for 1.5 s);
+   the teleoperation command is a full turn for 1.5 s; ``released_yaw.npz``);
 
 then, in the ``"main"`` plan (the main job; ``plan="dof_tests"`` ends here, with the report):
 
@@ -227,6 +228,7 @@ class TargetFollowingScenario(TargetFollowingScenarioSkeleton):
         self._errors: list[str] = []
         self._target_moved = False  # to the circle's start, during "presenting"
         self._held = False  # target following off and thrusters off after a placement
+        self._released: set[str] = set()  # the teleoperation phases whose command was released
         self._objects = list(URIS_OBJECTS if objects is None else objects)
 
     # ------------------------------------------------------------------ periodic thread
@@ -345,21 +347,23 @@ class TargetFollowingScenario(TargetFollowingScenarioSkeleton):
         elif phase == "pushing":
             self._sim.call("move_target", *PUSH_TARGET_END_M, self._push_speed_m_s)
 
-    def _save_learnt(self, stage: str) -> None:
-        """Each learner's network and database into ``report_dir`` as ``{stage}_{dof}.npz``:
-        ``learnt_x.npz``, ``learnt_yaw.npz`` as learnt, before the task; ``push_x.npz``,
-        ``push_yaw.npz`` as the push begins (after the circle's learning: the push's policy).
-        The learner's ``load`` service reads them back. The learner's own process writes the
-        file: on separate computers, on its own disk. A failure is reported; the task goes
-        on."""
+    def _save_learnt(self, stage: str, dofs: tuple[str, ...] = ("x", "yaw")) -> None:
+        """The learners' networks and databases into ``report_dir`` as ``{stage}_{dof}.npz``:
+        ``released_x.npz`` (``released_yaw.npz``) as the operator releases the DOF's
+        teleoperation test; ``learnt_x.npz``, ``learnt_yaw.npz`` as learnt, before the task;
+        ``push_x.npz``, ``push_yaw.npz`` as the push begins (after the circle's learning: the
+        push's policy). The learner's ``load`` service reads them back. The learner's own
+        process writes the file: on separate computers, on its own disk. A failure is reported;
+        the scenario goes on."""
         try:
             self._report_dir.mkdir(parents=True, exist_ok=True)
         except OSError as exc:
             self._errors.append(f"saving the learners: {exc}")
             return
-        for dof, link in self._sonql.items():
+        for dof in dofs:
             try:
-                link.call("save", str(self._report_dir.resolve() / f"{stage}_{dof}.npz"))
+                path = self._report_dir.resolve() / f"{stage}_{dof}.npz"
+                self._sonql[dof].call("save", str(path))
             except (LinkDown, o2ca2.IdlException) as exc:
                 self._errors.append(f"saving the {dof} learner to {stage}_{dof}.npz: {exc}")
 
@@ -451,6 +455,10 @@ class TargetFollowingScenario(TargetFollowingScenarioSkeleton):
                 self._hlc.call("release_teleoperation")
         except (LinkDown, o2ca2.IdlException) as exc:
             self._errors.append(f"teleoperation: {exc}")
+        dof = self._phase.removeprefix("teleop_")
+        if elapsed_s >= held_s and self._phase not in self._released:
+            self._released.add(self._phase)
+            self._save_learnt("released", dofs=(dof,))  # the policy the return will use
 
     def _finish(self) -> None:
         _lowest_cpu_priority()  # the plots take ~2 s of CPU; the system is still running

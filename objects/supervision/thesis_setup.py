@@ -28,6 +28,7 @@ from objects.supervision.plots import running_mean_20
 __all__ = [
     "CIRCLE_RADIUS_M",
     "CIRCLE_SPEED_MPS",
+    "FAR_END_STATE",
     "FOLLOW_ROBOT_START",
     "FOLLOW_TARGET_START_M",
     "LEARNER_SEED_BASE",
@@ -42,6 +43,7 @@ __all__ = [
     "TASK_WALL_BAND_M",
     "TELEOP",
     "THESIS_ITERATIONS",
+    "greedy_surge",
     "iterations_to_learn",
     "move_out_s",
     "near_end_surge",
@@ -103,6 +105,12 @@ PUSH_LEARNING = False
 # approaching. A learnt X surge forward there drives the robot at the target (about a quarter of
 # learners, deployed and fast alike: docs/controllers.md, eighteenth round); both modes report it
 NEAR_END_STATE = (-1.0, -1.0)
+# (f_x, fv_x) where the X teleoperation test leaves the robot: 4 s full astern from the learnt
+# distance ends at f_x 0.64-0.78 (about 1.8 m from the target), the robot slowing. Far in the
+# r = -1 band every action's value is within the network's error of -1/(1 - gamma), and a learner
+# that backs off (< 0) there does not come back (docs/controllers.md, tenth round); the deployed
+# scenario saves the X learner as the operator releases it and reports its surge here
+FAR_END_STATE = (0.7, 0.0)
 # wall avoidance's band (t_min, t_max [m] from the wall; thesis §7.1: "obtained experimentally")
 # during the task. Learning keeps the controller's 0.5 / 0.8 m: its target sits against the wall,
 # and with the narrower band X learnt from there reached the criterion in 14 of 20 fast runs
@@ -114,12 +122,17 @@ NEAR_END_STATE = (-1.0, -1.0)
 TASK_WALL_BAND_M = (0.35, 0.6)
 
 
-def near_end_surge(learner: Any) -> float:
-    """The X learner's greedy surge at :data:`NEAR_END_STATE` (a ``SonqlBehaviour``): backward
-    (< 0) keeps the robot off a target pushed at it."""
-    f_x, fv_x = NEAR_END_STATE
+def greedy_surge(learner: Any, state: tuple[float, float]) -> float:
+    """The X learner's (a ``SonqlBehaviour``'s) greedy surge at ``state`` = (f_x, fv_x)."""
+    f_x, fv_x = state
     actions, _ = learner.policy_map(f_x, f_x, 1, fv_x, fv_x, 1)
     return actions[0]
+
+
+def near_end_surge(learner: Any) -> float:
+    """The X learner's greedy surge at :data:`NEAR_END_STATE`: backward (< 0) keeps the robot
+    off a target pushed at it."""
+    return greedy_surge(learner, NEAR_END_STATE)
 
 
 def iterations_to_learn(rewards: Sequence[float], threshold: float = 0.9) -> int | None:

@@ -13,7 +13,12 @@ import o2ca2
 from objects.controllers.sonql_behaviour import SonqlBehaviour
 from objects.supervision import deployed
 from objects.supervision.deployed import STEP_S, count_overruns, state_quality
-from objects.supervision.thesis_setup import NEAR_END_STATE, near_end_surge
+from objects.supervision.thesis_setup import (
+    FAR_END_STATE,
+    NEAR_END_STATE,
+    greedy_surge,
+    near_end_surge,
+)
 
 
 def test_overruns_are_counted_per_object_with_grouped_lines() -> None:
@@ -122,12 +127,13 @@ def test_dof_tests_table_has_a_row_per_seed_and_the_counts() -> None:
             "overruns_during_scenario": {"sim": during},
             "cpu_cores_mean": 0.5,
             "steal_ms": 40 if seed == 1 else None,
+            "x_released_far_end_surge": -0.2 if seed == 1 else None,
         }
 
     table = deployed.dof_tests_table([run(1, 80, 1.0, 0), run(2, None, 0.5, 3)])
     lines = table.splitlines()
-    assert lines[2].startswith("| 1 | 80 | +0.95 | 12 | 60 | +1.00 | — | 0 | 0 / 0 | 0.5 | 40 |")
-    assert lines[3].startswith("| 2 | — | +0.95 | 12 | 60 | +0.50 | — | 0 | 6 / 3 | 0.5 | — |")
+    assert lines[2] == "| 1 | 80 | +0.95 | 12 | 60 | +1.00 | — | -0.20 | 0 | 0 / 0 | 0.5 | 40 |"
+    assert lines[3] == "| 2 | — | +0.95 | 12 | 60 | +0.50 | — | — | 0 | 6 / 3 | 0.5 | — |"
     counts = lines[-1]
     for part in (
         "x ≤ thesis 1/2",
@@ -160,16 +166,18 @@ def test_task_table_gives_the_circle_and_the_push_per_seed() -> None:
     assert lines[3] == "| 4 | — | — | — | — | — | — | — | — | — | — / — |"  # ended early
 
 
-def test_the_near_end_surge_of_a_saved_learner_is_its_greedy_action_there(tmp_path: Path) -> None:
+def test_the_surge_of_a_saved_learner_is_its_greedy_action_there(tmp_path: Path) -> None:
     learner = SonqlBehaviour(seed=3)
     path = tmp_path / "learnt_x.npz"
     learner.save(str(path))
-    f_x, fv_x = NEAR_END_STATE
-    actions, _ = learner.policy_map(f_x, f_x, 1, fv_x, fv_x, 1)
-    assert deployed.saved_near_end_surge(path) == near_end_surge(learner) == actions[0]
-    assert -0.5 <= actions[0] <= 0.5
+    for state in (NEAR_END_STATE, FAR_END_STATE):
+        f_x, fv_x = state
+        actions, _ = learner.policy_map(f_x, f_x, 1, fv_x, fv_x, 1)
+        assert deployed.saved_surge(path, state) == greedy_surge(learner, state) == actions[0]
+        assert -0.5 <= actions[0] <= 0.5
+    assert near_end_surge(learner) == greedy_surge(learner, NEAR_END_STATE)
     with pytest.raises(o2ca2.IdlException, match="load"):
-        deployed.saved_near_end_surge(tmp_path / "missing.npz")
+        deployed.saved_surge(tmp_path / "missing.npz", NEAR_END_STATE)
 
 
 SIGTERM_SCRIPT = """

@@ -31,6 +31,9 @@ def test_quick_benchmark_runs(tmp_path: Path) -> None:
     assert len(res["runs"]) == 1
     assert -0.5 <= res["runs"][0]["x_near_end_surge"] <= 0.5  # a learnt action, in ±action_limit
     assert res["x_backs_off_at_near_end"] in ("0/1", "1/1")
+    assert -0.5 <= res["runs"][0]["x_released_far_end_surge"] <= 0.5
+    returns = {res["x_back_when_released_forward"], res["x_back_when_released_not_forward"]}
+    assert returns in ({"0/0", "0/1"}, {"0/0", "1/1"})  # the one seed on one side
     assert res["wall_contacts"] == 0
     assert 0.0 <= res["circle"]["detected"] <= 1.0
     # one seed: its task row is the task seed's circle and push, after the start's approach

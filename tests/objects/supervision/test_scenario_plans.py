@@ -402,22 +402,37 @@ def test_what_each_learner_learnt_is_saved_before_the_task_and_the_push(tmp_path
     _, calls = _run("main", tmp_path)
     saves = [(name, args) for name, op, args in calls if op == "save"]
     assert saves == [
+        ("sx", (str(tmp_path.resolve() / "released_x.npz"),)),
+        ("syaw", (str(tmp_path.resolve() / "released_yaw.npz"),)),
         ("sx", (str(tmp_path.resolve() / "learnt_x.npz"),)),
         ("syaw", (str(tmp_path.resolve() / "learnt_yaw.npz"),)),
         ("sx", (str(tmp_path.resolve() / "push_x.npz"),)),
         ("syaw", (str(tmp_path.resolve() / "push_yaw.npz"),)),
     ]
     # the push's: after the circle and its learners' setting for the push, before its placement
-    pushed = calls.index(("sx", "save", saves[2][1]))
+    pushed = calls.index(("sx", "save", saves[4][1]))
     circle = [i for i, (n, op, a) in enumerate(calls) if op == "set_scenario" and a[0] == "circle"]
     configured = [i for i, (n, op, a) in enumerate(calls) if op == "set_parameters"]
     placement = calls.index(("sim", "reset", (1, *PUSH_ROBOT_START)))
     assert circle[0] < max(i for i in configured if i < placement) < pushed < placement
     # after both DOFs' tests (the yaw test's teleoperation), before the task begins
-    saved = calls.index(("sx", "save", saves[0][1]))
+    saved = calls.index(("sx", "save", saves[2][1]))
     surge, yaw, _ = TELEOP["yaw"]
     assert max(i for i, c in enumerate(calls) if c == ("hlc", "teleoperate", (surge, yaw))) < saved
     assert saved < calls.index(("hlc", "set_following_dofs", (True, True)))
+
+
+def test_each_teleoperation_test_saves_its_learner_as_it_releases_the_robot(
+    tmp_path: Path,
+) -> None:
+    for plan in PLANS:
+        _, calls = _run(plan, tmp_path)
+        for dof, name in (("x", "sx"), ("yaw", "syaw")):
+            saved = calls.index((name, "save", (str(tmp_path.resolve() / f"released_{dof}.npz"),)))
+            surge, yaw, _ = TELEOP[dof]
+            held = [i for i, c in enumerate(calls) if c == ("hlc", "teleoperate", (surge, yaw))]
+            released = [i for i, c in enumerate(calls) if c[1] == "release_teleoperation"]
+            assert max(held) < min(i for i in released if i > max(held)) < saved
 
 
 def test_a_learner_that_cannot_save_is_reported_and_the_task_goes_on(tmp_path: Path) -> None:
@@ -425,6 +440,7 @@ def test_a_learner_that_cannot_save_is_reported_and_the_task_goes_on(tmp_path: P
     assert _phases_seen(scenario) == list(PLANS["main"])
     errors = [e for e in scenario._errors if "saving" in e]
     assert [e.split(": ")[0] for e in errors] == [
+        "saving the x learner to released_x.npz",
         "saving the x learner to learnt_x.npz",
         "saving the x learner to push_x.npz",
     ]
@@ -434,6 +450,9 @@ def test_a_learner_that_cannot_save_is_reported_and_the_task_goes_on(tmp_path: P
     assert ("hlc", "set_following_dofs", (True, True)) in calls
 
 
-def test_the_dof_tests_plan_saves_nothing(tmp_path: Path) -> None:
+def test_the_dof_tests_plan_saves_only_the_released_learners(tmp_path: Path) -> None:
     _, calls = _run("dof_tests", tmp_path)
-    assert not [c for c in calls if c[1] == "save"]
+    assert [c[2][0] for c in calls if c[1] == "save"] == [
+        str(tmp_path.resolve() / "released_x.npz"),
+        str(tmp_path.resolve() / "released_yaw.npz"),
+    ]
