@@ -38,5 +38,7 @@ def test_quick_learning_tests_run_as_deployed_and_report_both_dofs(tmp_path: Pat
         assert tests["learning_iterations"] == len(tests["learning_rewards"]) > 30
         assert set(tests["learning_rewards"]) <= {-1.0, 0.0, 1.0}
         assert -1.0 <= tests["greedy_mean"] <= 1.0
+    assert -0.5 <= result["x_released_far_end_surge"] <= 0.5  # read from released_x.npz
+    assert result["x_near_end_surge"] is None  # the dof_tests plan saves no learnt_x.npz
     assert (tmp_path / "target-following-deployed-x1-dof_tests-seed2-quick-summary.md").exists()
     assert "report written to" in log
