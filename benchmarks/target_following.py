@@ -15,16 +15,19 @@ Two modes:
   the far end; the circle, from the learnt distance as deployed; the push), one table row
   per seed (as the deployed ``--plan main`` series does); the plots are then the task seed's.
   Wall contacts are counted over every run. Each seed's row also has its learnt X surge at
-  the near end (``NEAR_END_STATE``: f_x = −1, the target approaching; < 0 backs off), the
-  corner the push's contacts come from — a quick judge of learning variants there
-  (``--sonql``, ``--x-iterations 383 --latency deployed`` as deployed).
+  the two ends of f_x: at the far end as the operator releases the robot (``FAR_END_STATE``:
+  f_x = 0.7 at rest; > 0 comes back), where the X returns fail, with the returns counted on
+  each side of 0, and at the near end (``NEAR_END_STATE``: f_x = −1, the target approaching;
+  < 0 backs off), the corner the push's contacts come from — a quick judge of learning
+  variants there (``--sonql``, ``--x-iterations 383 --latency deployed`` as deployed).
 * ``--mode deployed``: the whole system as deployed (``o2ca2 launch deployments/uris.yaml
   --headless``: every object, three simulated hosts, Zenoh, the headless scenario of
   :mod:`objects.supervision.scenario`), at ``--time-scale`` (a copy of the deployment file with
   that ``system.time_scale``); it measures the CPU use of the whole process tree from /proc and
-  the hypervisor's steal, counts the periodic threads' overruns in the logs, reads the near-end
-  surge of the X learner saved before the task and of the push's, and copies the scenario's
-  report. With
+  the hypervisor's steal, counts the periodic threads' overruns in the logs, reads the far-end
+  surge of the X learner saved as its teleoperation test released the robot and the near-end
+  surge of the one saved before the task and of the push's, and copies the scenario's report.
+  With
   ``--plan dof_tests`` the scenario is the thesis's learning experiments instead (X alone, then
   yaw alone, each with its greedy and teleoperation tests; ``objects.supervision.deployed.
   DOF_TESTS``), once per seed ``--first-seed``.. (``--seeds``, default 10), one launch after
