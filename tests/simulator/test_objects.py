@@ -141,7 +141,8 @@ def test_bad_requests_are_rejected_and_the_world_is_unchanged(rig) -> None:
     with w.lock:
         assert not w.sim.thrusters.setpoint_rpm.any()
         assert w.sim.target.scenario == "static"
-    assert rig["sim"].status().sim_time_s > 0  # still running
+    # still running (on a loaded machine its first step may come after these requests)
+    wait_for(lambda: rig["sim"].status().sim_time_s > 0)
 
 
 def test_control_services(rig) -> None:
