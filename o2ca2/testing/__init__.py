@@ -6,7 +6,8 @@
 
 Pytest fixtures (import them into a ``conftest.py``): ``o2ca2_memory`` (a
 :class:`MemoryHarness`) and ``o2ca2_zenoh`` (a :class:`ZenohHarness`: a router and a name server on
-127.0.0.1, multicast off; every session and process closed at the end).
+127.0.0.1, multicast off; every session and process closed at the end). For a test that runs
+``o2ca2 launch``: ``launched_pids(log_text)`` and ``still_running(pids)`` (none, once it stopped).
 """
 
 from __future__ import annotations
@@ -22,6 +23,7 @@ from o2ca2.testing.harness import (
     memory_system,
     zenoh_system,
 )
+from o2ca2.testing.processes import launched_pids, still_running
 
 __all__ = [
     "MemoryHarness",
@@ -29,9 +31,11 @@ __all__ = [
     "check_object",
     "free_port",
     "free_ports",
+    "launched_pids",
     "memory_system",
     "o2ca2_memory",
     "o2ca2_zenoh",
+    "still_running",
     "zenoh_system",
 ]
 

@@ -14,6 +14,7 @@ from pathlib import Path
 import pytest
 
 from o2ca2.deploy.certs import read_passwords
+from o2ca2.testing import launched_pids, still_running
 
 pytestmark = pytest.mark.zenoh
 
@@ -91,26 +92,6 @@ class Reader:
         return self.text()
 
 
-def _pids(text: str) -> list[int]:
-    return [int(p) for p in re.findall(r"started, pid (\d+)", text)]
-
-
-def _gone(pids: list[int], timeout: float = 5.0) -> bool:
-    deadline = time.monotonic() + timeout
-    while time.monotonic() < deadline:
-        alive = []
-        for pid in pids:
-            try:
-                os.kill(pid, 0)
-                alive.append(pid)
-            except ProcessLookupError:
-                pass
-        if not alive:
-            return True
-        time.sleep(0.05)
-    return False
-
-
 @pytest.fixture
 def launched(processes):  # type: ignore[no-untyped-def]
     return processes
@@ -124,7 +105,7 @@ def test_launch_three_hosts_then_sigterm_stops_all_in_reverse(
     launched.append(process)
     reader = Reader(process)
     text = reader.wait(r"3 object process\(es\) up", timeout=120)
-    pids = _pids(text)
+    pids = launched_pids(text)
     assert len(pids) == 3 + 1 + 3  # routers, name server, object processes
     assert text.index("onboard/counter_a | --- up") < text.index("onboard/counter_b | --- started")
     # a crashed object process is restarted by its policy (on-failure) and registers again
@@ -134,7 +115,7 @@ def test_launch_three_hosts_then_sigterm_stops_all_in_reverse(
     assert "vision/counter_c | --- exited (killed by SIGKILL)" in text
     assert "vision/counter_c | --- restarting in 0.50 s" in text
     reader.wait(r"counter_c registered", timeout=60, count=2)
-    pids = _pids(reader.text())
+    pids = launched_pids(reader.text())
     process.send_signal(signal.SIGTERM)
     rest = reader.finish().split("counter_c registered")[-1]
     assert process.returncode == 0, rest
@@ -142,7 +123,7 @@ def test_launch_three_hosts_then_sigterm_stops_all_in_reverse(
     stops = [m.group(1) for m in re.finditer(r"(\S+) \| --- stopped \(exit 0\)", rest)]
     assert stops[:2] == ["vision/counter_c", "onboard/counter_b"]
     assert stops[-3:] == ["supervision/router", "vision/router", "onboard/router"]
-    assert _gone(pids)
+    assert not still_running(pids)
     log = (tmp_path / "logs" / "vision" / "counter_c.log").read_text()
     assert "o2ca2-host ready: counter_c" in log
 
@@ -159,7 +140,7 @@ def test_object_that_does_not_come_up_is_named_with_its_log(
     assert re.search(r"error: onboard/counter_b \(counter_b\): (its process ended|not up)", text)
     assert "NoSuchClass" in text.split("error:")[1]  # its last log lines are quoted
     assert "stopped with errors" in text
-    assert _gone(_pids(text))
+    assert not still_running(launched_pids(text))
 
 
 @pytest.mark.timeout(60)
@@ -190,11 +171,11 @@ def test_killed_launcher_leaves_no_process_behind(
     )
     launched.append(process)
     text = Reader(process).wait(r"1 object process\(es\) up", timeout=120)
-    pids = _pids(text)
+    pids = launched_pids(text)
     assert len(pids) == 3 + 1  # routers, counter_a (readiness from its token)
     process.kill()
     process.wait()
-    assert _gone(pids)
+    assert not still_running(pids)
     assert list(tmp_path.glob("o2ca2-demo-*"))  # the run directory stayed, in tmp_path
 
 
@@ -227,7 +208,7 @@ def test_uris_deployment_launches_doctor_agrees_and_stops_cleanly(
     theirs = "".join(line for line in rest.splitlines(True) if line.split(" | ")[0] in killed)
     assert process.returncode == 0, theirs[-8000:] + rest[-3000:]
     assert "stopped cleanly" in rest
-    assert _gone(_pids(text))
+    assert not still_running(launched_pids(text))
     # no secret in the terminal output, the log files or the doctor's report
     passwords = read_passwords(tmp_path / "certs" / "uris" / "users.txt").values()
     logs = "".join(p.read_text() for p in (tmp_path / "logs").rglob("*.log"))

@@ -17,7 +17,7 @@ import o2ca2
 from examples.counter.counter import CounterStub, TooBig
 from examples.counter.counter_object import Counter
 from o2ca2.compiler import generate_source
-from o2ca2.testing import memory_system
+from o2ca2.testing import launched_pids, memory_system, still_running
 from o2ca2.testing.harness import free_port
 
 ROOT = Path(__file__).parents[2]
@@ -116,16 +116,6 @@ def test_the_deployment_serves_the_counter_to_the_client_in_another_process(
     text = out.read_text()
     assert launch.returncode == 0, text
     assert "stopped cleanly" in text
-    pids = [int(pid) for pid in re.findall(r"started, pid (\d+)", text)]
+    pids = launched_pids(text)
     assert len(pids) == 3  # the router, the name server, the counter's process
-    assert not _alive(pids)
-
-
-def _alive(pids: list[int], timeout_s: float = 5.0) -> list[int]:
-    """Those of ``pids`` still running after ``timeout_s``."""
-    deadline = time.monotonic() + timeout_s
-    while True:
-        alive = [pid for pid in pids if Path(f"/proc/{pid}").exists()]
-        if not alive or time.monotonic() > deadline:
-            return alive
-        time.sleep(0.05)
+    assert not still_running(pids)
