@@ -87,9 +87,10 @@ from objects.supervision.report import Sample  # noqa: E402
 from objects.supervision.thesis_setup import (  # noqa: E402
     CIRCLE_RADIUS_M,
     CIRCLE_SPEED_MPS,
+    NEAR_END_STATE,
     TASK_WALL_BAND_M,
     THESIS_ITERATIONS,
-    near_end_surge,
+    greedy_surge,
 )
 
 
@@ -162,7 +163,7 @@ def fast(args: argparse.Namespace, out: Path) -> dict[str, object]:
             "x_back": x.teleop_return_steps,
             "x_last100": round(float(np.mean(x.rewards[-100:])), 3),
             "x_released_far_end_surge": x.released_far_end_surge,
-            "x_near_end_surge": near_end_surge(x.loop.learners["x"]),
+            "x_near_end_surge": greedy_surge(x.loop.learners["x"], NEAR_END_STATE),
             "contacts": c,
         }
         rows.append(row)

@@ -455,9 +455,9 @@ class TargetFollowingScenario(TargetFollowingScenarioSkeleton):
                 self._hlc.call("release_teleoperation")
         except (LinkDown, o2ca2.IdlException) as exc:
             self._errors.append(f"teleoperation: {exc}")
-        dof = self._phase.removeprefix("teleop_")
         if elapsed_s >= held_s and self._phase not in self._released:
             self._released.add(self._phase)
+            dof = self._phase.removeprefix("teleop_")
             self._save_learnt("released", dofs=(dof,))  # the policy the return will use
 
     def _finish(self) -> None:

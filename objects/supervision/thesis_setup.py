@@ -46,7 +46,6 @@ __all__ = [
     "greedy_surge",
     "iterations_to_learn",
     "move_out_s",
-    "near_end_surge",
 ]
 
 TARGET_NEAR_WALL_M = (2.1, 0.0, 0.6)  # [m] the thesis's start: target next to the wall
@@ -123,16 +122,12 @@ TASK_WALL_BAND_M = (0.35, 0.6)
 
 
 def greedy_surge(learner: Any, state: tuple[float, float]) -> float:
-    """The X learner's (a ``SonqlBehaviour``'s) greedy surge at ``state`` = (f_x, fv_x)."""
+    """The X learner's (a ``SonqlBehaviour``'s) greedy surge at ``state`` = (f_x, fv_x): at
+    :data:`NEAR_END_STATE` backward (< 0) keeps the robot off a target pushed at it, at
+    :data:`FAR_END_STATE` forward (> 0) brings it back."""
     f_x, fv_x = state
     actions, _ = learner.policy_map(f_x, f_x, 1, fv_x, fv_x, 1)
     return actions[0]
-
-
-def near_end_surge(learner: Any) -> float:
-    """The X learner's greedy surge at :data:`NEAR_END_STATE`: backward (< 0) keeps the robot
-    off a target pushed at it."""
-    return greedy_surge(learner, NEAR_END_STATE)
 
 
 def iterations_to_learn(rewards: Sequence[float], threshold: float = 0.9) -> int | None:

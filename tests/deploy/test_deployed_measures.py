@@ -17,7 +17,6 @@ from objects.supervision.thesis_setup import (
     FAR_END_STATE,
     NEAR_END_STATE,
     greedy_surge,
-    near_end_surge,
 )
 
 
@@ -175,7 +174,6 @@ def test_the_surge_of_a_saved_learner_is_its_greedy_action_there(tmp_path: Path)
         actions, _ = learner.policy_map(f_x, f_x, 1, fv_x, fv_x, 1)
         assert deployed.saved_surge(path, state) == greedy_surge(learner, state) == actions[0]
         assert -0.5 <= actions[0] <= 0.5
-    assert near_end_surge(learner) == greedy_surge(learner, NEAR_END_STATE)
     with pytest.raises(o2ca2.IdlException, match="load"):
         deployed.saved_surge(tmp_path / "missing.npz", NEAR_END_STATE)
 
