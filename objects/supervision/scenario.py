@@ -347,20 +347,20 @@ class TargetFollowingScenario(TargetFollowingScenarioSkeleton):
         elif phase == "pushing":
             self._sim.call("move_target", *PUSH_TARGET_END_M, self._push_speed_m_s)
 
-    def _save_learnt(self, stage: str, dofs: tuple[str, ...] = ("x", "yaw")) -> None:
+    def _save_learnt(self, stage: str, dofs: tuple[str, ...] | None = None) -> None:
         """The learners' networks and databases into ``report_dir`` as ``{stage}_{dof}.npz``:
         ``released_x.npz`` (``released_yaw.npz``) as the operator releases the DOF's
         teleoperation test; ``learnt_x.npz``, ``learnt_yaw.npz`` as learnt, before the task;
         ``push_x.npz``, ``push_yaw.npz`` as the push begins (after the circle's learning: the
         push's policy). The learner's ``load`` service reads them back. The learner's own
         process writes the file: on separate computers, on its own disk. A failure is reported;
-        the scenario goes on."""
+        the scenario goes on. ``dofs``: those learners only (default every one)."""
         try:
             self._report_dir.mkdir(parents=True, exist_ok=True)
         except OSError as exc:
             self._errors.append(f"saving the learners: {exc}")
             return
-        for dof in dofs:
+        for dof in dofs or tuple(self._sonql):
             try:
                 path = self._report_dir.resolve() / f"{stage}_{dof}.npz"
                 self._sonql[dof].call("save", str(path))
