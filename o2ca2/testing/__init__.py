@@ -23,7 +23,7 @@ from o2ca2.testing.harness import (
     memory_system,
     zenoh_system,
 )
-from o2ca2.testing.processes import launched_pids, still_running
+from o2ca2.testing.processes import is_running, launched_pids, still_running
 
 __all__ = [
     "MemoryHarness",
@@ -31,6 +31,7 @@ __all__ = [
     "check_object",
     "free_port",
     "free_ports",
+    "is_running",
     "launched_pids",
     "memory_system",
     "o2ca2_memory",

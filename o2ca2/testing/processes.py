@@ -6,7 +6,7 @@ import os
 import re
 import time
 
-__all__ = ["launched_pids", "still_running"]
+__all__ = ["is_running", "launched_pids", "still_running"]
 
 _STARTED = re.compile(r"started, pid (\d+)")  # the supervisor's line for each process it starts
 
@@ -20,13 +20,14 @@ def still_running(pids: list[int], timeout_s: float = 5.0) -> list[int]:
     """Those of ``pids`` still running after waiting up to ``timeout_s`` for all to end."""
     deadline = time.monotonic() + timeout_s
     while True:
-        alive = [pid for pid in pids if _running(pid)]
+        alive = [pid for pid in pids if is_running(pid)]
         if not alive or time.monotonic() > deadline:
             return alive
         time.sleep(0.05)
 
 
-def _running(pid: int) -> bool:
+def is_running(pid: int) -> bool:
+    """Whether a process ``pid`` exists (a zombie not yet reaped counts)."""
     try:
         os.kill(pid, 0)
     except ProcessLookupError:

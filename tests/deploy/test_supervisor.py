@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import io
-import os
 import sys
 import time
 from pathlib import Path
@@ -13,6 +12,7 @@ import pytest
 from o2ca2.deploy.logs import LogSink
 from o2ca2.deploy.schema import RestartPolicy
 from o2ca2.deploy.supervisor import ChildSpec, State, Supervisor
+from o2ca2.testing import is_running
 
 FAKE = str(Path(__file__).with_name("fake_process.py"))
 
@@ -29,14 +29,6 @@ def _wait(predicate, timeout: float = 10.0) -> bool:
             return True
         time.sleep(0.02)
     return False
-
-
-def _alive(pid: int) -> bool:
-    try:
-        os.kill(pid, 0)
-    except ProcessLookupError:
-        return False
-    return True
 
 
 @pytest.fixture
@@ -60,7 +52,7 @@ def test_stops_in_reverse_order_and_cleanly(supervisor: Supervisor, tmp_path: Pa
     assert "h/a | fake serve up" in text
     log = (tmp_path / "logs" / "h" / "a.log").read_text()
     assert "fake serve up" in log and "| fake" not in log
-    assert a.exit_status == 0 and not _alive(a.pid)
+    assert a.exit_status == 0 and not is_running(a.pid)
 
 
 @pytest.mark.timeout(30)
@@ -92,7 +84,7 @@ def test_stubborn_process_is_killed_and_stop_is_unclean(supervisor: Supervisor) 
     child = supervisor.start(_spec("s", "stubborn"))
     assert _wait(lambda: len(child.log.last_lines()) > 0)
     assert supervisor.stop_all(grace_s=0.5) is False
-    assert child.killed and not _alive(child.pid)
+    assert child.killed and not is_running(child.pid)
 
 
 @pytest.mark.timeout(30)
@@ -101,6 +93,6 @@ def test_no_grandchild_left_behind(supervisor: Supervisor, tmp_path: Path) -> No
     supervisor.start(_spec("p", "parent", "0", str(pidfile)))
     assert _wait(lambda: pidfile.exists() and pidfile.read_text() != "")
     grandchild = int(pidfile.read_text())
-    assert _alive(grandchild)
+    assert is_running(grandchild)
     supervisor.stop_all(grace_s=5.0)
-    assert _wait(lambda: not _alive(grandchild), timeout=5)
+    assert _wait(lambda: not is_running(grandchild), timeout=5)
